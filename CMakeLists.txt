@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(suspsim VERSION 0.1.0 DESCRIPTION "Half-car active suspension simulator and controllers"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SUSPSIM_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(SUSPSIM_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(SUSPSIM_WERROR "Treat warnings as errors" OFF)
+option(SUSPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/SuspsimWarnings.cmake)
+
+find_package(fmt 9 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
+
+# ---- the library: every .cc under src/ ----------------------------------------------------
+file(GLOB_RECURSE SUSPSIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
+add_library(suspsim ${SUSPSIM_SOURCES})
+add_library(suspsim::suspsim ALIAS suspsim)
+target_include_directories(suspsim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(suspsim PUBLIC cxx_std_20)
+target_link_libraries(suspsim
+  PUBLIC Boost::headers Eigen3::Eigen
+  PRIVATE suspsim_warnings fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+# ---- the command-line tool -----------------------------------------------------------------
+file(GLOB SUSPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/suspsim/*.cc)
+add_executable(suspsim_cli ${SUSPSIM_CLI_SOURCES})
+set_target_properties(suspsim_cli PROPERTIES OUTPUT_NAME suspsim)
+target_link_libraries(suspsim_cli PRIVATE suspsim suspsim_warnings fmt::fmt CLI11::CLI11
+                                          nlohmann_json::nlohmann_json)
+
+if(SUSPSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SUSPSIM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,47 @@
+#pragma once
+// The subcommands of the CLI; each parses nothing itself and calls the library.
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace suspsim::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUsage = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitStoppedEarly = 3;
+inline constexpr int kExitCannotWrite = 4;
+
+struct RunOptions {
+  std::string scenario_file;          // positional FILE (TOML), optional
+  std::string scenario{"paper"};      // built-in name
+  std::string controller;             // empty: the scenario's
+  std::string fault{"scenario"};      // on | off | scenario
+  std::string out_dir;                // empty: no files
+  std::string integrator;             // empty: the scenario's
+  double step_s{0.0};
+  double rtol{0.0};
+  double duration_s{0.0};
+  std::string arms;                   // constant | exact
+  std::vector<std::string> gains;     // NAME=VALUE
+  bool quiet{false};
+};
+void AddRunOptions(CLI::App& cmd, RunOptions& options);
+int Run(const RunOptions& options);
+
+int List(const std::string& what);
+
+struct PaperOptions {
+  std::string out_dir{"paper-out"};
+  bool no_figures{false};
+  std::string integrator;
+  bool quiet{false};
+};
+void AddPaperOptions(CLI::App& cmd, PaperOptions& options);
+int Paper(const PaperOptions& options);
+
+}  // namespace suspsim::cli

@@ -1,0 +1,54 @@
+// suspsim: command-line front end. Parse, build the scenario, simulate, write. Nothing else.
+//
+// Exit codes: 0 success (envelope exits are reported, not errors), 1 usage error,
+// 2 bad input (scenario, parameters, files), 3 the simulation stopped early (numerical
+// failure or wall-clock budget; the partial trajectory is written), 4 output could not be
+// written.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "suspsim: half-car active suspension simulator (adaptive fuzzy PPF fault-tolerant control "
+      "and its comparison laws).\n"
+      "Exit codes: 0 ok, 1 usage, 2 bad input, 3 simulation stopped early, 4 cannot write "
+      "output."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "suspsim 0.1.0");
+
+  suspsim::cli::RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Simulate one scenario with one controller");
+  suspsim::cli::AddRunOptions(*run_cmd, run);
+
+  std::string list_what = "controllers";
+  CLI::App* list_cmd = app.add_subcommand("list", "List controllers or built-in scenarios");
+  list_cmd->add_option("what", list_what, "controllers | scenarios")
+      ->check(CLI::IsMember({"controllers", "scenarios"}));
+
+  suspsim::cli::PaperOptions paper;
+  CLI::App* paper_cmd = app.add_subcommand(
+      "paper", "Reproduce the paper: every controller, fault off and on, summary and figures");
+  suspsim::cli::AddPaperOptions(*paper_cmd, paper);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : suspsim::cli::kExitUsage;
+  }
+
+  if (*list_cmd) return suspsim::cli::List(list_what);
+  if (*run_cmd) return suspsim::cli::Run(run);
+  if (*paper_cmd) return suspsim::cli::Paper(paper);
+  return suspsim::cli::kExitUsage;
+}

@@ -1,0 +1,143 @@
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "suspsim/gain_overrides.h"
+#include "suspsim/output.h"
+#include "suspsim/scenario.h"
+
+namespace suspsim::cli {
+
+void AddRunOptions(CLI::App& cmd, RunOptions& o) {
+  cmd.add_option("--scenario", o.scenario, "Built-in scenario name (see `suspsim list scenarios`)")
+      ->capture_default_str();
+  cmd.add_option("--controller", o.controller,
+                 "passive | backstepping | back-ppf | afppf-printed | afppf "
+                 "(default: the scenario's)");
+  cmd.add_option("--fault", o.fault,
+                 "on: the scenario's fault schedule; off: no fault; scenario: as the scenario says")
+      ->check(CLI::IsMember({"on", "off", "scenario"}))
+      ->capture_default_str();
+  cmd.add_option("--out", o.out_dir, "Output folder for trajectory.csv and summary.json");
+  cmd.add_option("--integrator", o.integrator, "dopri5 (adaptive, default) | rk4 (fixed step)")
+      ->check(CLI::IsMember({"dopri5", "rk4"}));
+  cmd.add_option("--step", o.step_s, "RK4 step, s (default 1e-4)")->check(CLI::PositiveNumber);
+  cmd.add_option("--rtol", o.rtol, "Dormand-Prince relative tolerance (default 1e-9)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--duration", o.duration_s, "Horizon, s (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--arms", o.arms, "Pitch moment arms: constant (eq. 1) | exact (c cos psi)")
+      ->check(CLI::IsMember({"constant", "exact"}));
+  cmd.add_option("--gain", o.gains, "Override a gain, NAME=VALUE (repeatable), e.g. k1=50");
+  cmd.add_flag("--quiet,-q", o.quiet, "Print nothing but errors");
+}
+
+namespace {
+
+Scenario ResolveScenario(const RunOptions& o) {
+  Scenario s = BuiltinScenario(o.scenario);
+  if (!o.controller.empty()) s.controller.kind = ParseControllerKind(o.controller);
+  if (o.fault == "off") s.faults = FaultSchedule{};
+  if (o.fault == "on" && s.faults.empty()) {
+    throw std::invalid_argument(
+        fmt::format("--fault on: scenario '{}' has no fault schedule", s.name));
+  }
+  if (o.integrator == "rk4") s.simulation.integrator = IntegratorKind::kRungeKutta4;
+  if (o.integrator == "dopri5") s.simulation.integrator = IntegratorKind::kDormandPrince45;
+  if (o.step_s > 0.0) s.simulation.fixed_step_s = o.step_s;
+  if (o.rtol > 0.0) s.simulation.relative_tolerance = o.rtol;
+  if (o.duration_s > 0.0) s.simulation.duration_s = o.duration_s;
+  if (o.arms == "exact") s.arms = MomentArms::kExactCos;
+  if (o.arms == "constant") s.arms = MomentArms::kConstant;
+  for (const std::string& g : o.gains) ApplyGainOverride(s.controller, g);
+  return s;
+}
+
+void PrintReport(const RunReport& r) {
+  fmt::print("{} / {} / fault {}: {} at t = {:.3f} s ({} steps, {:.1f} ms)\n", r.scenario,
+             r.controller, r.fault_enabled ? "on" : "off",
+             TerminationName(r.status.reason), r.status.t_s, r.status.steps,
+             1e3 * r.wall_time_s);
+  fmt::print("{:>8} {:>12} {:>12} {:>14} {:>14} {:>8} {:>8} {:>8} {:>8}\n", "window",
+             "rms_zs_m", "rms_psi_rad", "rms_zs_acc", "rms_psi_acc", "rsd_f", "rsd_r", "rtf_f",
+             "rtf_r");
+  for (const WindowMetrics& m : r.windows) {
+    fmt::print("{:>8} {:>12.4e} {:>12.4e} {:>14.4e} {:>14.4e} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f}\n",
+               m.window.name, m.rms_zs_m, m.rms_pitch_rad, m.rms_zs_ddot_m_per_s2,
+               m.rms_pitch_ddot_rad_per_s2, m.peak_abs_rsd_front, m.peak_abs_rsd_rear,
+               m.peak_abs_rtf_front, m.peak_abs_rtf_rear);
+  }
+}
+
+}  // namespace
+
+int Run(const RunOptions& o) {
+  Scenario scenario;
+  try {
+    scenario = ResolveScenario(o);
+    Validate(scenario);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "suspsim run: {}\n", e.what());
+    return kExitBadInput;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  SimulationResult result;
+  try {
+    result = Simulate(scenario);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "suspsim run: {}\n", e.what());
+    return kExitBadInput;
+  }
+  RunReport report = MakeRunReport(result, scenario.metric_windows, scenario.heave_envelope,
+                                   scenario.pitch_envelope);
+  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  report.scenario = scenario.name;
+  report.controller = std::string(ControllerName(scenario.controller.kind));
+  report.fault_enabled = !scenario.faults.empty() &&
+                         scenario.controller.kind != ControllerKind::kPassive;
+
+  for (const EnvelopeEpisode& e : report.envelope_exits) {
+    fmt::print(stderr,
+               "suspsim run: {} error left the performance envelope from t = {:.3f} s to "
+               "{:.3f} s (worst |e| - bound = {:.4g}, |e|/bound = {:.3f})\n",
+               e.channel, e.start_s, e.end_s, e.worst_excess, e.worst_ratio);
+  }
+  if (!result.status.ok()) {
+    fmt::print(stderr, "suspsim run: simulation stopped early: {}\n", result.status.message);
+  }
+  if (!o.out_dir.empty()) {
+    try {
+      std::filesystem::create_directories(o.out_dir);
+      const std::filesystem::path dir(o.out_dir);
+      WriteFileAtomically(dir / "trajectory.csv",
+                          TrajectoryCsv(result.trajectory, scenario.heave_envelope,
+                                        scenario.pitch_envelope));
+      WriteFileAtomically(dir / "summary.json", RunSummaryJson(report));
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "suspsim run: {}\n", e.what());
+      return kExitCannotWrite;
+    }
+  }
+  if (!o.quiet) PrintReport(report);
+  return result.status.ok() ? kExitOk : kExitStoppedEarly;
+}
+
+int List(const std::string& what) {
+  if (what == "scenarios") {
+    for (auto name : BuiltinScenarioNames()) {
+      fmt::print("{:<16} {}\n", name, BuiltinScenario(name).description);
+    }
+    return kExitOk;
+  }
+  for (const ControllerInfo& info : ControllerCatalogue()) {
+    fmt::print("{:<16} {}\n", info.name, info.description);
+  }
+  return kExitOk;
+}
+
+}  // namespace suspsim::cli

@@ -1,0 +1,81 @@
+// Speed goals of the core and controllers issues, measured with Google Benchmark:
+//   one plant right-hand side <= 50 ns; one control step <= 100 ns per controller;
+//   a 15 s passive paper run <= 5 ms (Dormand-Prince rtol 1e-9, 1 ms max step), <= 15 ms
+//   (RK4 at 1e-4 s); a 15 s back-ppf run <= 10 ms (Dormand-Prince).
+#include <benchmark/benchmark.h>
+
+#include "suspsim/controller_config.h"
+#include "suspsim/scenario.h"
+#include "suspsim/simulator.h"
+
+namespace {
+
+using namespace suspsim;
+
+void BM_PlantRhs(benchmark::State& state) {
+  const Scenario s = BuiltinScenario("paper");
+  HalfCarState x{0.01, 0.1, 0.02, -0.1, 0.005, 0.3, -0.004, 0.2};
+  const RoadInput road{0.1, -0.1, 1.0, -1.0};
+  const WheelForces f{100.0, -50.0};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(x);
+    benchmark::DoNotOptimize(CalcDerivatives(s.truth, s.arms, x, road, f));
+  }
+}
+BENCHMARK(BM_PlantRhs);
+
+void BM_RoadSine(benchmark::State& state) {
+  const RoadProfile road = SineRoad{};
+  double t = 0.1234;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(t);
+    benchmark::DoNotOptimize(EvaluateRoad(road, t));
+  }
+}
+BENCHMARK(BM_RoadSine);
+
+void BM_ControlStep(benchmark::State& state) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = static_cast<ControllerKind>(state.range(0));
+  const AnyController controller = MakeController(s.controller, s.nominal);
+  state.SetLabel(std::string(ControllerName(s.controller.kind)));
+  Measurement y{1.0, {0.002, 0.01, 0.01, -0.02, 0.001, 0.1, -0.001, 0.05}};
+  std::visit(
+      [&](const auto& c) {
+        auto cs = c.InitialState();
+        auto ds = cs;
+        for (auto _ : state) {
+          benchmark::DoNotOptimize(y);
+          benchmark::DoNotOptimize(c.Compute(y, cs, ds));
+        }
+      },
+      controller);
+}
+BENCHMARK(BM_ControlStep)->DenseRange(0, 4);
+
+void BM_PaperRun(benchmark::State& state) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = static_cast<ControllerKind>(state.range(0));
+  s.simulation.integrator = static_cast<IntegratorKind>(state.range(1));
+  const AnyController controller = MakeController(s.controller, s.nominal);
+  const Plant plant = BuildPlant(s);
+  state.SetLabel(std::string(ControllerName(s.controller.kind)) +
+                 (s.simulation.integrator == IntegratorKind::kRungeKutta4 ? " rk4 1e-4 s"
+                                                                          : " dopri5 rtol 1e-9"));
+  for (auto _ : state) {
+    auto r = Simulate(plant, controller, s.simulation, s.initial_state);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_PaperRun)
+    ->Args({static_cast<int>(ControllerKind::kPassive),
+            static_cast<int>(IntegratorKind::kDormandPrince45)})
+    ->Args({static_cast<int>(ControllerKind::kPassive),
+            static_cast<int>(IntegratorKind::kRungeKutta4)})
+    ->Args({static_cast<int>(ControllerKind::kBacksteppingPpf),
+            static_cast<int>(IntegratorKind::kDormandPrince45)})
+    ->Args({static_cast<int>(ControllerKind::kAfppf),
+            static_cast<int>(IntegratorKind::kDormandPrince45)})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace

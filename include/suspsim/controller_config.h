@@ -1,0 +1,43 @@
+#pragma once
+/// @file controller_config.h
+/// The closed set of controllers, their configuration and the factory.
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "suspsim/controllers/adaptive_fuzzy_ppf.h"
+#include "suspsim/controllers/backstepping.h"
+#include "suspsim/controllers/backstepping_ppf.h"
+#include "suspsim/controllers/passive.h"
+
+namespace suspsim {
+
+enum class ControllerKind { kPassive, kBackstepping, kBacksteppingPpf, kAfppfPrinted, kAfppf };
+
+/// Every controller's gains; only those of `kind` are used.
+struct ControllerConfig {
+  ControllerKind kind{ControllerKind::kPassive};
+  BacksteppingGains backstepping;
+  BacksteppingPpfGains backstepping_ppf;
+  AdaptiveFuzzyPpfGains afppf;
+  bool operator==(const ControllerConfig&) const = default;
+};
+
+using AnyController = std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf>;
+
+/// Builds the controller from NOMINAL parameters; throws std::invalid_argument on bad gains.
+AnyController MakeController(const ControllerConfig& config, const HalfCarParams& nominal);
+
+struct ControllerInfo {
+  ControllerKind kind;
+  std::string_view name;         ///< CLI name, e.g. "back-ppf"
+  std::string_view description;  ///< one line
+};
+std::span<const ControllerInfo> ControllerCatalogue() noexcept;
+/// Throws std::invalid_argument listing the allowed names.
+ControllerKind ParseControllerKind(std::string_view name);
+std::string_view ControllerName(ControllerKind kind) noexcept;
+
+}  // namespace suspsim

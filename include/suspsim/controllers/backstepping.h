@@ -1,0 +1,35 @@
+#pragma once
+/// @file backstepping.h
+/// Classical two-step backstepping per channel (errata notes, section C; the paper gives no law):
+/// alpha = -k1 e, s = e_dot - alpha, V = e^2/2 + s^2/2, V_dot = -k1 e^2 - k2 s^2, hence
+/// F_v* = SF + m [-(1 + k1 k2) z_s - (k1 + k2) z_s_dot],
+/// F_psi* = -M_s + I [-(1 + k1 k2) psi - (k1 + k2) psi_dot], with nominal m, I, SF, M_s.
+
+#include "suspsim/controller.h"
+
+namespace suspsim {
+
+struct BacksteppingGains {
+  double k1_per_s{40.0};  ///< first-step gain (both channels)
+  double k2_per_s{60.0};  ///< second-step gain (both channels)
+  bool operator==(const BacksteppingGains&) const = default;
+};
+void Validate(const BacksteppingGains& gains);
+
+class Backstepping {
+ public:
+  using State = std::array<double, 0>;
+  /// Validates gains and nominal parameters (throws std::invalid_argument).
+  Backstepping(const BacksteppingGains& gains, const HalfCarParams& nominal);
+  State InitialState() const noexcept { return {}; }
+  /// Signals: s_heave (m/s), s_pitch (rad/s).
+  ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
+  std::span<const std::string_view> SignalNames() const noexcept;
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
+
+ private:
+  BacksteppingGains gains_;
+  HalfCarParams nominal_;
+};
+
+}  // namespace suspsim

@@ -1,0 +1,58 @@
+#pragma once
+/// @file prescribed_performance.h
+/// The prescribed performance function (eq. 15) and the error transform of eqs. (17)-(20),
+/// (23)-(24) with the corrections of errata E3 and E10.
+
+namespace suspsim {
+
+/// delta(t) = (delta_0 - delta_inf) exp(-gamma t) + delta_inf, in the unit of the error.
+struct PerformanceFunction {
+  double delta_0{0.058};
+  double delta_inf{0.006};
+  double rate_per_s{1.2};  ///< gamma
+  bool operator==(const PerformanceFunction&) const = default;
+};
+
+/// delta and its first two time derivatives.
+struct PerformanceValue {
+  double delta{};
+  double delta_dot{};
+  double delta_ddot{};
+};
+PerformanceValue Evaluate(const PerformanceFunction& f, double t_s) noexcept;
+
+/// Throws std::invalid_argument unless delta_0 > delta_inf > 0 and gamma > 0 (all finite).
+void Validate(const PerformanceFunction& f, const char* name);
+
+/// The envelope of one channel: -beta_lower delta(t) < e < beta_upper delta(t) (eq. 16).
+struct PerformanceEnvelope {
+  PerformanceFunction delta;
+  double beta_lower{0.98};
+  double beta_upper{0.98};
+  double eta_clamp_fraction{0.999};  ///< eta is clamped at this fraction of beta (never NaN)
+  bool operator==(const PerformanceEnvelope&) const = default;
+};
+void Validate(const PerformanceEnvelope& env, const char* name);
+
+/// Everything the PPF laws need from one channel's error, at one instant.
+/// e is the tracking error, w = e_dot - e delta_dot/delta, r = d/dt(e delta_dot/delta).
+struct TransformedError {
+  double e{};          ///< error used by the law (clamped to the envelope when outside)
+  double e_dot{};      ///< its rate (e delta_dot/delta while clamped: eta_dot = 0)
+  double eta{};        ///< e / delta
+  double z{};          ///< eq. (23): 1/2 ln((eta + b_l)/(b_u - eta)) - 1/2 ln(b_l/b_u)
+  double zeta{};       ///< dz/de = (1/(2 delta)) (1/(eta + b_l) + 1/(b_u - eta)), unit 1/[e]
+  double zeta_dot{};   ///< d zeta / dt
+  double w{};          ///< e_dot - e delta_dot/delta;  z_dot = zeta w (eq. 24 corrected, E3)
+  double r{};          ///< d/dt (e delta_dot / delta)
+  PerformanceValue delta;
+  bool clamped{false}; ///< the raw error reached the clamp (the envelope was left)
+};
+TransformedError TransformError(const PerformanceEnvelope& env, double t_s, double e,
+                                double e_dot) noexcept;
+
+/// Q(z) of eq. (17) with the offset of (23), such that e = delta Q(z) inverts TransformError:
+/// eta = (b_u b_l (exp(2 z) - 1)) / (b_l exp(2 z) + b_u).
+double InverseTransform(const PerformanceEnvelope& env, double z) noexcept;
+
+}  // namespace suspsim

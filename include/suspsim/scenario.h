@@ -1,0 +1,69 @@
+#pragma once
+/// @file scenario.h
+/// A scenario holds every value of a run: nominal and true plant parameters, road, faults,
+/// controller and gains, integrator and output settings, metric windows and the performance
+/// specification. The built-in `paper` scenario is shared/spec/paper-scenario.md.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "suspsim/actuator_fault.h"
+#include "suspsim/controller_config.h"
+#include "suspsim/half_car.h"
+#include "suspsim/metrics.h"
+#include "suspsim/prescribed_performance.h"
+#include "suspsim/road.h"
+#include "suspsim/simulator.h"
+#include "suspsim/units.h"
+
+namespace suspsim {
+
+/// A measured road: CSV of distance_m,height_m, driven at a speed.
+struct MeasuredRoadConfig {
+  std::filesystem::path csv_path;
+  double speed_m_per_s{20.0};
+  double spacing_m{0.05};
+  bool operator==(const MeasuredRoadConfig&) const = default;
+};
+
+/// How the road is specified (the profile itself is built by BuildRoad). BumpRoad and
+/// Iso8608Spec take their wheelbase from the true plant when built.
+using RoadConfig = std::variant<FlatRoad, SineRoad, BumpRoad, Iso8608Spec, MeasuredRoadConfig>;
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  HalfCarParams nominal;  ///< what controllers are designed with
+  HalfCarParams truth;    ///< what the plant integrates
+  MomentArms arms{MomentArms::kConstant};
+  RoadConfig road;
+  FaultSchedule faults;   ///< applied to every actuated controller
+  ControllerConfig controller;
+  SimulationConfig simulation;
+  HalfCarState initial_state{};
+  PerformanceEnvelope heave_envelope;  ///< the performance requirement checked on every run (m)
+  PerformanceEnvelope pitch_envelope;  ///< (rad)
+  std::vector<TimeWindow> metric_windows;
+};
+
+/// Names of the built-in scenarios.
+std::vector<std::string_view> BuiltinScenarioNames();
+/// Throws std::invalid_argument listing the allowed names.
+Scenario BuiltinScenario(std::string_view name);
+
+/// Validates every part once (throws std::invalid_argument naming the field).
+void Validate(const Scenario& scenario);
+
+/// Prepares the road profile (synthesises or loads it); the wheelbase is the true one.
+RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s);
+
+/// The true plant of a scenario.
+Plant BuildPlant(const Scenario& scenario);
+
+/// Validates, builds plant and controller, simulates.
+SimulationResult Simulate(const Scenario& scenario);
+
+}  // namespace suspsim

@@ -1,0 +1,87 @@
+#include "suspsim/actuator_fault.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace suspsim {
+namespace {
+
+void ValidateChannel(const std::vector<FaultWindow>& windows, const char* channel) {
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const FaultWindow& w = windows[i];
+    const auto where = fmt::format("faults.{}[{}]", channel, i);
+    if (!std::isfinite(w.start_s) || !std::isfinite(w.end_s) || w.start_s < 0.0) {
+      throw std::invalid_argument(fmt::format(
+          "{}: start_s = {}, end_s = {}: must be finite with start_s >= 0", where, w.start_s,
+          w.end_s));
+    }
+    if (w.end_s <= w.start_s) {
+      throw std::invalid_argument(fmt::format("{}: end_s = {} is not after start_s = {}", where,
+                                              w.end_s, w.start_s));
+    }
+    if (!std::isfinite(w.effectiveness) || w.effectiveness < 0.0 || w.effectiveness > 1.0) {
+      throw std::invalid_argument(fmt::format("{}: effectiveness = {}: must be in [0, 1]",
+                                              where, w.effectiveness));
+    }
+    if (!std::isfinite(w.bias)) {
+      throw std::invalid_argument(fmt::format("{}: bias = {}: must be finite", where, w.bias));
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const FaultWindow& o = windows[j];
+      if (w.start_s < o.end_s && o.start_s < w.end_s) {
+        throw std::invalid_argument(fmt::format(
+            "{}: [{}, {}) overlaps faults.{}[{}] = [{}, {}); windows of one channel must not "
+            "overlap",
+            where, w.start_s, w.end_s, channel, j, o.start_s, o.end_s));
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void Validate(const FaultSchedule& f) {
+  ValidateChannel(f.heave, "heave");
+  ValidateChannel(f.pitch, "pitch");
+  ValidateChannel(f.front, "front");
+  ValidateChannel(f.rear, "rear");
+}
+
+double ApplyFault(const std::vector<FaultWindow>& windows, double t_s,
+                  double commanded) noexcept {
+  for (const FaultWindow& w : windows) {
+    if (t_s >= w.start_s && t_s < w.end_s) return w.effectiveness * commanded + w.bias;
+  }
+  return commanded;
+}
+
+VirtualForces ApplyVirtualFaults(const FaultSchedule& f, double t_s,
+                                 const VirtualForces& commanded) noexcept {
+  return {.heave_N = ApplyFault(f.heave, t_s, commanded.heave_N),
+          .pitch_Nm = ApplyFault(f.pitch, t_s, commanded.pitch_Nm)};
+}
+
+WheelForces ApplyPhysicalFaults(const FaultSchedule& f, double t_s,
+                                const WheelForces& commanded) noexcept {
+  return {.front_N = ApplyFault(f.front, t_s, commanded.front_N),
+          .rear_N = ApplyFault(f.rear, t_s, commanded.rear_N)};
+}
+
+std::vector<double> FaultBreakpoints(const FaultSchedule& f, double t_end_s) {
+  std::vector<double> times;
+  for (const auto* channel : {&f.heave, &f.pitch, &f.front, &f.rear}) {
+    for (const FaultWindow& w : *channel) {
+      for (double t : {w.start_s, w.end_s}) {
+        if (t > 0.0 && t < t_end_s) times.push_back(t);
+      }
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+}  // namespace suspsim

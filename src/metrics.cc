@@ -1,0 +1,115 @@
+#include "suspsim/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace suspsim {
+namespace {
+
+/// Running RMS and peak of |v|.
+struct Accumulator {
+  double sum_sq{0.0};
+  double peak{0.0};
+  void Add(double v) noexcept {
+    sum_sq += v * v;
+    peak = std::max(peak, std::abs(v));
+  }
+  double Rms(int n) const noexcept { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
+};
+
+}  // namespace
+
+WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindow& window) {
+  WindowMetrics m;
+  m.window = window;
+  Accumulator zs, pitch, zs_acc, pitch_acc, rsd_f, rsd_r, rtf, rtf_f, rtf_r, fv, fpsi, fuf, fur;
+  const double tol = 1e-9 * std::max(1.0, std::abs(window.end_s));
+  double dt = 0.0;
+  const auto& samples = trajectory.samples;
+  if (samples.size() > 1) dt = samples[1].t_s - samples[0].t_s;
+  for (const Sample& s : samples) {
+    if (s.t_s < window.start_s - tol || s.t_s > window.end_s + tol) continue;
+    ++m.num_samples;
+    zs.Add(s.x[kZs]);
+    pitch.Add(s.x[kPitch]);
+    zs_acc.Add(s.zs_ddot_m_per_s2);
+    pitch_acc.Add(s.pitch_ddot_rad_per_s2);
+    rsd_f.Add(s.out.rsd_front);
+    rsd_r.Add(s.out.rsd_rear);
+    rtf.Add(s.out.rtf_sum);
+    rtf_f.Add(s.out.rtf_front);
+    rtf_r.Add(s.out.rtf_rear);
+    fv.Add(s.applied.heave_N);
+    fpsi.Add(s.applied.pitch_Nm);
+    fuf.Add(s.wheels.front_N);
+    fur.Add(s.wheels.rear_N);
+    // Positive tire force = load taken off the tire: at RTF >= 1 the wheel would lift off.
+    if (s.out.rtf_front >= 1.0) m.liftoff_time_front_s += dt;
+    if (s.out.rtf_rear >= 1.0) m.liftoff_time_rear_s += dt;
+  }
+  const int n = m.num_samples;
+  m.rms_zs_m = zs.Rms(n);
+  m.peak_zs_m = zs.peak;
+  m.rms_pitch_rad = pitch.Rms(n);
+  m.peak_pitch_rad = pitch.peak;
+  m.rms_zs_ddot_m_per_s2 = zs_acc.Rms(n);
+  m.peak_zs_ddot_m_per_s2 = zs_acc.peak;
+  m.rms_pitch_ddot_rad_per_s2 = pitch_acc.Rms(n);
+  m.peak_pitch_ddot_rad_per_s2 = pitch_acc.peak;
+  m.peak_abs_rsd_front = rsd_f.peak;
+  m.peak_abs_rsd_rear = rsd_r.peak;
+  m.peak_abs_rtf_sum = rtf.peak;
+  m.peak_abs_rtf_front = rtf_f.peak;
+  m.peak_abs_rtf_rear = rtf_r.peak;
+  m.rms_heave_force_N = fv.Rms(n);
+  m.rms_pitch_moment_Nm = fpsi.Rms(n);
+  m.rms_front_force_N = fuf.Rms(n);
+  m.rms_rear_force_N = fur.Rms(n);
+  return m;
+}
+
+std::vector<EnvelopeEpisode> FindEnvelopeExits(const Trajectory& trajectory,
+                                               const PerformanceEnvelope& heave,
+                                               const PerformanceEnvelope& pitch) {
+  std::vector<EnvelopeEpisode> episodes;
+  struct Channel {
+    const char* name;
+    const PerformanceEnvelope* env;
+    int index;
+    bool open{false};
+    EnvelopeEpisode current{};
+  };
+  Channel channels[] = {{"heave", &heave, kZs}, {"pitch", &pitch, kPitch}};
+  for (const Sample& s : trajectory.samples) {
+    for (Channel& ch : channels) {
+      const double delta = Evaluate(ch.env->delta, s.t_s).delta;
+      const double e = s.x[ch.index];
+      const double bound = (e >= 0.0 ? ch.env->beta_upper : ch.env->beta_lower) * delta;
+      const bool outside = std::abs(e) >= bound;
+      if (outside) {
+        if (!ch.open) {
+          ch.open = true;
+          ch.current = EnvelopeEpisode{ch.name, s.t_s, s.t_s, 0.0, 0.0};
+        }
+        ch.current.end_s = s.t_s;
+        ch.current.worst_excess = std::max(ch.current.worst_excess, std::abs(e) - bound);
+        ch.current.worst_ratio = std::max(ch.current.worst_ratio, std::abs(e) / bound);
+      } else if (ch.open) {
+        episodes.push_back(ch.current);
+        ch.open = false;
+      }
+    }
+  }
+  for (Channel& ch : channels) {
+    if (ch.open) episodes.push_back(ch.current);
+  }
+  std::sort(episodes.begin(), episodes.end(),
+            [](const EnvelopeEpisode& a, const EnvelopeEpisode& b) { return a.start_s < b.start_s; });
+  return episodes;
+}
+
+double PercentReduction(double value, double reference) noexcept {
+  return reference != 0.0 ? 100.0 * (1.0 - value / reference) : 0.0;
+}
+
+}  // namespace suspsim

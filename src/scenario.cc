@@ -1,0 +1,108 @@
+#include "suspsim/scenario.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace suspsim {
+namespace {
+
+/// shared/spec/paper-scenario.md, value by value.
+Scenario MakePaperScenario() {
+  Scenario s;
+  s.name = "paper";
+  s.description =
+      "Seed paper, section 4: sine road 0.2 m at 2 Hz, rear in anti-phase, 150 kg of "
+      "passengers, +10 % springs, -10 % dampers, fault mu = 0.6 and bias 300 N / 100 N m "
+      "on F_v / F_psi for 5 s <= t < 10 s";
+  s.nominal = HalfCarParams{};  // Table 1
+  s.truth = s.nominal;
+  s.truth.sprung_mass_kg = 1350.0;         // + 150 kg passengers (assumed)
+  s.truth.pitch_inertia_kg_m2 = 675.0;     // + 12.5 % like the mass (assumed)
+  s.truth.spring_front_N_per_m = 16500.0;  // + 10 % (assumed)
+  s.truth.spring_rear_N_per_m = 16500.0;
+  s.truth.damper_front_Ns_per_m = 1350.0;  // - 10 % (assumed)
+  s.truth.damper_rear_Ns_per_m = 1350.0;
+  s.arms = MomentArms::kConstant;
+  s.road = SineRoad{0.2, 2.0, kPi};
+  s.faults.heave = {FaultWindow{5.0, 10.0, 0.6, 300.0}};
+  s.faults.pitch = {FaultWindow{5.0, 10.0, 0.6, 100.0}};
+  s.controller.kind = ControllerKind::kAfppf;
+  s.simulation = SimulationConfig{};  // Dormand-Prince rtol 1e-9, atol 1e-12, 1 ms max step
+  s.heave_envelope = PerformanceEnvelope{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};
+  s.pitch_envelope = PerformanceEnvelope{{kPi / 10.0, kPi / 100.0, 1.2}, 0.98, 0.98, 0.999};
+  s.controller.backstepping_ppf.heave = s.heave_envelope;
+  s.controller.backstepping_ppf.pitch = s.pitch_envelope;
+  s.controller.afppf.heave = s.heave_envelope;
+  s.controller.afppf.pitch = s.pitch_envelope;
+  s.metric_windows = {{"0-15s", 0.0, 15.0},
+                      {"2-15s", 2.0, 15.0},
+                      {"5-10s", 5.0, 10.0},
+                      {"5.5-10s", 5.5, 10.0}};
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string_view> BuiltinScenarioNames() { return {"paper"}; }
+
+Scenario BuiltinScenario(std::string_view name) {
+  if (name == "paper") return MakePaperScenario();
+  throw std::invalid_argument(
+      fmt::format("unknown built-in scenario '{}': allowed are {}", name,
+                  fmt::join(BuiltinScenarioNames(), ", ")));
+}
+
+void Validate(const Scenario& s) {
+  Validate(s.nominal);
+  Validate(s.truth);
+  Validate(s.faults);
+  Validate(s.simulation);
+  Validate(s.heave_envelope, "heave_envelope");
+  Validate(s.pitch_envelope, "pitch_envelope");
+  for (const TimeWindow& w : s.metric_windows) {
+    if (!std::isfinite(w.start_s) || !std::isfinite(w.end_s) || w.end_s <= w.start_s) {
+      throw std::invalid_argument(fmt::format(
+          "metric window '{}': [{}, {}]: end must be after start", w.name, w.start_s, w.end_s));
+    }
+  }
+  for (double v : s.initial_state) {
+    if (!std::isfinite(v)) throw std::invalid_argument("initial_state: values must be finite");
+  }
+}
+
+RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s) {
+  const double wheelbase = truth.cg_to_front_axle_m + truth.cg_to_rear_axle_m;
+  struct Builder {
+    double wheelbase;
+    double duration_s;
+    RoadProfile operator()(const FlatRoad& r) const { return r; }
+    RoadProfile operator()(const SineRoad& r) const { return r; }
+    RoadProfile operator()(BumpRoad r) const {
+      r.wheelbase_m = wheelbase;
+      return r;
+    }
+    RoadProfile operator()(Iso8608Spec spec) const {
+      spec.wheelbase_m = wheelbase;
+      spec.length_m = std::max(spec.length_m, spec.speed_m_per_s * duration_s + wheelbase + 1.0);
+      return MakeIso8608Road(spec);
+    }
+    RoadProfile operator()(const MeasuredRoadConfig& m) const {
+      return LoadMeasuredRoad(m.csv_path, m.speed_m_per_s, wheelbase, m.spacing_m);
+    }
+  };
+  return std::visit(Builder{wheelbase, duration_s}, road);
+}
+
+Plant BuildPlant(const Scenario& s) {
+  return Plant{s.truth, s.arms, BuildRoad(s.road, s.truth, s.simulation.duration_s), s.faults};
+}
+
+SimulationResult Simulate(const Scenario& s) {
+  Validate(s);
+  const AnyController controller = MakeController(s.controller, s.nominal);
+  return Simulate(BuildPlant(s), controller, s.simulation, s.initial_state);
+}
+
+}  // namespace suspsim
