@@ -1,21 +1,86 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "suspsim/output.h"
+#include "suspsim/paper.h"
 
 namespace suspsim::cli {
 
 void AddPaperOptions(CLI::App& cmd, PaperOptions& o) {
   cmd.add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   cmd.add_flag("--no-figures", o.no_figures, "Skip the gnuplot figures");
-  cmd.add_option("--integrator", o.integrator, "dopri5 (default) | rk4")
+  cmd.add_option("--integrator", o.integrator, "dopri5 (default) | rk4 (fixed 1e-4 s)")
       ->check(CLI::IsMember({"dopri5", "rk4"}));
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
 }
 
-int Paper(const PaperOptions&) {
-  fmt::print(stderr, "suspsim paper: not implemented yet\n");
-  return kExitUsage;
+namespace {
+
+/// A bar on a terminal, plain lines otherwise.
+void ShowProgress(int done, int total, const PaperCase& c, bool tty) {
+  const std::string what = fmt::format("{} fault {}: {} ({:.0f} ms)", ControllerName(c.controller),
+                                       c.fault ? "on" : "off",
+                                       TerminationName(c.result.status.reason),
+                                       1e3 * c.report.wall_time_s);
+  if (tty) {
+    const int width = 30;
+    const int filled = width * done / total;
+    fmt::print(stderr, "\r[{}{}] {:2}/{} {:<48}", std::string(filled, '#'),
+               std::string(width - filled, '.'), done, total, what);
+    if (done == total) fmt::print(stderr, "\n");
+  } else {
+    fmt::print(stderr, "suspsim paper: {}/{} {}\n", done, total, what);
+  }
+}
+
+}  // namespace
+
+int Paper(const PaperOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Scenario scenario = BuiltinScenario("paper");
+  if (o.integrator == "rk4") scenario.simulation.integrator = IntegratorKind::kRungeKutta4;
+  const bool tty = !o.quiet && ::isatty(STDERR_FILENO) != 0;
+
+  std::vector<PaperCase> cases;
+  try {
+    cases = RunPaperCases(scenario, [&](int done, int total, const PaperCase& c) {
+      if (!o.quiet) ShowProgress(done, total, c, tty);
+    });
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "suspsim paper: {}\n", e.what());
+    return kExitBadInput;
+  }
+  const double sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::filesystem::path out(o.out_dir);
+  try {
+    std::filesystem::create_directories(out / "runs");
+    for (const PaperCase& c : cases) {
+      WriteFileAtomically(out / "runs" / (PaperCaseStem(c) + ".csv"),
+                          TrajectoryCsv(c.result.trajectory, scenario.heave_envelope,
+                                        scenario.pitch_envelope));
+    }
+    WriteFileAtomically(out / "summary.csv", PaperSummaryCsv(cases));
+    WriteFileAtomically(out / "summary.md", PaperSummaryMarkdown(cases, scenario));
+    WriteFileAtomically(out / "summary.json", PaperSummaryJson(cases, scenario));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "suspsim paper: {}\n", e.what());
+    return kExitCannotWrite;
+  }
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.quiet) {
+    fmt::print("suspsim paper: 10 simulations in {:.2f} s, everything in {:.2f} s; wrote {}\n",
+               sim_s, total_s, out.string());
+  }
+  bool all_ok = true;
+  for (const PaperCase& c : cases) all_ok = all_ok && c.result.status.ok();
+  return all_ok ? kExitOk : kExitStoppedEarly;
 }
 
 }  // namespace suspsim::cli

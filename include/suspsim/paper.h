@@ -1,0 +1,47 @@
+#pragma once
+/// @file paper.h
+/// The reproduction of the seed paper: every controller with the fault off and on, on the
+/// built-in `paper` scenario, and the comparison tables the paper's claims are judged by.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "suspsim/output.h"
+#include "suspsim/scenario.h"
+
+namespace suspsim {
+
+/// The paper's headline number: "the RMS acceleration value ... is decreased by 68.1 %".
+inline constexpr double kPaperClaimedReductionPercent = 68.1;
+
+struct PaperCase {
+  ControllerKind controller{};
+  bool fault{false};
+  SimulationResult result;
+  RunReport report;
+};
+
+/// Called after each finished case with (index, total, the case).
+using PaperProgress = std::function<void(int, int, const PaperCase&)>;
+
+/// Runs every controller of the catalogue with the scenario's faults removed and kept.
+std::vector<PaperCase> RunPaperCases(const Scenario& scenario, const PaperProgress& progress = {});
+
+/// Percent reductions of RMS heave and pitch acceleration of `value` against `reference`.
+struct Reduction {
+  double heave_percent{};
+  double pitch_percent{};
+};
+Reduction AccelerationReduction(const WindowMetrics& value, const WindowMetrics& reference);
+
+/// Tables of every metric for every controller x fault case x window, with the reductions
+/// against back-ppf and passive and the envelope exits.
+std::string PaperSummaryCsv(const std::vector<PaperCase>& cases);
+std::string PaperSummaryMarkdown(const std::vector<PaperCase>& cases, const Scenario& scenario);
+std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario& scenario);
+
+/// File stem of a case, e.g. "back-ppf_fault-on".
+std::string PaperCaseStem(const PaperCase& c);
+
+}  // namespace suspsim
