@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "suspsim/comfort.h"
 
 namespace suspsim {
 namespace {
@@ -46,8 +49,33 @@ WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindo
     // Positive tire force = load taken off the tire: at RTF >= 1 the wheel would lift off.
     if (s.out.rtf_front >= 1.0) m.liftoff_time_front_s += dt;
     if (s.out.rtf_rear >= 1.0) m.liftoff_time_rear_s += dt;
+    if (s.saturated_front) m.saturation_time_front_s += dt;
+    if (s.saturated_rear) m.saturation_time_rear_s += dt;
   }
   const int n = m.num_samples;
+  // Comfort weighting needs a uniform sample rate of at least 250 Hz (ISO 2631-1).
+  if (samples.size() > 1 && dt > 0.0 && dt <= 1.0 / kMinWeightingSampleRate_Hz) {
+    std::vector<double> heave(samples.size()), pitch_acc_raw(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      heave[i] = samples[i].zs_ddot_m_per_s2;
+      pitch_acc_raw[i] = samples[i].pitch_ddot_rad_per_s2;
+    }
+    const std::vector<double> wk = ApplyWeighting(Iso2631Weighting::kWk, dt, heave);
+    const std::vector<double> we = ApplyWeighting(Iso2631Weighting::kWe, dt, pitch_acc_raw);
+    double sum_wk2 = 0.0, sum_wk4 = 0.0, sum_we2 = 0.0;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double t = samples[i].t_s;
+      if (t < window.start_s - tol || t > window.end_s + tol) continue;
+      sum_wk2 += wk[i] * wk[i];
+      sum_wk4 += wk[i] * wk[i] * wk[i] * wk[i];
+      sum_we2 += we[i] * we[i];
+    }
+    if (n > 0) {
+      m.wk_rms_zs_ddot_m_per_s2 = std::sqrt(sum_wk2 / n);
+      m.we_rms_pitch_ddot_rad_per_s2 = std::sqrt(sum_we2 / n);
+      m.vdv_zs_ddot_m_per_s175 = std::pow(sum_wk4 * dt, 0.25);
+    }
+  }
   m.rms_zs_m = zs.Rms(n);
   m.peak_zs_m = zs.peak;
   m.rms_pitch_rad = pitch.Rms(n);

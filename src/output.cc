@@ -20,7 +20,8 @@ std::vector<std::string> TrajectoryColumns() {
           "z_rr_dot_m_per_s", "defl_f_m",   "defl_r_m",        "rsd_f",
           "rsd_r",        "tire_f_N",       "tire_r_N",        "rtf",
           "rtf_f",        "rtf_r",          "bound_heave_m",   "bound_pitch_rad",
-          "clamped_heave", "clamped_pitch"};
+          "clamped_heave", "clamped_pitch", "Fuf_cmd_N", "Fur_cmd_N", "saturated_f",
+          "saturated_r"};
 }
 
 std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelope& heave,
@@ -51,8 +52,9 @@ std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelop
     for (std::size_t i = 1; i < std::size(values); ++i) {
       fmt::format_to(std::back_inserter(buf), ",{:.10g}", values[i]);
     }
-    fmt::format_to(std::back_inserter(buf), ",{},{}", s.clamped_heave ? 1 : 0,
-                   s.clamped_pitch ? 1 : 0);
+    fmt::format_to(std::back_inserter(buf), ",{},{},{:.10g},{:.10g},{},{}", s.clamped_heave ? 1 : 0,
+                   s.clamped_pitch ? 1 : 0, s.wheel_commands.front_N, s.wheel_commands.rear_N,
+                   s.saturated_front ? 1 : 0, s.saturated_rear ? 1 : 0);
     for (std::size_t i = 0; i < num_signals; ++i) {
       fmt::format_to(std::back_inserter(buf), ",{:.10g}", s.signals[i]);
     }
@@ -89,7 +91,12 @@ std::vector<std::pair<std::string_view, double>> MetricFields(const WindowMetric
           {"rms_heave_force_N", m.rms_heave_force_N},
           {"rms_pitch_moment_Nm", m.rms_pitch_moment_Nm},
           {"rms_front_force_N", m.rms_front_force_N},
-          {"rms_rear_force_N", m.rms_rear_force_N}};
+          {"rms_rear_force_N", m.rms_rear_force_N},
+          {"saturation_time_front_s", m.saturation_time_front_s},
+          {"saturation_time_rear_s", m.saturation_time_rear_s},
+          {"wk_rms_zs_ddot_m_per_s2", m.wk_rms_zs_ddot_m_per_s2},
+          {"vdv_zs_ddot_m_per_s175", m.vdv_zs_ddot_m_per_s175},
+          {"we_rms_pitch_ddot_rad_per_s2", m.we_rms_pitch_ddot_rad_per_s2}};
 }
 
 std::string RunSummaryJson(const RunReport& r) {

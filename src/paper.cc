@@ -162,6 +162,16 @@ std::string PaperSummaryMarkdown(const std::vector<PaperCase>& cases, const Scen
                      proposed ? fmt::format("{} (vs back-ppf)", kPaperClaimedReductionPercent)
                               : std::string("-"));
     }
+    fmt::format_to(out,
+                   "\nRide comfort, ISO 2631-1 (filters from t = 0; We has no multiplying "
+                   "factor applied):\n\n| controller | fault | Wk RMS z_s'' (m/s^2) | VDV "
+                   "(m/s^1.75) | We RMS psi'' (rad/s^2) |\n|---|---|---:|---:|---:|\n");
+    for (const PaperCase& c : cases) {
+      const WindowMetrics& m = c.report.windows[i];
+      fmt::format_to(out, "| {} | {} | {:.3e} | {:.3e} | {:.3e} |\n", ControllerName(c.controller),
+                     Fault(c.fault), m.wk_rms_zs_ddot_m_per_s2, m.vdv_zs_ddot_m_per_s175,
+                     m.we_rms_pitch_ddot_rad_per_s2);
+    }
     fmt::format_to(out, "\n");
   }
   fmt::format_to(out,

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "suspsim/scenario_io.h"
+
 namespace suspsim {
 namespace {
 
@@ -40,6 +42,26 @@ Scenario MakePaperScenario() {
                       {"2-15s", 2.0, 15.0},
                       {"5-10s", 5.0, 10.0},
                       {"5.5-10s", 5.5, 10.0}};
+  // Provenance: the paper's own value unless paper-scenario.md marks it assumed (ideal
+  // actuators and sensors are the paper's). Solver settings, metric windows, the noise seed
+  // and the eta clamp are numerical choices and carry no tag.
+  for (const std::string& key : ScenarioNumericKeys(s)) {
+    if (key.starts_with("simulation.") || key.starts_with("metrics.") ||
+        key == "sensors.seed" || key.ends_with(".eta_clamp_fraction")) {
+      continue;
+    }
+    s.provenance[key] = key.starts_with("initial_state.") ? "assumed" : "paper";
+  }
+  for (const char* key :
+       {"plant.nominal.stroke_limit_m", "plant.truth.stroke_limit_m",
+        "plant.truth.sprung_mass_kg", "plant.truth.pitch_inertia_kg_m2",
+        "plant.truth.spring_front_N_per_m", "plant.truth.spring_rear_N_per_m",
+        "plant.truth.damper_front_Ns_per_m", "plant.truth.damper_rear_Ns_per_m",
+        "faults.heave[0].bias", "faults.pitch[0].bias", "simulation.duration_s",
+        "controller.afppf.heave.beta_lower", "controller.afppf.heave.beta_upper",
+        "controller.afppf.pitch.beta_lower", "controller.afppf.pitch.beta_upper"}) {
+    s.provenance[key] = "assumed";
+  }
   return s;
 }
 
@@ -59,6 +81,8 @@ void Validate(const Scenario& s) {
   Validate(s.truth);
   Validate(s.faults);
   Validate(s.simulation);
+  Validate(s.actuators);
+  Validate(s.sensors);
   Validate(s.heave_envelope, "heave_envelope");
   Validate(s.pitch_envelope, "pitch_envelope");
   for (const TimeWindow& w : s.metric_windows) {
@@ -96,7 +120,8 @@ RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double
 }
 
 Plant BuildPlant(const Scenario& s) {
-  return Plant{s.truth, s.arms, BuildRoad(s.road, s.truth, s.simulation.duration_s), s.faults};
+  return Plant{s.truth, s.arms, BuildRoad(s.road, s.truth, s.simulation.duration_s), s.faults,
+               s.actuators, s.sensors};
 }
 
 SimulationResult Simulate(const Scenario& s) {

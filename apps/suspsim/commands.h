@@ -17,8 +17,8 @@ inline constexpr int kExitStoppedEarly = 3;
 inline constexpr int kExitCannotWrite = 4;
 
 struct RunOptions {
-  std::string scenario_file;          // positional FILE (TOML), optional
-  std::string scenario{"paper"};      // built-in name
+  std::string scenario_file;          // positional FILE (TOML) or built-in name, optional
+  std::string scenario{"paper"};      // built-in name or .toml file
   std::string controller;             // empty: the scenario's
   std::string fault{"scenario"};      // on | off | scenario
   std::string out_dir;                // empty: no files
@@ -34,6 +34,9 @@ void AddRunOptions(CLI::App& cmd, RunOptions& options);
 int Run(const RunOptions& options);
 
 int List(const std::string& what);
+
+/// Prints the fully resolved scenario (a built-in name or a .toml file) as TOML.
+int Dump(const std::string& name_or_file);
 
 struct PaperOptions {
   std::string out_dir{"paper-out"};

@@ -35,6 +35,12 @@ int main(int argc, char** argv) {
   list_cmd->add_option("what", list_what, "controllers | scenarios")
       ->check(CLI::IsMember({"controllers", "scenarios"}));
 
+  std::string dump_what;
+  CLI::App* dump_cmd = app.add_subcommand(
+      "dump", "Print the fully resolved scenario (a built-in name or a .toml file) as TOML");
+  dump_cmd->add_option("scenario", dump_what, "Built-in name (e.g. paper) or FILE.toml")
+      ->required();
+
   suspsim::cli::PaperOptions paper;
   CLI::App* paper_cmd = app.add_subcommand(
       "paper", "Reproduce the paper: every controller, fault off and on, summary and figures");
@@ -49,6 +55,7 @@ int main(int argc, char** argv) {
 
   if (*list_cmd) return suspsim::cli::List(list_what);
   if (*run_cmd) return suspsim::cli::Run(run);
+  if (*dump_cmd) return suspsim::cli::Dump(dump_what);
   if (*paper_cmd) return suspsim::cli::Paper(paper);
   return suspsim::cli::kExitUsage;
 }

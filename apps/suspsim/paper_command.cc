@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "suspsim/figures.h"
 #include "suspsim/output.h"
 #include "suspsim/paper.h"
 
@@ -72,6 +73,31 @@ int Paper(const PaperOptions& o) {
   } catch (const std::exception& e) {
     fmt::print(stderr, "suspsim paper: {}\n", e.what());
     return kExitCannotWrite;
+  }
+  if (!o.no_figures) {
+    if (!GnuplotAvailable()) {
+      fmt::print(stderr,
+                 "suspsim paper: gnuplot with the pngcairo and svg terminals is not on PATH; "
+                 "figures skipped (install gnuplot-nox, or pass --no-figures)\n");
+      return kExitCannotWrite;
+    }
+    std::vector<FigureRun> runs;
+    for (const PaperCase& c : cases) {
+      runs.push_back({std::string(ControllerName(c.controller)), c.fault,
+                      out / "runs" / (PaperCaseStem(c) + ".csv")});
+    }
+    FigureOptions fig;
+    const FaultWindow& w = scenario.faults.heave.front();
+    fig.fault_start_s = w.start_s;
+    fig.fault_end_s = w.end_s;
+    if (tty) fmt::print(stderr, "drawing figures 3-11 with gnuplot ...");
+    try {
+      const auto images = WritePaperFigures(out, runs, fig);
+      if (tty) fmt::print(stderr, " {} images\n", images.size());
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "\nsuspsim paper: {}\n", e.what());
+      return kExitCannotWrite;
+    }
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) {

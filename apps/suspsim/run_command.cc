@@ -1,6 +1,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
@@ -10,12 +11,19 @@
 #include "suspsim/gain_overrides.h"
 #include "suspsim/output.h"
 #include "suspsim/scenario.h"
+#include "suspsim/scenario_io.h"
 
 namespace suspsim::cli {
 
 void AddRunOptions(CLI::App& cmd, RunOptions& o) {
-  cmd.add_option("--scenario", o.scenario, "Built-in scenario name (see `suspsim list scenarios`)")
-      ->capture_default_str();
+  CLI::Option* file = cmd.add_option(
+      "file", o.scenario_file,
+      "Scenario file (.toml, docs/scenario_format.md) or built-in name; the options below "
+      "override its values");
+  cmd.add_option("--scenario", o.scenario,
+                 "Built-in scenario name (see `suspsim list scenarios`) or .toml file")
+      ->capture_default_str()
+      ->excludes(file);
   cmd.add_option("--controller", o.controller,
                  "passive | backstepping | back-ppf | afppf-printed | afppf "
                  "(default: the scenario's)");
@@ -39,8 +47,24 @@ void AddRunOptions(CLI::App& cmd, RunOptions& o) {
 
 namespace {
 
-Scenario ResolveScenario(const RunOptions& o) {
-  Scenario s = BuiltinScenario(o.scenario);
+// Drops the provenance of every value an option changed: it is no longer the paper's (or the
+// file's) number.
+void DropChangedProvenance(Scenario& s, const Scenario& original) {
+  const auto before = ScenarioNumericValues(original);
+  std::map<std::string, double> after;
+  for (auto& [key, value] : ScenarioNumericValues(s)) after.emplace(std::move(key), value);
+  for (const auto& [key, value] : before) {
+    const auto it = after.find(key);
+    // NaN never compares equal, which is right: a changed NaN is not the file's value
+    if (it == after.end() || !(it->second == value)) s.provenance.erase(key);
+  }
+  s.provenance = ScenarioProvenance(s);
+}
+
+Scenario BuildRunScenario(const RunOptions& o) {
+  const Scenario original =
+      ResolveScenario(o.scenario_file.empty() ? o.scenario : o.scenario_file);
+  Scenario s = original;
   if (!o.controller.empty()) s.controller.kind = ParseControllerKind(o.controller);
   if (o.fault == "off") s.faults = FaultSchedule{};
   if (o.fault == "on" && s.faults.empty()) {
@@ -55,6 +79,7 @@ Scenario ResolveScenario(const RunOptions& o) {
   if (o.arms == "exact") s.arms = MomentArms::kExactCos;
   if (o.arms == "constant") s.arms = MomentArms::kConstant;
   for (const std::string& g : o.gains) ApplyGainOverride(s.controller, g);
+  DropChangedProvenance(s, original);
   return s;
 }
 
@@ -79,7 +104,7 @@ void PrintReport(const RunReport& r) {
 int Run(const RunOptions& o) {
   Scenario scenario;
   try {
-    scenario = ResolveScenario(o);
+    scenario = BuildRunScenario(o);
     Validate(scenario);
   } catch (const std::exception& e) {
     fmt::print(stderr, "suspsim run: {}\n", e.what());
@@ -100,6 +125,7 @@ int Run(const RunOptions& o) {
   report.controller = std::string(ControllerName(scenario.controller.kind));
   report.fault_enabled = !scenario.faults.empty() &&
                          scenario.controller.kind != ControllerKind::kPassive;
+  report.scenario_toml = SaveScenarioToString(scenario);
 
   for (const EnvelopeEpisode& e : report.envelope_exits) {
     fmt::print(stderr,
@@ -118,6 +144,7 @@ int Run(const RunOptions& o) {
                           TrajectoryCsv(result.trajectory, scenario.heave_envelope,
                                         scenario.pitch_envelope));
       WriteFileAtomically(dir / "summary.json", RunSummaryJson(report));
+      WriteFileAtomically(dir / "scenario.toml", report.scenario_toml);
     } catch (const std::exception& e) {
       fmt::print(stderr, "suspsim run: {}\n", e.what());
       return kExitCannotWrite;

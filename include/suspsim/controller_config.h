@@ -35,9 +35,11 @@ struct ControllerInfo {
   std::string_view name;         ///< CLI name, e.g. "back-ppf"
   std::string_view description;  ///< one line
 };
+/// The five controllers in CLI order: passive, backstepping, back-ppf, afppf-printed, afppf.
 std::span<const ControllerInfo> ControllerCatalogue() noexcept;
 /// Throws std::invalid_argument listing the allowed names.
 ControllerKind ParseControllerKind(std::string_view name);
+/// The CLI name; "unknown" for a value outside the enum.
 std::string_view ControllerName(ControllerKind kind) noexcept;
 
 }  // namespace suspsim

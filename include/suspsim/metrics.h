@@ -32,6 +32,12 @@ struct WindowMetrics {
   double liftoff_time_front_s{}, liftoff_time_rear_s{};    ///< time with RTF_wheel >= 1
   double rms_heave_force_N{}, rms_pitch_moment_Nm{};       ///< applied F_v, F_psi
   double rms_front_force_N{}, rms_rear_force_N{};          ///< applied F_uf, F_ur
+  double saturation_time_front_s{}, saturation_time_rear_s{};  ///< command beyond the force limit
+  /// ISO 2631-1 comfort (comfort.h): Wk-weighted RMS heave acceleration and its vibration dose
+  /// value (m/s^1.75), We-weighted RMS pitch acceleration (rad/s^2). The filters run from t = 0
+  /// over the whole trajectory; the window selects the samples.
+  double wk_rms_zs_ddot_m_per_s2{}, vdv_zs_ddot_m_per_s175{};
+  double we_rms_pitch_ddot_rad_per_s2{};
 };
 
 /// Metrics over the samples with start <= t <= end. Peaks are of absolute values.

@@ -22,6 +22,7 @@ struct PerformanceValue {
 PerformanceValue Evaluate(const PerformanceFunction& f, double t_s) noexcept;
 
 /// Throws std::invalid_argument unless delta_0 > delta_inf > 0 and gamma > 0 (all finite).
+/// The message names the field as "<name>.delta_0" etc. (name may be empty).
 void Validate(const PerformanceFunction& f, const char* name);
 
 /// The envelope of one channel: -beta_lower delta(t) < e < beta_upper delta(t) (eq. 16).
@@ -32,6 +33,8 @@ struct PerformanceEnvelope {
   double eta_clamp_fraction{0.999};  ///< eta is clamped at this fraction of beta (never NaN)
   bool operator==(const PerformanceEnvelope&) const = default;
 };
+/// Throws std::invalid_argument unless the function is valid (fields "<name>.delta.*"), both betas
+/// are finite and > 0, and 0 < eta_clamp_fraction < 1.
 void Validate(const PerformanceEnvelope& env, const char* name);
 
 /// Everything the PPF laws need from one channel's error, at one instant.
@@ -48,11 +51,18 @@ struct TransformedError {
   PerformanceValue delta;
   bool clamped{false}; ///< the raw error reached the clamp (the envelope was left)
 };
+/// Clamp: when eta >= f b_u or eta <= -f b_l (f = eta_clamp_fraction), eta is set to that bound,
+/// e = eta delta, e_dot = e delta_dot/delta, w = 0 and clamped = true. A NaN or infinite e is
+/// treated the same way (NaN goes to the upper bound), so every output is finite for any e and
+/// finite e_dot. zeta_dot = -(delta_dot/delta) zeta + g'(eta) eta_dot/(2 delta), with
+/// g(eta) = 1/(eta + b_l) + 1/(b_u - eta) and eta_dot = w/delta.
 TransformedError TransformError(const PerformanceEnvelope& env, double t_s, double e,
                                 double e_dot) noexcept;
 
 /// Q(z) of eq. (17) with the offset of (23), such that e = delta Q(z) inverts TransformError:
-/// eta = (b_u b_l (exp(2 z) - 1)) / (b_l exp(2 z) + b_u).
+/// eta = (b_u b_l (exp(2 z) - 1)) / (b_l exp(2 z) + b_u). Returns eta (multiply by delta(t) for
+/// e). Equals the printed Q of eq. (17) evaluated at z + 1/2 ln(b_l/b_u) (errata E10). Never
+/// overflows: tends to b_u as z -> +inf and to -b_l as z -> -inf.
 double InverseTransform(const PerformanceEnvelope& env, double z) noexcept;
 
 }  // namespace suspsim

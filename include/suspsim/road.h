@@ -41,7 +41,8 @@ struct BumpRoad {
 /// so z_rear(t) = z_front(t - wheelbase / V) exactly. Sample k lies at x = start_m + k spacing_m;
 /// the profile covers [start_m, end] with end = start_m + (n - 1) spacing_m. A wheel outside
 /// that interval sees the nearest end height with zero velocity (the slope jumps there, see
-/// RoadBreakpoints). Velocity is V dh/dx of the spline, exactly.
+/// RoadBreakpoints); at the jumps the slope is right-continuous (the spline's at x = start_m,
+/// zero at x = end), matching forward integration. Velocity is V dh/dx of the spline, exactly.
 struct SampledRoad {
   double start_m{0.0};            ///< distance of the first sample
   double spacing_m{0.05};         ///< grid spacing

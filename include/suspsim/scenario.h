@@ -5,6 +5,7 @@
 /// specification. The built-in `paper` scenario is shared/spec/paper-scenario.md.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -41,12 +42,18 @@ struct Scenario {
   MomentArms arms{MomentArms::kConstant};
   RoadConfig road;
   FaultSchedule faults;   ///< applied to every actuated controller
+  ActuatorConfig actuators;  ///< ideal by default
+  SensorConfig sensors;      ///< perfect by default
   ControllerConfig controller;
   SimulationConfig simulation;
   HalfCarState initial_state{};
   PerformanceEnvelope heave_envelope;  ///< the performance requirement checked on every run (m)
   PerformanceEnvelope pitch_envelope;  ///< (rad)
   std::vector<TimeWindow> metric_windows;
+  /// Dotted file key (e.g. "plant.truth.sprung_mass_kg") -> "paper" | "assumed" | "measured":
+  /// where a value comes from; the run summary repeats it (docs/scenario_format.md).
+  std::map<std::string, std::string> provenance;
+  bool operator==(const Scenario&) const = default;
 };
 
 /// Names of the built-in scenarios.

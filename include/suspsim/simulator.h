@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "suspsim/actuation.h"
 #include "suspsim/actuator_fault.h"
 #include "suspsim/controller_config.h"
 #include "suspsim/half_car.h"
@@ -31,6 +32,10 @@ struct SimulationConfig {
   double min_step_s{1e-12};           ///< an accepted step below this is a step-size collapse
   double log_period_s{1e-3};          ///< output sample period
   double wall_time_budget_s{0.0};     ///< 0: none; otherwise stop with kWallTimeBudget
+  /// 0: continuous-time control. > 0: sampled-data control with a zero-order hold: the
+  /// controller runs at t = k * control_period_s and its command and its state derivative are
+  /// held until the next instant (its state is then integrated by forward Euler per period).
+  double control_period_s{0.0};
   bool operator==(const SimulationConfig&) const = default;
 };
 
@@ -43,6 +48,8 @@ struct Plant {
   MomentArms arms{MomentArms::kConstant};
   RoadProfile road;
   FaultSchedule faults;
+  ActuatorConfig actuators;  ///< ideal by default
+  SensorConfig sensors;      ///< perfect by default
 };
 
 enum class Termination {
@@ -66,6 +73,10 @@ struct SimulationResult {
   Trajectory trajectory;
   SimulationStatus status;
 };
+
+/// Validates the plant (parameters, faults, actuators, sensors) against the configuration:
+/// sensor noise and delay need sampled-data control, the delay a multiple of its period.
+void Validate(const Plant& plant, const SimulationConfig& config);
 
 /// Simulates `controller` (built from nominal parameters) on the true `plant` from x0.
 /// The passive controller has no actuator: no fault is applied to it.

@@ -1,1 +1,119 @@
 # Command-line tests: run the real binary, check its output and exit code (CLI11 style).
+#
+# Exit codes (apps/suspsim/main.cc): 0 ok, 1 usage, 2 bad input, 3 stopped early, 4 cannot write.
+# expect_exit.sh CODE REGEX... -- COMMAND checks the exact exit code and that every regex
+# matches the combined stdout + stderr; the plain PASS_REGULAR_EXPRESSION / WILL_FAIL cases
+# below are the CLI11-style equivalents for when only "zero or not" matters.
+
+find_program(SUSPSIM_BASH bash REQUIRED)
+set(SUSPSIM_CLI $<TARGET_FILE:suspsim_cli>)
+set(EXPECT_EXIT ${SUSPSIM_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
+set(CLI_WORK_DIR ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+function(suspsim_cli_test name code)
+  add_test(NAME cli.${name} COMMAND ${EXPECT_EXIT} ${code} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 60 LABELS cli)
+endfunction()
+
+# ---- help and listing --------------------------------------------------------------------------
+suspsim_cli_test(help 0 "Subcommands:" "\n  run " "\n  list " "\n  paper " "Exit codes"
+                 -- ${SUSPSIM_CLI} --help)
+suspsim_cli_test(run_help 0 "--controller" "--fault" "on, off, scenario|on,off,scenario"
+                 "--out" "--duration" "--gain"
+                 -- ${SUSPSIM_CLI} run --help)
+suspsim_cli_test(list_controllers 0 "(^|\n)passive " "(^|\n)backstepping " "(^|\n)back-ppf "
+                 "(^|\n)afppf-printed " "(^|\n)afppf "
+                 -- ${SUSPSIM_CLI} list controllers)
+suspsim_cli_test(list_scenarios 0 "(^|\n)paper " -- ${SUSPSIM_CLI} list scenarios)
+suspsim_cli_test(version 0 "suspsim 0\\.1\\.0" -- ${SUSPSIM_CLI} --version)
+
+# CLI11 style: a regex on the output only.
+add_test(NAME cli.help_regex COMMAND ${SUSPSIM_CLI} --help)
+set_tests_properties(cli.help_regex PROPERTIES PASS_REGULAR_EXPRESSION "paper" LABELS cli)
+
+# ---- a run -------------------------------------------------------------------------------------
+suspsim_cli_test(run_passive 0 "reached_end" "paper / passive / fault off" "rms_zs_m"
+                 -- ${SUSPSIM_CLI} run --controller passive --fault off --duration 1)
+suspsim_cli_test(run_rk4_exact_arms 0 "reached_end" "paper / backstepping / fault on"
+                 -- ${SUSPSIM_CLI} run --controller backstepping --fault on --integrator rk4
+                    --arms exact --duration 0.5)
+suspsim_cli_test(run_quiet 0 "!reached_end" "!rms_zs_m"
+                 -- ${SUSPSIM_CLI} run --controller passive --fault off --duration 0.2 --quiet)
+
+# ---- bad input: exit 2 with the allowed values named ------------------------------------------
+suspsim_cli_test(bad_controller 2 "nosuch"
+                 "allowed.*passive, backstepping, back-ppf, afppf-printed, afppf"
+                 -- ${SUSPSIM_CLI} run --controller nosuch)
+suspsim_cli_test(bad_gain_name 2 "k9" "back-ppf" "allowed.*k1, k2"
+                 -- ${SUSPSIM_CLI} run --gain k9=1 --controller back-ppf)
+suspsim_cli_test(bad_gain_syntax 2 "k1"
+                 -- ${SUSPSIM_CLI} run --gain k1 --controller backstepping --duration 0.1)
+suspsim_cli_test(bad_scenario 2 "nosuch_scenario" "paper"
+                 -- ${SUSPSIM_CLI} run --scenario nosuch_scenario)
+add_test(NAME cli.bad_controller_will_fail COMMAND ${SUSPSIM_CLI} run --controller nosuch)
+set_tests_properties(cli.bad_controller_will_fail PROPERTIES WILL_FAIL TRUE LABELS cli)
+
+# ---- usage errors: exit 1 ----------------------------------------------------------------------
+suspsim_cli_test(bad_fault 1 "--fault" "maybe" -- ${SUSPSIM_CLI} run --fault maybe)
+suspsim_cli_test(negative_duration 1 "--duration" -- ${SUSPSIM_CLI} run --duration -1)
+suspsim_cli_test(zero_duration 1 "--duration" -- ${SUSPSIM_CLI} run --duration 0)
+suspsim_cli_test(bad_integrator 1 "--integrator" -- ${SUSPSIM_CLI} run --integrator euler)
+suspsim_cli_test(no_subcommand 1 "subcommand" -- ${SUSPSIM_CLI})
+suspsim_cli_test(unknown_subcommand 1 "subcommand" -- ${SUSPSIM_CLI} frobnicate)
+suspsim_cli_test(unknown_option 1 "--nosuch" -- ${SUSPSIM_CLI} run --nosuch)
+
+# ---- output files ------------------------------------------------------------------------------
+# run --out DIR writes trajectory.csv (header, then one row per 1 ms sample: 501 rows for 0.5 s)
+# and summary.json (with the termination reason), and no temporary file stays behind.
+add_test(NAME cli.out_dir
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -eu
+    cli="$1"; dir="$2/out_dir"
+    rm -rf "$dir"
+    "$cli" run --controller passive --fault off --duration 0.5 --out "$dir" --quiet
+    test -s "$dir/trajectory.csv" || { echo "no trajectory.csv"; exit 1; }
+    test -s "$dir/summary.json" || { echo "no summary.json"; exit 1; }
+    head -n 1 "$dir/trajectory.csv" | grep -q '^t_s,z_s_m,' || { echo "bad CSV header"; exit 1; }
+    rows=$(($(wc -l < "$dir/trajectory.csv") - 1))
+    [ "$rows" -eq 501 ] || { echo "trajectory.csv has $rows rows, expected 501"; exit 1; }
+    grep -q '"reason": *"reached_end"' "$dir/summary.json" || { echo "no reached_end"; exit 1; }
+    if ls "$dir" | grep -q '\.tmp'; then echo "temporary file left: $(ls "$dir")"; exit 1; fi
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${CLI_WORK_DIR})
+set_tests_properties(cli.out_dir PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60
+                                           LABELS cli)
+
+# A run that cannot write its output (the out dir is an existing regular file) exits 4 naming the
+# path, leaves the file untouched and creates nothing next to it.
+add_test(NAME cli.out_dir_unwritable
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; expect="$2"; base="$3/unwritable"
+    rm -rf "$base"; mkdir -p "$base"
+    printf 'not a directory\n' > "$base/out"
+    "$expect" 4 "suspsim run: .*out" -- "$cli" run --controller passive --fault off \
+        --duration 0.2 --quiet --out "$base/out" || exit 1
+    [ "$(cat "$base/out")" = "not a directory" ] || { echo "the file was modified"; exit 1; }
+    left=$(ls -A "$base")
+    [ "$left" = "out" ] || { echo "partial files left: $left"; exit 1; }
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${CLI_WORK_DIR})
+set_tests_properties(cli.out_dir_unwritable PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
+                                                       TIMEOUT 60 LABELS cli)
+
+# A file that cannot be written inside an existing directory (summary.json is a directory):
+# exit 4, and no temporary file is left behind.
+add_test(NAME cli.out_file_unwritable
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; expect="$2"; dir="$3/file_unwritable"
+    rm -rf "$dir"; mkdir -p "$dir/summary.json"
+    "$expect" 4 "summary.json" -- "$cli" run --controller passive --fault off --duration 0.2 \
+        --quiet --out "$dir" || exit 1
+    if ls -A "$dir" | grep -q '\.tmp'; then echo "temporary file left: $(ls -A "$dir")"; exit 1; fi
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${CLI_WORK_DIR})
+set_tests_properties(cli.out_file_unwritable PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
+                                                        TIMEOUT 60 LABELS cli)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_cli.cmake)

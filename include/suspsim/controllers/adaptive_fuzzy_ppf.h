@@ -33,16 +33,30 @@ struct AdaptiveFuzzyPpfGains {
                             0.98, 0.98, 0.999};
   bool operator==(const AdaptiveFuzzyPpfGains&) const = default;
 };
+/// Throws std::invalid_argument naming the field unless k1, k2, kappa1, kappa2 are finite and
+/// > 0, zeta_v, rho_v, zeta_psi, rho_psi are finite and >= 0 (0 switches adaptation or the
+/// sigma-modification off, for ablations; the paper uses positive values), and both envelopes
+/// are valid (field names prefixed "heave." / "pitch.").
 void Validate(const AdaptiveFuzzyPpfGains& gains);
 
 class AdaptiveFuzzyPpf {
  public:
   static constexpr int kRules = 5;  ///< the paper's 5 rules per channel
-  /// theta_hat_v[0..5), theta_hat_psi[0..5), initialised at 0.
+  /// theta_hat_v[0..5), theta_hat_psi[0..5), initialised at 0. Element j belongs to rule
+  /// l = j + 1, centre l - 3 (StateNames: theta_v_1..theta_v_5, theta_psi_1..theta_psi_5).
   using State = std::array<double, 2 * kRules>;
   AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& gains, const HalfCarParams& nominal);
   State InitialState() const noexcept { return {}; }
-  /// Signals: z1, z2, h1, h2, |theta_v|, |theta_psi|, theta_v^T S_v, theta_psi^T S_psi.
+  /// Signals (CSV names):
+  ///   z1, z2                transformed errors of eq. (23), dimensionless
+  ///   h1_per_s, h2_per_s    sliding variables h = kappa z + zeta w of eqs. (25), (34)
+  ///   eta1, eta2            e/delta (clamped), dimensionless
+  ///   theta_v_norm, theta_psi_norm   |theta_hat_v|, |theta_hat_psi| (Figure 11)
+  ///   fuzzy_v, fuzzy_psi    theta_hat^T S(X); its unit is that of the law's bracket: 1/s^2 in
+  ///                         kConsistent (h_dot = -k h - theta^T S on the nominal plant), the
+  ///                         paper's (inconsistent) N-like unit in kPrinted
+  /// The law uses the clamped TransformedError; the fuzzy inputs are the raw states
+  /// X_v = [x1, x2], X_psi = [x3, x4] (unscaled, errata E8), with PaperRuleBase(2).
   ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
   std::span<const std::string_view> SignalNames() const noexcept;
   std::span<const std::string_view> StateNames() const noexcept;

@@ -14,6 +14,7 @@ struct BacksteppingGains {
   double k2_per_s{60.0};  ///< second-step gain (both channels)
   bool operator==(const BacksteppingGains&) const = default;
 };
+/// Throws std::invalid_argument naming the field unless k1, k2 are finite and > 0.
 void Validate(const BacksteppingGains& gains);
 
 class Backstepping {
@@ -22,7 +23,10 @@ class Backstepping {
   /// Validates gains and nominal parameters (throws std::invalid_argument).
   Backstepping(const BacksteppingGains& gains, const HalfCarParams& nominal);
   State InitialState() const noexcept { return {}; }
-  /// Signals: s_heave (m/s), s_pitch (rad/s).
+  /// Signals (CSV names): s1_m_per_s = z_s_dot + k1 z_s, s2_rad_per_s = psi_dot + k1 psi,
+  /// v1 = (z_s^2 + s1^2)/2, v2 = (psi^2 + s2^2)/2 (per-channel Lyapunov functions, SI numbers;
+  /// the units are mixed, as in every backstepping V). On the nominal plant v_i_dot =
+  /// -k1 e_i^2 - k2 s_i^2.
   ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
   std::span<const std::string_view> SignalNames() const noexcept;
   std::span<const std::string_view> StateNames() const noexcept { return {}; }

@@ -18,6 +18,8 @@ struct BacksteppingPpfGains {
                             0.98, 0.98, 0.999};                                  ///< radians
   bool operator==(const BacksteppingPpfGains&) const = default;
 };
+/// Throws std::invalid_argument naming the field unless k1, k2 are finite and > 0 and both
+/// envelopes are valid (field names prefixed "heave." / "pitch.").
 void Validate(const BacksteppingPpfGains& gains);
 
 class BacksteppingPpf {
@@ -25,7 +27,15 @@ class BacksteppingPpf {
   using State = std::array<double, 0>;
   BacksteppingPpf(const BacksteppingPpfGains& gains, const HalfCarParams& nominal);
   State InitialState() const noexcept { return {}; }
-  /// Signals: z1, z2 (transformed errors), s1 (m/s), s2 (rad/s), V (Lyapunov function).
+  /// Signals (CSV names), per channel 1 = heave, 2 = pitch:
+  ///   z1, z2            transformed errors of eq. (23), dimensionless
+  ///   s1_m_per_s, s2_rad_per_s   s = e_dot - alpha
+  ///   v1, v2            V_i = (z_i^2 + s_i^2)/2 (SI numbers, mixed units); on the nominal plant
+  ///                     v_i_dot = -k1 z_i^2 - k2 s_i^2 exactly
+  ///   eta1, eta2        e/delta (clamped), dimensionless; the envelope is -beta_l < eta < beta_u
+  ///   zeta1_per_m, zeta2_per_rad   zeta = dz/de
+  /// Both channels use the clamped TransformedError; while clamped, e_dot is replaced by
+  /// e delta_dot/delta (eta_dot = 0), so the law no longer sees the measured error rate.
   ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
   std::span<const std::string_view> SignalNames() const noexcept;
   std::span<const std::string_view> StateNames() const noexcept { return {}; }

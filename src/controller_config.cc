@@ -1,0 +1,63 @@
+#include "suspsim/controller_config.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <stdexcept>
+#include <string>
+
+namespace suspsim {
+namespace {
+
+constexpr std::array<ControllerInfo, 5> kCatalogue{{
+    {ControllerKind::kPassive, "passive", "no actuator: F_v* = F_psi* = 0, faults do not apply"},
+    {ControllerKind::kBackstepping, "backstepping",
+     "two-step backstepping on e = (z_s, psi), error poles -40.05 and -59.95 (errata C)"},
+    {ControllerKind::kBacksteppingPpf, "back-ppf",
+     "backstepping on the PPF-transformed error z of eq. (23) (errata C)"},
+    {ControllerKind::kAfppfPrinted, "afppf-printed",
+     "the paper's adaptive fuzzy PPF law (30)-(31), (39)-(40) as printed, E3 fixed"},
+    {ControllerKind::kAfppf, "afppf",
+     "the adaptive fuzzy PPF law re-derived with consistent units (errata C)"},
+}};
+
+}  // namespace
+
+AnyController MakeController(const ControllerConfig& config, const HalfCarParams& nominal) {
+  switch (config.kind) {
+    case ControllerKind::kPassive:
+      return Passive{};
+    case ControllerKind::kBackstepping:
+      return Backstepping(config.backstepping, nominal);
+    case ControllerKind::kBacksteppingPpf:
+      return BacksteppingPpf(config.backstepping_ppf, nominal);
+    case ControllerKind::kAfppfPrinted:
+      return AdaptiveFuzzyPpf(AfppfLaw::kPrinted, config.afppf, nominal);
+    case ControllerKind::kAfppf:
+      return AdaptiveFuzzyPpf(AfppfLaw::kConsistent, config.afppf, nominal);
+  }
+  throw std::invalid_argument(
+      fmt::format("controller kind = {}: not a ControllerKind", static_cast<int>(config.kind)));
+}
+
+std::span<const ControllerInfo> ControllerCatalogue() noexcept { return kCatalogue; }
+
+ControllerKind ParseControllerKind(std::string_view name) {
+  std::string allowed;
+  for (const ControllerInfo& info : kCatalogue) {
+    if (info.name == name) return info.kind;
+    if (!allowed.empty()) allowed += ", ";
+    allowed += info.name;
+  }
+  throw std::invalid_argument(
+      fmt::format("controller = '{}': unknown; allowed: {}", name, allowed));
+}
+
+std::string_view ControllerName(ControllerKind kind) noexcept {
+  for (const ControllerInfo& info : kCatalogue) {
+    if (info.kind == kind) return info.name;
+  }
+  return "unknown";
+}
+
+}  // namespace suspsim

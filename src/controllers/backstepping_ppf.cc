@@ -1,0 +1,75 @@
+#include "suspsim/controllers/backstepping_ppf.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace suspsim {
+namespace {
+
+constexpr std::array<std::string_view, 10> kSignalNames{
+    "z1", "z2",   "s1_m_per_s", "s2_rad_per_s", "v1",
+    "v2", "eta1", "eta2",       "zeta1_per_m",  "zeta2_per_rad"};
+
+void RequirePositive(double value, const char* field) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw std::invalid_argument(fmt::format("{} = {}: must be finite and > 0", field, value));
+  }
+}
+
+/// One channel of Back-PPF: the error acceleration and the logged signals.
+struct ChannelLaw {
+  double e_ddot{};  ///< commanded error acceleration, [e]/s^2
+  double s{};       ///< s = e_dot - alpha, [e]/s
+  double v{};       ///< (z^2 + s^2)/2
+};
+
+ChannelLaw BackPpfChannel(const TransformedError& te, double k1, double k2) noexcept {
+  // alpha = e delta_dot/delta - k1 z/zeta gives z_dot = zeta w = -k1 z + zeta s
+  const double rate = te.delta.delta_dot / te.delta.delta;
+  const double alpha = te.e * rate - k1 * te.z / te.zeta;
+  const double s = te.e_dot - alpha;
+  // alpha_dot = r - k1 d/dt(z/zeta) = r - k1 (w - z zeta_dot/zeta^2)
+  const double alpha_dot = te.r - k1 * (te.w - te.z * te.zeta_dot / (te.zeta * te.zeta));
+  // V = (z^2 + s^2)/2: V_dot = -k1 z^2 + s (zeta z + e_ddot - alpha_dot) = -k1 z^2 - k2 s^2
+  return {.e_ddot = alpha_dot - te.zeta * te.z - k2 * s, .s = s, .v = 0.5 * (te.z * te.z + s * s)};
+}
+
+}  // namespace
+
+void Validate(const BacksteppingPpfGains& gains) {
+  RequirePositive(gains.k1_per_s, "k1_per_s");
+  RequirePositive(gains.k2_per_s, "k2_per_s");
+  Validate(gains.heave, "heave");
+  Validate(gains.pitch, "pitch");
+}
+
+BacksteppingPpf::BacksteppingPpf(const BacksteppingPpfGains& gains, const HalfCarParams& nominal)
+    : gains_(gains), nominal_(nominal) {
+  Validate(gains_);
+  Validate(nominal_);
+}
+
+ControlOutput BacksteppingPpf::Compute(const Measurement& y, const State&, State&) const noexcept {
+  const TransformedError heave = TransformError(gains_.heave, y.t_s, y.x[kZs], y.x[kZsDot]);
+  const TransformedError pitch = TransformError(gains_.pitch, y.t_s, y.x[kPitch], y.x[kPitchDot]);
+  const ChannelLaw law1 = BackPpfChannel(heave, gains_.k1_per_s, gains_.k2_per_s);
+  const ChannelLaw law2 = BackPpfChannel(pitch, gains_.k1_per_s, gains_.k2_per_s);
+  const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
+
+  ControlOutput out;
+  out.command.heave_N = loads.heave_N + nominal_.sprung_mass_kg * law1.e_ddot;
+  out.command.pitch_Nm = -loads.pitch_Nm + nominal_.pitch_inertia_kg_m2 * law2.e_ddot;
+  out.signals = {heave.z, pitch.z,   law1.s,    law2.s,     law1.v,
+                 law2.v,  heave.eta, pitch.eta, heave.zeta, pitch.zeta};
+  out.clamped_heave = heave.clamped;
+  out.clamped_pitch = pitch.clamped;
+  return out;
+}
+
+std::span<const std::string_view> BacksteppingPpf::SignalNames() const noexcept {
+  return kSignalNames;
+}
+
+}  // namespace suspsim

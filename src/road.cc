@@ -1,0 +1,538 @@
+/// @file road.cc
+/// Road profiles: evaluation (pure, O(1), allocation-free), ISO 8608 synthesis, measured-road
+/// loading and the natural cubic spline shared by both.
+
+#include "suspsim/road.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "suspsim/units.h"
+
+namespace suspsim {
+namespace {
+
+constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kIsoN0_cycle_per_m = 0.1;
+constexpr double kMaxSamples = 1e8;
+constexpr int kMaxComponents = 1'000'000;
+
+// ---- evaluation --------------------------------------------------------------------------
+
+RoadInput EvaluateSine(const SineRoad& road, double t_s) noexcept {
+  // Reduce the phase to one period before the trigonometry, so that long runs keep full
+  // accuracy; sin and cos of the same argument compile to one sincos.
+  const double cycles = road.frequency_Hz * t_s;
+  const double theta = kTwoPi * (cycles - std::round(cycles));
+  const double s = std::sin(theta);
+  const double c = std::cos(theta);
+  const double sp = std::sin(road.rear_phase_rad);
+  const double cp = std::cos(road.rear_phase_rad);
+  const double a = road.amplitude_m;
+  const double a_omega = a * kTwoPi * road.frequency_Hz;
+  RoadInput out;
+  out.z_front_m = a * s;
+  out.zdot_front_m_per_s = a_omega * c;
+  // sin(theta + phase) and its derivative by the angle-sum formulas.
+  out.z_rear_m = a * (s * cp + c * sp);
+  out.zdot_rear_m_per_s = a_omega * (c * cp - s * sp);
+  return out;
+}
+
+// Height and velocity of the cosine bump at time tau after the wheel reaches it.
+void EvaluateBumpAt(const BumpRoad& road, double tau_s, double* z_m, double* zdot_m_per_s) {
+  const double duration_s = road.length_m / road.speed_m_per_s;
+  if (tau_s >= 0.0 && tau_s <= duration_s) {
+    const double omega_rad_per_s = kTwoPi / duration_s;
+    const double angle = omega_rad_per_s * tau_s;
+    *z_m = 0.5 * road.height_m * (1.0 - std::cos(angle));
+    *zdot_m_per_s = 0.5 * road.height_m * omega_rad_per_s * std::sin(angle);
+  } else {
+    *z_m = 0.0;
+    *zdot_m_per_s = 0.0;
+  }
+}
+
+RoadInput EvaluateBump(const BumpRoad& road, double t_s) noexcept {
+  RoadInput out;
+  const double tau_front_s = t_s - road.start_s;
+  const double delay_s = road.wheelbase_m / road.speed_m_per_s;
+  EvaluateBumpAt(road, tau_front_s, &out.z_front_m, &out.zdot_front_m_per_s);
+  EvaluateBumpAt(road, tau_front_s - delay_s, &out.z_rear_m, &out.zdot_rear_m_per_s);
+  return out;
+}
+
+RoadInput EvaluateSampled(const SampledRoad& road, double t_s) noexcept {
+  const double x_front_m = road.speed_m_per_s * t_s;
+  const ProfileSample front = EvaluateProfile(road, x_front_m);
+  const ProfileSample rear = EvaluateProfile(road, x_front_m - road.wheelbase_m);
+  RoadInput out;
+  out.z_front_m = front.height_m;
+  out.z_rear_m = rear.height_m;
+  out.zdot_front_m_per_s = road.speed_m_per_s * front.slope_m_per_m;
+  out.zdot_rear_m_per_s = road.speed_m_per_s * rear.slope_m_per_m;
+  return out;
+}
+
+// ---- validation helpers -------------------------------------------------------------------
+
+[[noreturn]] void ThrowField(std::string_view owner, std::string_view field, double value,
+                             std::string_view allowed) {
+  throw std::invalid_argument(
+      fmt::format("{}.{} = {} is invalid; allowed: {}", owner, field, value, allowed));
+}
+
+void RequireFinite(std::string_view owner, std::string_view field, double value) {
+  if (!std::isfinite(value)) ThrowField(owner, field, value, "finite");
+}
+void RequirePositive(std::string_view owner, std::string_view field, double value) {
+  if (!(std::isfinite(value) && value > 0.0)) ThrowField(owner, field, value, "finite and > 0");
+}
+void RequireNonNegative(std::string_view owner, std::string_view field, double value) {
+  if (!(std::isfinite(value) && value >= 0.0)) {
+    ThrowField(owner, field, value, "finite and >= 0");
+  }
+}
+
+void ValidateSampled(const SampledRoad& road) {
+  constexpr std::string_view kOwner = "SampledRoad";
+  if (road.height_m.size() < 2) {
+    throw std::invalid_argument(fmt::format(
+        "SampledRoad.height_m has {} samples; allowed: at least 2", road.height_m.size()));
+  }
+  RequireFinite(kOwner, "start_m", road.start_m);
+  RequirePositive(kOwner, "spacing_m", road.spacing_m);
+  RequireNonNegative(kOwner, "speed_m_per_s", road.speed_m_per_s);
+  RequireNonNegative(kOwner, "wheelbase_m", road.wheelbase_m);
+  for (std::size_t k = 0; k < road.height_m.size(); ++k) {
+    if (!std::isfinite(road.height_m[k])) {
+      throw std::invalid_argument(fmt::format(
+          "SampledRoad.height_m[{}] = {} is invalid; allowed: finite", k, road.height_m[k]));
+    }
+  }
+  if (road.second_derivative_per_m.size() != road.height_m.size()) {
+    throw std::invalid_argument(fmt::format(
+        "SampledRoad.second_derivative_per_m has {} entries for {} samples; call PrepareSpline",
+        road.second_derivative_per_m.size(), road.height_m.size()));
+  }
+}
+
+void AddIfInside(double t_s, double t_end_s, std::vector<double>* times) {
+  if (std::isfinite(t_s) && t_s > 0.0 && t_s < t_end_s) times->push_back(t_s);
+}
+
+// ---- CSV parsing --------------------------------------------------------------------------
+
+std::string_view Trim(std::string_view s) {
+  constexpr std::string_view kSpace = " \t\r\n\v\f";
+  const std::size_t first = s.find_first_not_of(kSpace);
+  if (first == std::string_view::npos) return {};
+  const std::size_t last = s.find_last_not_of(kSpace);
+  return s.substr(first, last - first + 1);
+}
+
+// Parses the whole of `field` as a double (from_chars: locale-independent, no leading '+').
+bool ParseDouble(std::string_view field, double* value) {
+  if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+  if (field.empty()) return false;
+  const char* end = field.data() + field.size();
+  const auto [ptr, ec] = std::from_chars(field.data(), end, *value);
+  return ec == std::errc() && ptr == end;
+}
+
+[[noreturn]] void ThrowAtLine(const std::string& file, std::size_t line, std::string_view what) {
+  throw std::runtime_error(fmt::format("{}:{}: {}", file, line, what));
+}
+
+struct CsvRow {
+  double distance_m;
+  double height_m;
+  std::size_t line;
+};
+
+}  // namespace
+
+// ---- public API ---------------------------------------------------------------------------
+
+ProfileSample EvaluateProfile(const SampledRoad& road, double x_m) noexcept {
+  const std::size_t n = road.height_m.size();
+  if (n == 0) return {};
+  const double* y = road.height_m.data();
+  if (n == 1) return {y[0], 0.0};
+  const double h = road.spacing_m;
+  const double u = (x_m - road.start_m) / h;
+  // Outside [start, end) (and for NaN) hold the end value with zero slope. Right-continuous
+  // in x, like the time-forward integration that uses it: the slope at x = start is the
+  // spline's, at x = end it is zero.
+  if (!(u >= 0.0)) return {y[0], 0.0};
+  const double last_interval = static_cast<double>(n - 1);
+  if (!(u < last_interval)) return {y[n - 1], 0.0};
+
+  std::size_t k = static_cast<std::size_t>(u);  // u in [0, n - 1), so k <= n - 2
+  if (k > n - 2) k = n - 2;
+  const double t = u - static_cast<double>(k);  // in [0, 1]
+  const double s = 1.0 - t;
+  const double y0 = y[k];
+  const double y1 = y[k + 1];
+  double height_m = s * y0 + t * y1;
+  double slope = (y1 - y0) / h;
+  if (road.second_derivative_per_m.size() == n) {
+    // S(x) = s y0 + t y1 + h^2/6 [(s^3 - s) M0 + (t^3 - t) M1]
+    // S'(x) = (y1 - y0)/h + h/6 [-(3 s^2 - 1) M0 + (3 t^2 - 1) M1]
+    const double m0 = road.second_derivative_per_m[k];
+    const double m1 = road.second_derivative_per_m[k + 1];
+    height_m += h * h / 6.0 * ((s * s * s - s) * m0 + (t * t * t - t) * m1);
+    slope += h / 6.0 * ((3.0 * t * t - 1.0) * m1 - (3.0 * s * s - 1.0) * m0);
+  }
+  return {height_m, slope};
+}
+
+RoadInput EvaluateRoad(const RoadProfile& road, double t_s) noexcept {
+  // get_if rather than std::visit: no bad_variant_access path in a noexcept function.
+  if (const auto* sine = std::get_if<SineRoad>(&road)) return EvaluateSine(*sine, t_s);
+  if (const auto* bump = std::get_if<BumpRoad>(&road)) return EvaluateBump(*bump, t_s);
+  if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
+    return EvaluateSampled(*sampled, t_s);
+  }
+  return {};  // FlatRoad
+}
+
+std::vector<double> RoadBreakpoints(const RoadProfile& road, double t_end_s) {
+  std::vector<double> times;
+  if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    const double duration_s = bump->length_m / bump->speed_m_per_s;
+    const double rear_start_s = bump->start_s + bump->wheelbase_m / bump->speed_m_per_s;
+    AddIfInside(bump->start_s, t_end_s, &times);
+    AddIfInside(bump->start_s + duration_s, t_end_s, &times);
+    AddIfInside(rear_start_s, t_end_s, &times);
+    AddIfInside(rear_start_s + duration_s, t_end_s, &times);
+  } else if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
+    const double v = sampled->speed_m_per_s;
+    if (sampled->height_m.size() >= 2 && v > 0.0) {
+      const double start_m = sampled->start_m;
+      const double end_m =
+          start_m + static_cast<double>(sampled->height_m.size() - 1) * sampled->spacing_m;
+      AddIfInside(start_m / v, t_end_s, &times);
+      AddIfInside(end_m / v, t_end_s, &times);
+      AddIfInside((start_m + sampled->wheelbase_m) / v, t_end_s, &times);
+      AddIfInside((end_m + sampled->wheelbase_m) / v, t_end_s, &times);
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+void Validate(const RoadProfile& road) {
+  if (const auto* sine = std::get_if<SineRoad>(&road)) {
+    RequireFinite("SineRoad", "amplitude_m", sine->amplitude_m);
+    RequireNonNegative("SineRoad", "frequency_Hz", sine->frequency_Hz);
+    RequireFinite("SineRoad", "rear_phase_rad", sine->rear_phase_rad);
+  } else if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    RequireFinite("BumpRoad", "height_m", bump->height_m);
+    RequirePositive("BumpRoad", "length_m", bump->length_m);
+    RequirePositive("BumpRoad", "speed_m_per_s", bump->speed_m_per_s);
+    RequireFinite("BumpRoad", "start_s", bump->start_s);
+    RequireNonNegative("BumpRoad", "wheelbase_m", bump->wheelbase_m);
+  } else if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
+    ValidateSampled(*sampled);
+  }
+}
+
+double Iso8608ClassCentre_m3(char road_class) {
+  static constexpr double kCentres_m3[] = {16e-6,   64e-6,    256e-6,   1024e-6,
+                                           4096e-6, 16384e-6, 65536e-6, 262144e-6};
+  const char upper = (road_class >= 'a' && road_class <= 'h')
+                         ? static_cast<char>(road_class - 'a' + 'A')
+                         : road_class;
+  if (upper < 'A' || upper > 'H') {
+    const bool printable = road_class >= 0x20 && road_class < 0x7f;
+    throw std::invalid_argument(fmt::format(
+        "ISO 8608 road class {} is invalid; allowed: one of A, B, C, D, E, F, G, H "
+        "(either case)",
+        printable ? fmt::format("'{}'", road_class)
+                  : fmt::format("code {}", static_cast<int>(road_class))));
+  }
+  return kCentres_m3[upper - 'A'];
+}
+
+void Validate(const Iso8608Spec& spec) {
+  constexpr std::string_view kOwner = "Iso8608Spec";
+  (void)Iso8608ClassCentre_m3(spec.road_class);
+  RequirePositive(kOwner, "speed_m_per_s", spec.speed_m_per_s);
+  RequirePositive(kOwner, "length_m", spec.length_m);
+  RequirePositive(kOwner, "spacing_m", spec.spacing_m);
+  RequireNonNegative(kOwner, "wheelbase_m", spec.wheelbase_m);
+  if (!(spec.wheelbase_m < spec.length_m)) {
+    ThrowField(kOwner, "wheelbase_m", spec.wheelbase_m,
+               fmt::format("less than length_m = {}", spec.length_m));
+  }
+  RequirePositive(kOwner, "n_min_cycle_per_m", spec.n_min_cycle_per_m);
+  RequirePositive(kOwner, "n_max_cycle_per_m", spec.n_max_cycle_per_m);
+  if (!(spec.n_max_cycle_per_m > spec.n_min_cycle_per_m)) {
+    ThrowField(kOwner, "n_max_cycle_per_m", spec.n_max_cycle_per_m,
+               fmt::format("greater than n_min_cycle_per_m = {}", spec.n_min_cycle_per_m));
+  }
+  const double nyquist_cycle_per_m = 0.5 / spec.spacing_m;
+  if (!(spec.n_max_cycle_per_m <= nyquist_cycle_per_m)) {
+    ThrowField(kOwner, "n_max_cycle_per_m", spec.n_max_cycle_per_m,
+               fmt::format("<= 1 / (2 spacing_m) = {} (Nyquist)", nyquist_cycle_per_m));
+  }
+  if (spec.num_components < 1 || spec.num_components > kMaxComponents) {
+    throw std::invalid_argument(fmt::format(
+        "Iso8608Spec.num_components = {} is invalid; allowed: 1 to {}", spec.num_components,
+        kMaxComponents));
+  }
+  if (!(spec.length_m / spec.spacing_m <= kMaxSamples)) {
+    ThrowField(kOwner, "spacing_m", spec.spacing_m,
+               fmt::format(">= length_m / 1e8 = {} (at most 1e8 samples)",
+                           spec.length_m / kMaxSamples));
+  }
+}
+
+SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
+  Validate(spec);
+  const double gd_n0_m3 = Iso8608ClassCentre_m3(spec.road_class);
+  const double h = spec.spacing_m;
+  // Samples at s = k h for k = 0..n-1, up to length_m (with a relative tolerance, so that
+  // 400 / 0.05 gives 8001 samples whatever the rounding of the division).
+  const auto num_samples =
+      static_cast<std::size_t>(std::floor(spec.length_m / h * (1.0 + 1e-12))) + 1;
+
+  SampledRoad road;
+  road.start_m = -spec.wheelbase_m;
+  road.spacing_m = h;
+  road.speed_m_per_s = spec.speed_m_per_s;
+  road.wheelbase_m = spec.wheelbase_m;
+  road.height_m.assign(num_samples, 0.0);
+
+  const int num_components = spec.num_components;
+  const double dn = (spec.n_max_cycle_per_m - spec.n_min_cycle_per_m) /
+                    static_cast<double>(num_components);
+  // Draw every phase first, in component order, so that the stream does not depend on how the
+  // sum is evaluated below.
+  std::mt19937_64 gen(spec.seed);
+  std::vector<double> phase_rad(static_cast<std::size_t>(num_components));
+  for (double& phase : phase_rad) phase = static_cast<double>(gen() >> 11) * 0x1.0p-53 * kTwoPi;
+
+  // Each cosine is advanced along the grid by rotating its phasor (exact in exact arithmetic)
+  // and re-anchored with std::cos/std::sin every kAnchor samples, so the rounding drift stays
+  // at the 1e-15 m level at a fraction of the cost of a cosine per sample. kLanes components
+  // are advanced together for instruction-level parallelism; their sum is added in a fixed
+  // order, so the result does not depend on the compiler's vectorisation.
+  constexpr std::size_t kAnchor = 256;
+  constexpr int kLanes = 8;  // the pairwise sum below is written for 8
+  double* out = road.height_m.data();
+  for (int i0 = 0; i0 < num_components; i0 += kLanes) {
+    double n_i[kLanes] = {};
+    double amplitude_m[kLanes] = {};  // zero for the padding lanes of the last block
+    double phase[kLanes] = {};
+    double cos_step[kLanes];
+    double sin_step[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+      const int i = i0 + j;
+      if (i < num_components) {
+        n_i[j] = spec.n_min_cycle_per_m + (static_cast<double>(i) + 0.5) * dn;
+        const double ratio = n_i[j] / kIsoN0_cycle_per_m;
+        amplitude_m[j] = std::sqrt(2.0 * gd_n0_m3 / (ratio * ratio) * dn);
+        phase[j] = phase_rad[static_cast<std::size_t>(i)];
+      }
+      cos_step[j] = std::cos(kTwoPi * n_i[j] * h);
+      sin_step[j] = std::sin(kTwoPi * n_i[j] * h);
+    }
+    for (std::size_t k0 = 0; k0 < num_samples; k0 += kAnchor) {
+      double c[kLanes];
+      double s[kLanes];
+      for (int j = 0; j < kLanes; ++j) {
+        // Phase at sample k0, reduced to one cycle before scaling by 2 pi.
+        const double cycles = n_i[j] * (static_cast<double>(k0) * h);
+        const double angle = kTwoPi * (cycles - std::floor(cycles)) + phase[j];
+        c[j] = amplitude_m[j] * std::cos(angle);
+        s[j] = amplitude_m[j] * std::sin(angle);
+      }
+      const std::size_t k1 = std::min(num_samples, k0 + kAnchor);
+      for (std::size_t k = k0; k < k1; ++k) {
+        // Pairwise sum (fixed order, short dependency chain).
+        out[k] += ((c[0] + c[1]) + (c[2] + c[3])) + ((c[4] + c[5]) + (c[6] + c[7]));
+        for (int j = 0; j < kLanes; ++j) {
+          const double c_next = c[j] * cos_step[j] - s[j] * sin_step[j];
+          s[j] = s[j] * cos_step[j] + c[j] * sin_step[j];
+          c[j] = c_next;
+        }
+      }
+    }
+  }
+  PrepareSpline(road);
+  return road;
+}
+
+SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed_m_per_s,
+                             double wheelbase_m, double spacing_m) {
+  RequireNonNegative("LoadMeasuredRoad", "speed_m_per_s", speed_m_per_s);
+  RequireNonNegative("LoadMeasuredRoad", "wheelbase_m", wheelbase_m);
+  RequirePositive("LoadMeasuredRoad", "spacing_m", spacing_m);
+
+  const std::string file = csv_path.string();
+  std::ifstream in(csv_path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", file));
+  auto fail = [&file](std::size_t at_line, std::string_view what) {
+    ThrowAtLine(file, at_line, what);
+  };
+
+  std::vector<CsvRow> rows;
+  std::string text;
+  std::size_t line = 0;
+  bool header_possible = true;
+  while (std::getline(in, text)) {
+    ++line;
+    const std::string_view content = Trim(text);
+    if (content.empty() || content.front() == '#') continue;
+    const std::size_t comma = content.find(',');
+    const std::string_view first =
+        Trim(comma == std::string_view::npos ? content : content.substr(0, comma));
+    double distance_m = 0.0;
+    const bool first_is_number = ParseDouble(first, &distance_m);
+    if (header_possible && !first_is_number) {
+      header_possible = false;  // a header line: skipped
+      continue;
+    }
+    header_possible = false;
+    if (comma == std::string_view::npos) {
+      fail(line, fmt::format("expected 2 comma-separated fields distance_m,height_m, found 1 "
+                             "('{}')",
+                             content));
+    }
+    const std::string_view rest = content.substr(comma + 1);
+    if (rest.find(',') != std::string_view::npos) {
+      fail(line, "expected 2 comma-separated fields distance_m,height_m, found more");
+    }
+    const std::string_view second = Trim(rest);
+    if (!first_is_number) {
+      fail(line, fmt::format("distance '{}' is not a number; allowed: a finite decimal number",
+                             first));
+    }
+    double height_m = 0.0;
+    if (!ParseDouble(second, &height_m)) {
+      fail(line, fmt::format("height '{}' is not a number; allowed: a finite decimal number",
+                             second));
+    }
+    if (!std::isfinite(distance_m)) {
+      fail(line, fmt::format("distance {} is not finite; allowed: finite", distance_m));
+    }
+    if (!std::isfinite(height_m)) {
+      fail(line, fmt::format("height {} is not finite; allowed: finite", height_m));
+    }
+    if (!rows.empty() && !(distance_m > rows.back().distance_m)) {
+      fail(line, fmt::format("distance {} m is not greater than {} m on line {}; distances "
+                             "must be strictly increasing",
+                             distance_m, rows.back().distance_m, rows.back().line));
+    }
+    rows.push_back({distance_m, height_m, line});
+  }
+  if (in.bad()) fail(line, "read error");
+  if (rows.empty()) {
+    fail(std::max<std::size_t>(line, 1),
+         "no data rows; at least 2 rows distance_m,height_m are required");
+  }
+  if (rows.size() < 2) {
+    fail(rows.front().line,
+         "only 1 data row; at least 2 rows distance_m,height_m are required");
+  }
+
+  SampledRoad road;
+  road.start_m = rows.front().distance_m;
+  road.speed_m_per_s = speed_m_per_s;
+  road.wheelbase_m = wheelbase_m;
+  const double span_m = rows.back().distance_m - rows.front().distance_m;
+  const double mean_interval_m = span_m / static_cast<double>(rows.size() - 1);
+  bool uniform = true;
+  for (std::size_t k = 1; k < rows.size() && uniform; ++k) {
+    const double interval_m = rows[k].distance_m - rows[k - 1].distance_m;
+    uniform = std::abs(interval_m - mean_interval_m) <= 1e-6 * mean_interval_m;
+  }
+  if (uniform) {
+    road.spacing_m = mean_interval_m;
+    road.height_m.reserve(rows.size());
+    for (const CsvRow& row : rows) road.height_m.push_back(row.height_m);
+  } else {
+    if (!(span_m / spacing_m <= kMaxSamples)) {
+      fail(rows.back().line,
+           fmt::format("distances span {} m, more than 1e8 samples at spacing_m = {} m",
+                       span_m, spacing_m));
+    }
+    const auto num_samples =
+        static_cast<std::size_t>(std::floor(span_m / spacing_m * (1.0 + 1e-12))) + 1;
+    if (num_samples < 2) {
+      fail(rows.back().line,
+           fmt::format("distances span {} m, less than spacing_m = {} m; at least 2 "
+                       "resampled points are required",
+                       span_m, spacing_m));
+    }
+    // Linear interpolation on the uniform grid, walking the rows once.
+    road.spacing_m = spacing_m;
+    road.height_m.resize(num_samples);
+    std::size_t j = 0;  // rows[j].distance_m <= x < rows[j + 1].distance_m
+    for (std::size_t k = 0; k < num_samples; ++k) {
+      const double x_m = road.start_m + static_cast<double>(k) * spacing_m;
+      while (j + 2 < rows.size() && rows[j + 1].distance_m <= x_m) ++j;
+      const CsvRow& a = rows[j];
+      const CsvRow& b = rows[j + 1];
+      const double w = std::clamp((x_m - a.distance_m) / (b.distance_m - a.distance_m), 0.0, 1.0);
+      road.height_m[k] = a.height_m + w * (b.height_m - a.height_m);
+    }
+  }
+  PrepareSpline(road);
+  return road;
+}
+
+void PrepareSpline(SampledRoad& road) {
+  const std::size_t n = road.height_m.size();
+  if (n < 2) {
+    throw std::invalid_argument(fmt::format(
+        "PrepareSpline: SampledRoad.height_m has {} samples; allowed: at least 2", n));
+  }
+  if (!(std::isfinite(road.spacing_m) && road.spacing_m > 0.0)) {
+    ThrowField("SampledRoad", "spacing_m", road.spacing_m, "finite and > 0");
+  }
+  const std::vector<double>& y = road.height_m;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(y[k])) {
+      throw std::invalid_argument(fmt::format(
+          "SampledRoad.height_m[{}] = {} is invalid; allowed: finite", k, y[k]));
+    }
+  }
+  std::vector<double>& m = road.second_derivative_per_m;
+  m.assign(n, 0.0);  // natural ends: M_0 = M_{n-1} = 0
+  if (n == 2) return;
+
+  // Interior equations, i = 1..n-2:  M_{i-1} + 4 M_i + M_{i+1} = 6 (y_{i+1} - 2 y_i + y_{i-1}) / h^2.
+  // Thomas algorithm: forward sweep storing the modified super-diagonal in `c_prime` and the
+  // modified right-hand side in m, then back substitution. Diagonally dominant, so stable.
+  const double scale = 6.0 / (road.spacing_m * road.spacing_m);
+  std::vector<double> c_prime(n, 0.0);
+  double previous_c = 0.0;  // c'_{i-1}; zero for the first interior row
+  double previous_d = 0.0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double rhs = scale * (y[i + 1] - 2.0 * y[i] + y[i - 1]);
+    const double denominator = 4.0 - previous_c;
+    c_prime[i] = 1.0 / denominator;
+    m[i] = (rhs - previous_d) / denominator;
+    previous_c = c_prime[i];
+    previous_d = m[i];
+  }
+  for (std::size_t i = n - 2; i >= 1; --i) {
+    m[i] -= c_prime[i] * m[i + 1];  // m[n-1] = 0 closes the last row
+  }
+}
+
+}  // namespace suspsim

@@ -1,0 +1,118 @@
+# Scenario files on the command line (included from tests/cli/CMakeLists.txt, which defines
+# SUSPSIM_BASH, SUSPSIM_CLI, EXPECT_EXIT and CLI_WORK_DIR):
+#  - every shipped scenario runs, writes its outputs, and its resolved scenario.toml dumps
+#    to the same scenario;
+#  - `suspsim dump paper` is scenarios/paper.toml byte for byte;
+#  - every broken file of tests/scenarios_bad exits 2 from run and dump with exactly the
+#    message of its first line ("# expect: ...", {dir} = that folder) and writes nothing.
+
+set(SUSPSIM_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
+set(SUSPSIM_BAD_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/tests/scenarios_bad)
+
+# ---- shipped scenarios ----------------------------------------------------------------------
+file(GLOB SUSPSIM_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${SUSPSIM_SCENARIO_DIR}/*.toml)
+foreach(scenario IN LISTS SUSPSIM_SHIPPED_SCENARIOS)
+  get_filename_component(stem ${scenario} NAME_WE)
+  add_test(NAME cli.scenario.run.${stem}
+    COMMAND ${SUSPSIM_BASH} -c [=[
+      set -u
+      cli="$1"; file="$2"; dir="$3"
+      rm -rf "$dir"; mkdir -p "$(dirname "$dir")"
+      "$cli" run "$file" --out "$dir" --quiet || { echo "run exited $?"; exit 1; }
+      for f in trajectory.csv summary.json scenario.toml; do
+        test -s "$dir/$f" || { echo "no $f"; exit 1; }
+      done
+      "$cli" dump "$file" > "$dir/expected.toml" || { echo "dump of the file failed"; exit 1; }
+      "$cli" dump "$dir/scenario.toml" > "$dir/again.toml" || { echo "dump failed"; exit 1; }
+      cmp "$dir/expected.toml" "$dir/again.toml" || { echo "scenario.toml differs"; exit 1; }
+      echo ok
+    ]=] _ ${SUSPSIM_CLI} ${scenario} ${CLI_WORK_DIR}/scenario_run_${stem})
+  set_tests_properties(cli.scenario.run.${stem} PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
+                                                         TIMEOUT 120 LABELS cli)
+endforeach()
+
+add_test(NAME cli.scenario.dump_paper_is_paper_toml
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    mkdir -p "$(dirname "$3")"
+    "$1" dump paper > "$3" || { echo "dump exited $?"; exit 1; }
+    cmp "$3" "$2" || { echo "regenerate: suspsim dump paper > scenarios/paper.toml"; exit 1; }
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_SCENARIO_DIR}/paper.toml ${CLI_WORK_DIR}/dump_paper.toml)
+set_tests_properties(cli.scenario.dump_paper_is_paper_toml PROPERTIES
+                     PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60 LABELS cli)
+
+add_test(NAME cli.scenario.dump_paper_toml_is_stable
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    mkdir -p "$(dirname "$3")"
+    "$1" dump "$2" > "$3" || { echo "dump exited $?"; exit 1; }
+    cmp "$3" "$2" || exit 1
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_SCENARIO_DIR}/paper.toml ${CLI_WORK_DIR}/dump_paper_file.toml)
+set_tests_properties(cli.scenario.dump_paper_toml_is_stable PROPERTIES
+                     PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60 LABELS cli)
+
+# The options of `run` override the file's values, and the written scenario says so.
+add_test(NAME cli.scenario.options_override_file
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; file="$2"; dir="$3"
+    rm -rf "$dir"
+    "$cli" run "$file" --controller passive --duration 1 --gain k1=1 --quiet --out "$dir" \
+      2>/dev/null && { echo "a gain for passive was accepted"; exit 1; }
+    "$cli" run "$file" --controller backstepping --duration 1 --gain k1=50 --integrator rk4 \
+      --quiet --out "$dir" || { echo "run exited $?"; exit 1; }
+    grep -q '^kind = "backstepping"$' "$dir/scenario.toml" || { echo "kind"; exit 1; }
+    grep -q '^duration_s = 1.0$' "$dir/scenario.toml" || { echo "duration"; exit 1; }
+    grep -q '^integrator = "rk4"$' "$dir/scenario.toml" || { echo "integrator"; exit 1; }
+    grep -q '^k1_per_s = 50.0$' "$dir/scenario.toml" || { echo "gain"; exit 1; }
+    grep -q '^type = "bump"$' "$dir/scenario.toml" || { echo "road"; exit 1; }
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_SCENARIO_DIR}/bump.toml ${CLI_WORK_DIR}/scenario_override)
+set_tests_properties(cli.scenario.options_override_file PROPERTIES
+                     PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60 LABELS cli)
+
+suspsim_cli_test(scenario.run_builtin_name_positional 0 "paper / passive / fault off"
+                 -- ${SUSPSIM_CLI} run paper --controller passive --fault off --duration 0.2)
+suspsim_cli_test(scenario.run_scenario_option_takes_a_file 0 "bump / back-ppf / fault off"
+                 -- ${SUSPSIM_CLI} run --scenario ${SUSPSIM_SCENARIO_DIR}/bump.toml
+                    --duration 0.2)
+suspsim_cli_test(scenario.file_excludes_scenario_option 1 "excludes"
+                 -- ${SUSPSIM_CLI} run ${SUSPSIM_SCENARIO_DIR}/bump.toml --scenario paper)
+suspsim_cli_test(scenario.dump_needs_a_scenario 1 "scenario"
+                 -- ${SUSPSIM_CLI} dump)
+suspsim_cli_test(scenario.dump_unknown_name 2 "nosuch.*neither a built-in name nor a file"
+                 -- ${SUSPSIM_CLI} dump nosuch)
+suspsim_cli_test(scenario.run_missing_file 2 "missing\\.toml: cannot open"
+                 -- ${SUSPSIM_CLI} run ${CLI_WORK_DIR}/missing.toml)
+suspsim_cli_test(scenario.help_lists_dump 0 "\n  dump " -- ${SUSPSIM_CLI} --help)
+
+# ---- broken scenarios -----------------------------------------------------------------------
+file(GLOB SUSPSIM_BAD_SCENARIOS CONFIGURE_DEPENDS ${SUSPSIM_BAD_SCENARIO_DIR}/*.toml)
+foreach(scenario IN LISTS SUSPSIM_BAD_SCENARIOS)
+  get_filename_component(stem ${scenario} NAME_WE)
+  add_test(NAME cli.scenario.bad.${stem}
+    COMMAND ${SUSPSIM_BASH} -c [=[
+      set -u
+      cli="$1"; file="$2"; dir="$3"
+      expect="$(head -n 1 "$file")"
+      [[ "$expect" == "# expect: "* ]] || { echo "first line is not '# expect: ...'"; exit 1; }
+      expect="${expect#\# expect: }"
+      expect="${expect//\{dir\}/$(dirname "$file")}"
+      rm -rf "$dir"; mkdir -p "$(dirname "$dir")"
+      for cmd in run dump; do
+        if [[ $cmd == run ]]; then args=(run "$file" --out "$dir/out"); else args=(dump "$file"); fi
+        out="$("$cli" "${args[@]}" 2>"$dir.err")"; code=$?
+        err="$(cat "$dir.err")"; rm -f "$dir.err"
+        [[ $code == 2 ]] || { echo "$cmd: exit $code, expected 2: $err"; exit 1; }
+        want="suspsim $cmd: $(dirname "$file")/$expect"
+        [[ "$err" == "$want" ]] || { printf '%s: message\n  %s\nexpected\n  %s\n' "$cmd" "$err" "$want"; exit 1; }
+        [[ -z "$out" ]] || { echo "$cmd wrote to stdout: $out"; exit 1; }
+      done
+      [[ ! -e "$dir" ]] || { echo "output written: $(ls -R "$dir")"; exit 1; }
+      echo ok
+    ]=] _ ${SUSPSIM_CLI} ${scenario} ${CLI_WORK_DIR}/scenario_bad_${stem})
+  set_tests_properties(cli.scenario.bad.${stem} PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
+                                                         TIMEOUT 60 LABELS cli)
+endforeach()

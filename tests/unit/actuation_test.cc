@@ -1,0 +1,202 @@
+// Realistic actuation and sensing: actuator lag, saturation, sensor noise and delay, and the
+// zero-order hold of sampled-data control.
+#include "suspsim/actuation.h"
+
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "suspsim/scenario.h"
+
+namespace suspsim {
+namespace {
+
+using ::testing::HasSubstr;
+
+/// The paper plant driven only by fault biases: mu = 0 on both virtual channels, so the
+/// actuators see a pure step of `step_N` in F_v at t = 0.5 s, whatever the controller says.
+Scenario StepScenario(double step_N) {
+  Scenario s = BuiltinScenario("paper");
+  s.road = FlatRoad{};
+  s.controller.kind = ControllerKind::kBackstepping;
+  s.faults = FaultSchedule{};
+  s.faults.heave = {FaultWindow{0.0, 0.5, 0.0, 0.0}, FaultWindow{0.5, 15.0, 0.0, step_N}};
+  s.faults.pitch = {FaultWindow{0.0, 15.0, 0.0, 0.0}};
+  s.simulation.duration_s = 1.0;
+  s.simulation.relative_tolerance = 1e-11;
+  return s;
+}
+
+TEST(ActuatorLag, StepResponseHasTheTimeConstantOfItsBandwidth) {
+  Scenario s = StepScenario(1000.0);
+  s.actuators.bandwidth_Hz = 5.0;
+  const double tau = 1.0 / (2.0 * kPi * 5.0);
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double c = s.truth.cg_to_front_axle_m, d = s.truth.cg_to_rear_axle_m;
+  const double front_final = 1000.0 * d / (c + d);  // eq. (42) of a pure heave step
+  int checked = 0;
+  for (const Sample& smp : r.trajectory.samples) {
+    const double expected =
+        smp.t_s < 0.5 ? 0.0 : front_final * (1.0 - std::exp(-(smp.t_s - 0.5) / tau));
+    EXPECT_NEAR(smp.wheels.front_N, expected, 1e-6 * front_final) << "t = " << smp.t_s;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 1001);
+  // One time constant after the step the force is at 1 - 1/e of its final value.
+  const Sample& at_tau = r.trajectory.samples[static_cast<std::size_t>(std::lround((0.5 + tau) * 1e3))];
+  EXPECT_NEAR(at_tau.wheels.front_N / front_final, 1.0 - std::exp(-(at_tau.t_s - 0.5) / tau), 1e-6);
+}
+
+TEST(ActuatorLag, RateLimitBoundsTheSlope) {
+  Scenario s = StepScenario(5000.0);
+  s.actuators.bandwidth_Hz = 20.0;
+  s.actuators.max_rate_N_per_s = 10000.0;
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok());
+  const auto& smp = r.trajectory.samples;
+  double worst = 0.0;
+  for (std::size_t i = 1; i < smp.size(); ++i) {
+    worst = std::max(worst, std::abs(smp[i].wheels.front_N - smp[i - 1].wheels.front_N) / 1e-3);
+  }
+  EXPECT_LE(worst, 10000.0 * (1.0 + 1e-6));
+  EXPECT_GT(worst, 9000.0);  // the limit is reached, not merely respected
+}
+
+TEST(ActuatorSaturation, NeverExceedsItsLimitAndReportsTheTime) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = ControllerKind::kBacksteppingPpf;
+  s.actuators.max_force_N = 2500.0;
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  bool saturated = false;
+  for (const Sample& smp : r.trajectory.samples) {
+    // The physical fault schedule is empty, so the delivered force is the saturated command.
+    EXPECT_LE(std::abs(smp.wheels.front_N), 2500.0 * (1.0 + 1e-12));
+    EXPECT_LE(std::abs(smp.wheels.rear_N), 2500.0 * (1.0 + 1e-12));
+    saturated = saturated || smp.saturated_front || smp.saturated_rear;
+  }
+  EXPECT_TRUE(saturated);
+  const WindowMetrics m = ComputeWindowMetrics(r.trajectory, {"all", 0.0, 15.0});
+  EXPECT_GT(m.saturation_time_front_s + m.saturation_time_rear_s, 0.1);
+}
+
+Scenario NoisyScenario(std::uint64_t seed) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = ControllerKind::kBacksteppingPpf;
+  s.simulation.duration_s = 2.0;
+  s.simulation.control_period_s = 1e-3;
+  s.sensors.noise_std[kZs] = 1e-4;
+  s.sensors.noise_std[kZsDot] = 1e-3;
+  s.sensors.seed = seed;
+  return s;
+}
+
+TEST(SensorNoise, SameSeedGivesTheSameRunAndAnotherSeedDoesNot) {
+  const SimulationResult a = Simulate(NoisyScenario(7));
+  const SimulationResult b = Simulate(NoisyScenario(7));
+  const SimulationResult c = Simulate(NoisyScenario(8));
+  ASSERT_TRUE(a.status.ok() && b.status.ok() && c.status.ok());
+  ASSERT_EQ(a.trajectory.samples.size(), b.trajectory.samples.size());
+  double diff_same = 0.0, diff_other = 0.0;
+  for (std::size_t i = 0; i < a.trajectory.samples.size(); ++i) {
+    diff_same = std::max(diff_same, std::abs(a.trajectory.samples[i].commanded.heave_N -
+                                             b.trajectory.samples[i].commanded.heave_N));
+    diff_other = std::max(diff_other, std::abs(a.trajectory.samples[i].commanded.heave_N -
+                                               c.trajectory.samples[i].commanded.heave_N));
+  }
+  EXPECT_EQ(diff_same, 0.0);
+  EXPECT_GT(diff_other, 1.0);
+}
+
+TEST(SensorNoise, DrawsHaveTheRequestedStandardDeviation) {
+  SensorConfig cfg;
+  cfg.noise_std[kPitch] = 0.5;
+  SensorNoise noise(cfg);
+  double sum = 0.0, sum_sq = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    HalfCarState x{};
+    noise.Corrupt(x);
+    EXPECT_EQ(x[kZs], 0.0);
+    sum += x[kPitch];
+    sum_sq += x[kPitch] * x[kPitch];
+  }
+  const double mean = sum / n;
+  const double sd = std::sqrt(sum_sq / n - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 5.0 * 0.5 / std::sqrt(n));    // 5 sigma of the sample mean
+  EXPECT_NEAR(sd, 0.5, 5.0 * 0.5 / std::sqrt(2.0 * n));  // 5 sigma of the sample sd
+}
+
+TEST(ZeroOrderHold, CommandIsHeldOverEachControlPeriod) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = ControllerKind::kAfppf;
+  s.simulation.duration_s = 1.0;
+  s.simulation.control_period_s = 0.01;
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const auto& smp = r.trajectory.samples;
+  int changes = 0;
+  for (std::size_t i = 1; i < smp.size(); ++i) {
+    if (smp[i].commanded.heave_N != smp[i - 1].commanded.heave_N) {
+      ++changes;
+      EXPECT_EQ(i % 10, 0u) << "command changed inside a period at t = " << smp[i].t_s;
+    }
+  }
+  EXPECT_EQ(changes, 99);
+}
+
+TEST(SensorDelay, ControllerSeesTheStateOfTwoPeriodsAgo) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = ControllerKind::kBackstepping;  // stateless: its command is a function of y
+  s.faults = FaultSchedule{};
+  s.simulation.duration_s = 0.5;
+  s.simulation.control_period_s = 1e-3;
+  s.sensors.delay_s = 2e-3;
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const Backstepping controller(s.controller.backstepping, s.nominal);
+  const auto& smp = r.trajectory.samples;
+  for (std::size_t k = 2; k < smp.size(); k += 17) {
+    Backstepping::State cs{}, ds{};
+    const ControlOutput expected = controller.Compute(Measurement{smp[k].t_s, smp[k - 2].x}, cs, ds);
+    EXPECT_NEAR(smp[k].commanded.heave_N, expected.command.heave_N,
+                1e-9 * std::abs(expected.command.heave_N) + 1e-9);
+  }
+}
+
+TEST(ActuationValidation, RejectsBadValuesWithTheFieldName) {
+  ActuatorConfig a;
+  a.max_rate_N_per_s = 100.0;  // needs a lag
+  try {
+    Validate(a);
+    ADD_FAILURE() << "rate limit without a lag accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("actuators.max_rate_N_per_s"));
+  }
+  a = ActuatorConfig{};
+  a.bandwidth_Hz = -1.0;
+  EXPECT_THROW(Validate(a), std::invalid_argument);
+
+  Scenario s = BuiltinScenario("paper");
+  s.sensors.noise_std[kZs] = 1e-3;  // noise without sampled-data control
+  try {
+    (void)Simulate(s);
+    ADD_FAILURE() << "noise without a control period accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("control_period_s"));
+  }
+  s = BuiltinScenario("paper");
+  s.simulation.control_period_s = 1e-3;
+  s.sensors.delay_s = 1.5e-3;
+  try {
+    (void)Simulate(s);
+    ADD_FAILURE() << "fractional delay accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("sensors.delay_s = 0.0015"));
+  }
+}
+
+}  // namespace
+}  // namespace suspsim
