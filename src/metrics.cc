@@ -30,8 +30,17 @@ WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindo
   double dt = 0.0;
   const auto& samples = trajectory.samples;
   if (samples.size() > 1) dt = samples[1].t_s - samples[0].t_s;
+  // Half-open [start, end), like the fault windows: a window ending where a fault ends must not
+  // take the first post-fault sample (its force step) into the fault's statistics. The horizon's
+  // last sample is included when the window ends there.
+  const double last_t = samples.empty() ? 0.0 : samples.back().t_s;
+  const auto inside = [&](double t) {
+    if (t < window.start_s - tol) return false;
+    if (t < window.end_s - tol) return true;
+    return std::abs(t - window.end_s) <= tol && std::abs(t - last_t) <= tol;
+  };
   for (const Sample& s : samples) {
-    if (s.t_s < window.start_s - tol || s.t_s > window.end_s + tol) continue;
+    if (!inside(s.t_s)) continue;
     ++m.num_samples;
     zs.Add(s.x[kZs]);
     pitch.Add(s.x[kPitch]);
@@ -64,8 +73,7 @@ WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindo
     const std::vector<double> we = ApplyWeighting(Iso2631Weighting::kWe, dt, pitch_acc_raw);
     double sum_wk2 = 0.0, sum_wk4 = 0.0, sum_we2 = 0.0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
-      const double t = samples[i].t_s;
-      if (t < window.start_s - tol || t > window.end_s + tol) continue;
+      if (!inside(samples[i].t_s)) continue;
       sum_wk2 += wk[i] * wk[i];
       sum_wk4 += wk[i] * wk[i] * wk[i] * wk[i];
       sum_we2 += we[i] * we[i];

@@ -131,6 +131,11 @@ std::string RunSummaryJson(const RunReport& r) {
                      {"worst_excess", e.worst_excess},
                      {"worst_ratio", e.worst_ratio}});
   }
+  if (!r.provenance.empty()) {
+    auto& prov = j["provenance"];
+    prov = nlohmann::ordered_json::object();
+    for (const auto& [key, source] : r.provenance) prov[key] = source;
+  }
   if (!r.scenario_toml.empty()) j["scenario_toml"] = r.scenario_toml;
   return j.dump(2) + "\n";
 }

@@ -58,6 +58,7 @@ std::vector<PaperCase> RunPaperCases(const Scenario& scenario, const PaperProgre
       c.report.scenario = s.name;
       c.report.controller = std::string(info.name);
       c.report.fault_enabled = fault;
+      c.report.provenance = s.provenance;
       cases.push_back(std::move(c));
       if (progress) progress(static_cast<int>(cases.size()), total, cases.back());
     }
@@ -116,6 +117,16 @@ std::string PaperSummaryMarkdown(const std::vector<PaperCase>& cases, const Scen
                  "(errata E7); a per-wheel value >= 1 means the wheel would lift off. "
                  "Accelerations are of the sprung mass.\n\n",
                  scenario.simulation.log_period_s);
+  std::vector<std::string> assumed;
+  for (const auto& [key, source] : scenario.provenance) {
+    if (source != "paper") assumed.push_back(fmt::format("`{}` ({})", key, source));
+  }
+  if (!assumed.empty()) {
+    fmt::format_to(out,
+                   "Values the paper does not give (every other tagged value is the paper's; "
+                   "`suspsim dump paper` shows all): {}.\n\n",
+                   fmt::join(assumed, ", "));
+  }
   if (cases.empty()) return fmt::to_string(b);
   const std::size_t num_windows = cases.front().report.windows.size();
   for (std::size_t i = 0; i < num_windows; ++i) {
@@ -198,10 +209,12 @@ std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario
   nlohmann::ordered_json j;
   j["scenario"] = scenario.name;
   j["paper_claimed_reduction_percent"] = kPaperClaimedReductionPercent;
+  j["provenance"] = scenario.provenance;
   auto& runs = j["runs"];
   runs = nlohmann::ordered_json::array();
   for (const PaperCase& c : cases) {
     nlohmann::ordered_json r = nlohmann::ordered_json::parse(RunSummaryJson(c.report));
+    r.erase("provenance");  // once, at the top level
     auto& reductions = r["acceleration_reduction_percent"];
     reductions = nlohmann::ordered_json::array();
     const PaperCase* ppf = Find(cases, ControllerKind::kBacksteppingPpf, c.fault);

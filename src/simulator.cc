@@ -297,6 +297,18 @@ class Run {
     return true;
   }
 
+  /// One adaptive step that does not pass the segment end tb: the road is evaluated at the
+  /// true time, so a step across one of its breakpoints would integrate over a kink.
+  template <class Dense, class System>
+  bool StepWithin(Dense& dense, System& system, double tb) {
+    const double t = dense.current_time();
+    if (t + dense.current_time_step() > tb) {
+      dense.initialize(dense.current_state(), t, tb - t);
+    }
+    const auto [t_old, t_new] = dense.do_step(system);
+    return CheckStep(dense.current_state(), t_new, t_new - t_old);
+  }
+
   template <class Dense>
   bool AdvanceDopri(Dense& dense, State& xs, double ta, double tb) {
     auto system = [this](const State& x, State& dx, double time) {
@@ -308,15 +320,13 @@ class Run {
     while (SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb)) {
       const double t_log = NextLogTime();
       while (dense.current_time() < t_log) {
-        const auto [t_old, t_new] = dense.do_step(system);
-        if (!CheckStep(dense.current_state(), t_new, t_new - t_old)) return false;
+        if (!StepWithin(dense, system, tb)) return false;
       }
       dense.calc_state(t_log, x_log);
       if (!Log(x_log, t_log)) return false;
     }
-    while (dense.current_time() < tb) {
-      const auto [t_old, t_new] = dense.do_step(system);
-      if (!CheckStep(dense.current_state(), t_new, t_new - t_old)) return false;
+    while (dense.current_time() < tb && !Near(dense.current_time(), tb)) {
+      if (!StepWithin(dense, system, tb)) return false;
     }
     dense.calc_state(tb, xs);
     return true;

@@ -10,6 +10,7 @@
 #include "suspsim/figures.h"
 #include "suspsim/output.h"
 #include "suspsim/paper.h"
+#include "suspsim/scenario_io.h"
 
 namespace suspsim::cli {
 
@@ -67,6 +68,7 @@ int Paper(const PaperOptions& o) {
                           TrajectoryCsv(c.result.trajectory, scenario.heave_envelope,
                                         scenario.pitch_envelope));
     }
+    WriteFileAtomically(out / "scenario.toml", SaveScenarioToString(scenario));
     WriteFileAtomically(out / "summary.csv", PaperSummaryCsv(cases));
     WriteFileAtomically(out / "summary.md", PaperSummaryMarkdown(cases, scenario));
     WriteFileAtomically(out / "summary.json", PaperSummaryJson(cases, scenario));

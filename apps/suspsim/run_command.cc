@@ -85,7 +85,10 @@ Scenario BuildRunScenario(const RunOptions& o) {
 
 void PrintReport(const RunReport& r) {
   fmt::print("{} / {} / fault {}: {} at t = {:.3f} s ({} steps, {:.1f} ms)\n", r.scenario,
-             r.controller, r.fault_enabled ? "on" : "off",
+             r.controller,
+             !r.fault_enabled               ? "off"
+             : r.controller == "passive" ? "on (no actuator: no effect)"
+                                         : "on",
              TerminationName(r.status.reason), r.status.t_s, r.status.steps,
              1e3 * r.wall_time_s);
   fmt::print("{:>8} {:>12} {:>12} {:>14} {:>14} {:>8} {:>8} {:>8} {:>8}\n", "window",
@@ -123,15 +126,27 @@ int Run(const RunOptions& o) {
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   report.scenario = scenario.name;
   report.controller = std::string(ControllerName(scenario.controller.kind));
-  report.fault_enabled = !scenario.faults.empty() &&
-                         scenario.controller.kind != ControllerKind::kPassive;
+  report.fault_enabled = !scenario.faults.empty();
   report.scenario_toml = SaveScenarioToString(scenario);
+  report.provenance = scenario.provenance;
 
-  for (const EnvelopeEpisode& e : report.envelope_exits) {
+  // The first episodes on stderr; all of them are in summary.json.
+  constexpr std::size_t kEpisodesShown = 5;
+  const auto& exits = report.envelope_exits;
+  for (std::size_t i = 0; i < exits.size() && i < kEpisodesShown; ++i) {
+    const EnvelopeEpisode& e = exits[i];
     fmt::print(stderr,
                "suspsim run: {} error left the performance envelope from t = {:.3f} s to "
                "{:.3f} s (worst |e| - bound = {:.4g}, |e|/bound = {:.3f})\n",
                e.channel, e.start_s, e.end_s, e.worst_excess, e.worst_ratio);
+  }
+  if (exits.size() > kEpisodesShown) {
+    double worst = 0.0;
+    for (const EnvelopeEpisode& e : exits) worst = std::max(worst, e.worst_ratio);
+    fmt::print(stderr,
+               "suspsim run: ... {} envelope exits in all, worst |e|/bound = {:.3f} (--out lists "
+               "every episode in summary.json)\n",
+               exits.size(), worst);
   }
   if (!result.status.ok()) {
     fmt::print(stderr, "suspsim run: simulation stopped early: {}\n", result.status.message);

@@ -11,7 +11,8 @@
 
 namespace suspsim {
 
-/// A closed time window [start, end] over which metrics are taken.
+/// A time window [start, end) over which metrics are taken; the last sample of the horizon is
+/// included when the window ends there (so "0-15s" covers all 15001 samples).
 struct TimeWindow {
   std::string name;  ///< e.g. "0-15s"
   double start_s{0.0};
@@ -40,7 +41,8 @@ struct WindowMetrics {
   double we_rms_pitch_ddot_rad_per_s2{};
 };
 
-/// Metrics over the samples with start <= t <= end. Peaks are of absolute values.
+/// Metrics over the samples with start <= t < end (and the horizon's last sample when end is
+/// the horizon). Peaks are of absolute values.
 WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindow& window);
 
 /// One excursion of an error to or beyond beta * delta(t) (the transform is undefined there).

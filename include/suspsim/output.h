@@ -5,6 +5,7 @@
 /// never leaves a half-written file.
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -34,6 +35,9 @@ struct RunReport {
   std::vector<EnvelopeEpisode> envelope_exits;
   double wall_time_s{0.0};
   std::string scenario_toml;  ///< the resolved scenario, when available
+  /// Where each value comes from (dotted key -> paper | assumed | measured), repeated from the
+  /// scenario so that a reader sees which numbers the paper gave.
+  std::map<std::string, std::string> provenance;
 };
 
 /// Metrics, status and envelope exits of `result` over `windows`.

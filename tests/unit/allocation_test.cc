@@ -90,7 +90,7 @@ std::vector<ControllerKind> AllKinds() {
 TEST(AllocationTest, ControllerComputeDoesNotAllocate) {
   const Scenario paper = BuiltinScenario("paper");
   const std::vector<ControllerKind> kinds = AllKinds();
-  ASSERT_EQ(kinds.size(), 5U);
+  ASSERT_GE(kinds.size(), 5U);  // the paper's five, and any added since
   for (const ControllerKind kind : kinds) {
     ControllerConfig config = paper.controller;
     config.kind = kind;

@@ -842,7 +842,8 @@ TEST(ErrataE7, SummedRtfHidesWheelLiftOff) {
   EXPECT_NEAR(front, 0.91, 0.02);
   EXPECT_LT(correlation, -0.99);
   const WindowMetrics m = ComputeWindowMetrics(tr, {"2-15s", 2.0, 15.0});
-  EXPECT_GT(m.liftoff_time_rear_s, 0.5);  // the wheel would leave the ground every period
+  EXPECT_NEAR(m.liftoff_time_rear_s, 2.91, 0.05);  // of 13 s: the wheel leaves the ground every period
+  EXPECT_EQ(m.liftoff_time_front_s, 0.0);
   // per-wheel normalisation with the true static loads: 8338.5 N front, 6867 N rear
   const WheelForces w = StaticWheelLoads(PaperScenario().truth);
   EXPECT_NEAR(w.front_N, (1350.0 * 1.5 / 2.7 + 100.0) * 9.81, 1e-9);

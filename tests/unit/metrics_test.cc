@@ -62,23 +62,20 @@ TEST(MetricsTest, RmsAndPeakOfSinusoids) {
   EXPECT_EQ(m.liftoff_time_rear_s, 0.0);
 }
 
-TEST(MetricsTest, WindowsSelectTheirSamplesInclusively) {
-  // z_s = t on a 1 ms grid over 2 s.
+TEST(MetricsTest, WindowsAreHalfOpenExceptAtTheHorizon) {
+  // z_s = t on a 1 ms grid: samples 0.000 ... 2.000 s.
   const Trajectory tr = MakeTrajectory(2000, 1e-3, [](Sample& s, int) { s.x[kZs] = s.t_s; });
   const WindowMetrics m = ComputeWindowMetrics(tr, {"0.5-1s", 0.5, 1.0});
-  EXPECT_EQ(m.num_samples, 501);  // 0.500, 0.501, ..., 1.000
+  EXPECT_EQ(m.num_samples, 500);  // 0.500, 0.501, ..., 0.999: [start, end)
   double sum_sq = 0.0;
-  for (int k = 500; k <= 1000; ++k) sum_sq += std::pow(k * 1e-3, 2);
-  EXPECT_NEAR(m.rms_zs_m, std::sqrt(sum_sq / 501.0), 1e-12);
-  EXPECT_NEAR(m.peak_zs_m, 1.0, 1e-12);  // not 2.0: later samples are outside
+  for (int k = 500; k < 1000; ++k) sum_sq += std::pow(k * 1e-3, 2);
+  EXPECT_NEAR(m.rms_zs_m, std::sqrt(sum_sq / 500.0), 1e-12);
+  EXPECT_NEAR(m.peak_zs_m, 0.999, 1e-12);  // the sample at 1.000 belongs to the next window
 
+  // A window ending at the horizon takes its last sample: 1.500 ... 2.000.
   const WindowMetrics late = ComputeWindowMetrics(tr, {"1.5-2s", 1.5, 2.0});
   EXPECT_EQ(late.num_samples, 501);
   EXPECT_NEAR(late.peak_zs_m, 2.0, 1e-12);
-
-  const WindowMetrics one = ComputeWindowMetrics(tr, {"point", 0.25, 0.25});
-  EXPECT_EQ(one.num_samples, 1);
-  EXPECT_NEAR(one.rms_zs_m, 0.25, 1e-12);
 
   const WindowMetrics none = ComputeWindowMetrics(tr, {"after", 3.0, 4.0});
   EXPECT_EQ(none.num_samples, 0);

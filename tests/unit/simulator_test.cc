@@ -280,11 +280,11 @@ TEST(SimulatorTest, NonFiniteRoadIsReportedByDormandPrince) {
   std::cout << "[          ] infinite road velocity: " << TerminationName(r.status.reason)
             << " at t = " << r.status.t_s << " s after " << r.trajectory.samples.size()
             << " sample(s): " << r.status.message << "\n";
-  EXPECT_NE(r.status.reason, Termination::kReachedEnd);
-  EXPECT_TRUE(r.status.reason == Termination::kNonFinite ||
-              r.status.reason == Termination::kStepSizeCollapse)
-      << TerminationName(r.status.reason) << ": " << r.status.message;
-  EXPECT_GE(r.status.t_s, 0.0);
+  // Measured: non_finite at t = 1e-4 s (the first step), with the finite t = 0 sample kept.
+  EXPECT_EQ(r.status.reason, Termination::kNonFinite) << r.status.message;
+  ASSERT_EQ(r.trajectory.samples.size(), 1U);
+  EXPECT_EQ(r.trajectory.samples[0].t_s, 0.0);
+  EXPECT_GT(r.status.t_s, 0.0);
   EXPECT_LE(r.status.t_s, 1.0);
   for (const Sample& x : r.trajectory.samples) {
     for (double v : x.x) ASSERT_TRUE(std::isfinite(v)) << "t = " << x.t_s;
