@@ -9,7 +9,7 @@
 namespace suspsim {
 namespace {
 
-constexpr std::array<ControllerInfo, 5> kCatalogue{{
+constexpr std::array<ControllerInfo, 6> kCatalogue{{
     {ControllerKind::kPassive, "passive", "no actuator: F_v* = F_psi* = 0, faults do not apply"},
     {ControllerKind::kBackstepping, "backstepping",
      "two-step backstepping on e = (z_s, psi), error poles -40.05 and -59.95 (errata C)"},
@@ -19,6 +19,8 @@ constexpr std::array<ControllerInfo, 5> kCatalogue{{
      "the paper's adaptive fuzzy PPF law (30)-(31), (39)-(40) as printed, E3 fixed"},
     {ControllerKind::kAfppf, "afppf",
      "the adaptive fuzzy PPF law re-derived with consistent units (errata C)"},
+    {ControllerKind::kAfppfFtc, "afppf-ftc",
+     "fault-tolerant PPF backstepping with an observer of the lumped unknown force (issue 9)"},
 }};
 
 }  // namespace
@@ -35,6 +37,8 @@ AnyController MakeController(const ControllerConfig& config, const HalfCarParams
       return AdaptiveFuzzyPpf(AfppfLaw::kPrinted, config.afppf, nominal);
     case ControllerKind::kAfppf:
       return AdaptiveFuzzyPpf(AfppfLaw::kConsistent, config.afppf, nominal);
+    case ControllerKind::kAfppfFtc:
+      return AfppfFtc(config.afppf_ftc, nominal);
   }
   throw std::invalid_argument(
       fmt::format("controller kind = {}: not a ControllerKind", static_cast<int>(config.kind)));

@@ -33,6 +33,21 @@ std::vector<GainRef> Gains(ControllerConfig& c) {
               {"rho_v", &c.afppf.rho_v},
               {"zeta_psi", &c.afppf.zeta_psi},
               {"rho_psi", &c.afppf.rho_psi}};
+    case ControllerKind::kAfppfFtc:
+      return {{"k1", &c.afppf_ftc.k1_per_s},
+              {"k2", &c.afppf_ftc.k2_per_s},
+              {"omega_b_heave", &c.afppf_ftc.barrier_rate_heave_per_s},
+              {"omega_b_pitch", &c.afppf_ftc.barrier_rate_pitch_per_s},
+              {"omega_o", &c.afppf_ftc.observer_bandwidth_per_s},
+              {"gamma_f_heave", &c.afppf_ftc.fuzzy_rate_heave_per_s2},
+              {"gamma_f_pitch", &c.afppf_ftc.fuzzy_rate_pitch_per_s2},
+              {"sigma_f", &c.afppf_ftc.fuzzy_leakage_per_s},
+              {"omega_x", &c.afppf_ftc.fuzzy_rate_scale_per_s},
+              {"gamma_mu_heave", &c.afppf_ftc.mu_rate_heave},
+              {"gamma_mu_pitch", &c.afppf_ftc.mu_rate_pitch},
+              {"gamma_phi_heave", &c.afppf_ftc.bias_rate_heave},
+              {"gamma_phi_pitch", &c.afppf_ftc.bias_rate_pitch},
+              {"mu_min", &c.afppf_ftc.mu_min}};
   }
   return {};
 }

@@ -43,11 +43,16 @@ Scenario MakePaperScenario() {
                       {"5-10s", 5.0, 10.0},
                       {"5.5-10s", 5.5, 10.0}};
   // Provenance: the paper's own value unless paper-scenario.md marks it assumed (ideal
-  // actuators and sensors are the paper's). Solver settings, metric windows, the noise seed
-  // and the eta clamp are numerical choices and carry no tag.
+  // actuators and sensors are the paper's). Solver settings, metric windows, the noise seed,
+  // the eta clamp and the gains of controllers the paper does not have carry no tag.
+  const auto is_paper_controller = [](const std::string& key) {
+    return key.starts_with("controller.backstepping.") ||
+           key.starts_with("controller.back_ppf.") || key.starts_with("controller.afppf.");
+  };
   for (const std::string& key : ScenarioNumericKeys(s)) {
     if (key.starts_with("simulation.") || key.starts_with("metrics.") ||
-        key == "sensors.seed" || key.ends_with(".eta_clamp_fraction")) {
+        key == "sensors.seed" || key.ends_with(".eta_clamp_fraction") ||
+        (key.starts_with("controller.") && !is_paper_controller(key))) {
       continue;
     }
     s.provenance[key] = key.starts_with("initial_state.") ? "assumed" : "paper";

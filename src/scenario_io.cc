@@ -43,6 +43,7 @@ static_assert(sizeof(BacksteppingPpfGains) == 14 * sizeof(double),
               "update VisitFields(BacksteppingPpfGains)");
 static_assert(sizeof(AdaptiveFuzzyPpfGains) == 20 * sizeof(double),
               "update VisitFields(AdaptiveFuzzyPpfGains)");
+static_assert(sizeof(AfppfFtcGains) == 26 * sizeof(double), "update VisitFields(AfppfFtcGains)");
 static_assert(sizeof(SimulationConfig) == 10 * sizeof(double),
               "update VisitFields(SimulationConfig)");
 static_assert(sizeof(ActuatorConfig) == 3 * sizeof(double), "update VisitFields(ActuatorConfig)");

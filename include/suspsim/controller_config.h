@@ -8,13 +8,15 @@
 #include <variant>
 
 #include "suspsim/controllers/adaptive_fuzzy_ppf.h"
+#include "suspsim/controllers/afppf_ftc.h"
 #include "suspsim/controllers/backstepping.h"
 #include "suspsim/controllers/backstepping_ppf.h"
 #include "suspsim/controllers/passive.h"
 
 namespace suspsim {
 
-enum class ControllerKind { kPassive, kBackstepping, kBacksteppingPpf, kAfppfPrinted, kAfppf };
+enum class ControllerKind { kPassive, kBackstepping, kBacksteppingPpf, kAfppfPrinted, kAfppf,
+                            kAfppfFtc };
 
 /// Every controller's gains; only those of `kind` are used.
 struct ControllerConfig {
@@ -22,10 +24,11 @@ struct ControllerConfig {
   BacksteppingGains backstepping;
   BacksteppingPpfGains backstepping_ppf;
   AdaptiveFuzzyPpfGains afppf;
+  AfppfFtcGains afppf_ftc;
   bool operator==(const ControllerConfig&) const = default;
 };
 
-using AnyController = std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf>;
+using AnyController = std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf, AfppfFtc>;
 
 /// Builds the controller from NOMINAL parameters; throws std::invalid_argument on bad gains.
 AnyController MakeController(const ControllerConfig& config, const HalfCarParams& nominal);
@@ -35,7 +38,8 @@ struct ControllerInfo {
   std::string_view name;         ///< CLI name, e.g. "back-ppf"
   std::string_view description;  ///< one line
 };
-/// The five controllers in CLI order: passive, backstepping, back-ppf, afppf-printed, afppf.
+/// The six controllers in CLI order: passive, backstepping, back-ppf, afppf-printed, afppf,
+/// afppf-ftc.
 std::span<const ControllerInfo> ControllerCatalogue() noexcept;
 /// Throws std::invalid_argument listing the allowed names.
 ControllerKind ParseControllerKind(std::string_view name);

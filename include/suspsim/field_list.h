@@ -56,12 +56,13 @@ inline constexpr std::array<NamedValue<IntegratorKind>, 2> kIntegratorNames{{
 }};
 
 /// Must match ControllerCatalogue() (checked by a unit test).
-inline constexpr std::array<NamedValue<ControllerKind>, 5> kControllerKindNames{{
+inline constexpr std::array<NamedValue<ControllerKind>, 6> kControllerKindNames{{
     {ControllerKind::kPassive, "passive"},
     {ControllerKind::kBackstepping, "backstepping"},
     {ControllerKind::kBacksteppingPpf, "back-ppf"},
     {ControllerKind::kAfppfPrinted, "afppf-printed"},
     {ControllerKind::kAfppf, "afppf"},
+    {ControllerKind::kAfppfFtc, "afppf-ftc"},
 }};
 
 inline constexpr std::array<NamedValue<char>, 8> kIso8608ClassNames{{
@@ -217,12 +218,33 @@ void VisitFields(AdaptiveFuzzyPpfGains& g, V& v) {
 }
 
 template <class V>
+void VisitFields(AfppfFtcGains& g, V& v) {
+  v.Number("k1_per_s", g.k1_per_s);
+  v.Number("k2_per_s", g.k2_per_s);
+  v.Number("barrier_rate_heave_per_s", g.barrier_rate_heave_per_s);
+  v.Number("barrier_rate_pitch_per_s", g.barrier_rate_pitch_per_s);
+  v.Number("observer_bandwidth_per_s", g.observer_bandwidth_per_s);
+  v.Number("fuzzy_rate_heave_per_s2", g.fuzzy_rate_heave_per_s2);
+  v.Number("fuzzy_rate_pitch_per_s2", g.fuzzy_rate_pitch_per_s2);
+  v.Number("fuzzy_leakage_per_s", g.fuzzy_leakage_per_s);
+  v.Number("fuzzy_rate_scale_per_s", g.fuzzy_rate_scale_per_s);
+  v.Number("mu_rate_heave", g.mu_rate_heave);
+  v.Number("mu_rate_pitch", g.mu_rate_pitch);
+  v.Number("bias_rate_heave", g.bias_rate_heave);
+  v.Number("bias_rate_pitch", g.bias_rate_pitch);
+  v.Number("mu_min", g.mu_min);
+  v.Table("heave", g.heave);
+  v.Table("pitch", g.pitch);
+}
+
+template <class V>
 void VisitFields(ControllerConfig& c, V& v) {
   v.Choice("kind", c.kind, std::span<const NamedValue<ControllerKind>>(kControllerKindNames),
            FieldNeed::kRequired);
   v.Table("backstepping", c.backstepping);
   v.Table("back_ppf", c.backstepping_ppf);
   v.Table("afppf", c.afppf);
+  v.Table("afppf_ftc", c.afppf_ftc);
 }
 
 // ---- simulation, metrics ----------------------------------------------------------------

@@ -65,7 +65,7 @@ std::map<std::string, std::vector<double>> ReadGolden() {
 
 void ExpectMatchesGolden(const std::vector<PaperCase>& cases, const char* label) {
   const auto golden = ReadGolden();
-  ASSERT_EQ(golden.size(), 40u) << "10 cases x 4 windows";
+  ASSERT_EQ(golden.size(), 48u) << "12 cases x 4 windows";
   for (const PaperCase& c : cases) {
     ASSERT_TRUE(c.result.status.ok()) << c.result.status.message;
     for (const WindowMetrics& m : c.report.windows) {

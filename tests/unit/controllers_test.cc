@@ -550,10 +550,11 @@ TEST(ControllersTest, CatalogueNamesAndParsing) {
     EXPECT_EQ(ParseControllerKind(info.name), info.kind);
     EXPECT_EQ(ControllerName(info.kind), info.name);
   }
-  EXPECT_THAT(names, ElementsAre("passive", "backstepping", "back-ppf", "afppf-printed", "afppf"));
+  EXPECT_THAT(names, ElementsAre("passive", "backstepping", "back-ppf", "afppf-printed", "afppf",
+                                 "afppf-ftc"));
   const std::string message = ThrowMessage([] { ParseControllerKind("lqr"); });
   EXPECT_THAT(message, HasSubstr("'lqr'"));
-  EXPECT_THAT(message, HasSubstr("passive, backstepping, back-ppf, afppf-printed, afppf"));
+  EXPECT_THAT(message, HasSubstr("passive, backstepping, back-ppf, afppf-printed, afppf, afppf-ftc"));
 
   ControllerConfig config;
   config.kind = ControllerKind::kAfppfPrinted;

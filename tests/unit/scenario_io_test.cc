@@ -259,6 +259,12 @@ TEST(ScenarioIo, PaperProvenanceFollowsTheSpec) {
   EXPECT_EQ(p.at("initial_state.z_s_m"), "assumed");
   EXPECT_FALSE(p.contains("simulation.relative_tolerance"));
   EXPECT_FALSE(p.contains("envelope.heave.eta_clamp_fraction"));
+  for (const auto& [key, source] : p) {  // only the paper's controllers have paper gains
+    if (!key.starts_with("controller.")) continue;
+    EXPECT_TRUE(key.starts_with("controller.backstepping.") ||
+                key.starts_with("controller.back_ppf.") || key.starts_with("controller.afppf."))
+        << key;
+  }
 }
 
 TEST(ScenarioIo, ProvenanceOfRemovedValuesIsDropped) {

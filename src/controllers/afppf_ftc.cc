@@ -1,0 +1,195 @@
+#include "suspsim/controllers/afppf_ftc.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace suspsim {
+namespace {
+
+constexpr std::array<std::string_view, 10> kSignalNames{
+    "z1",      "z2",      "s1_m_per_s",      "s2_rad_per_s",      "d_hat1_m_per_s2",
+    "d_hat2_rad_per_s2", "mu_hat1", "mu_hat2", "fuzzy1_m_per_s2", "fuzzy2_rad_per_s2"};
+
+constexpr std::array<std::string_view, 2 * AfppfFtc::kChannelStates> kStateNames{
+    "p1", "mu_dev1", "phi_hat1", "theta1_01", "theta1_02", "theta1_03",
+    "theta1_04", "theta1_05", "theta1_06", "theta1_07", "theta1_08", "theta1_09",
+    "theta1_10", "theta1_11", "theta1_12", "theta1_13", "theta1_14", "theta1_15",
+    "theta1_16", "theta1_17", "theta1_18", "theta1_19", "theta1_20", "theta1_21",
+    "theta1_22", "theta1_23", "theta1_24", "theta1_25", "p2", "mu_dev2",
+    "phi_hat2", "theta2_01", "theta2_02", "theta2_03", "theta2_04", "theta2_05",
+    "theta2_06", "theta2_07", "theta2_08", "theta2_09", "theta2_10", "theta2_11",
+    "theta2_12", "theta2_13", "theta2_14", "theta2_15", "theta2_16", "theta2_17",
+    "theta2_18", "theta2_19", "theta2_20", "theta2_21", "theta2_22", "theta2_23",
+    "theta2_24", "theta2_25"};
+
+void RequirePositive(double value, const char* field) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    throw std::invalid_argument(fmt::format("{} = {}: must be finite and > 0", field, value));
+  }
+}
+
+void RequireNonNegative(double value, const char* field) {
+  if (!std::isfinite(value) || value < 0.0) {
+    throw std::invalid_argument(fmt::format("{} = {}: must be finite and >= 0", field, value));
+  }
+}
+
+/// Gains of one channel.
+struct ChannelGains {
+  double k1, k2, barrier_weight, omega_o, fuzzy_rate, fuzzy_leakage, rate_scale, mu_rate, bias_rate, mu_min;
+};
+
+struct ChannelLaw {
+  double command{};  ///< F* (N or N m)
+  double s{};
+  double d_hat{};
+  double mu_hat{};
+  double fuzzy{};
+};
+
+/// One channel. `load` is SF (heave) or -M_s (pitch), `inertia` the nominal m or I, `v` the
+/// measured (unclamped) error rate. x points at the channel's kChannelStates values.
+ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env,
+                      const FuzzyRuleBase& rules, const ChannelGains& g, double v, double load,
+                      double inertia, const double* x, double* x_dot) noexcept {
+  // 1. PPF backstepping core (Back-PPF, errata C)
+  const double rate = te.delta.delta_dot / te.delta.delta;
+  const double alpha = te.e * rate - g.k1 * te.z / te.zeta;
+  const double s = te.e_dot - alpha;
+  const double alpha_dot = te.r - g.k1 * (te.w - te.z * te.zeta_dot / (te.zeta * te.zeta));
+  // V = z^2/2 + c_s s^2/2 with c_s = (zeta_inf/omega_b)^2: the cross term is zeta z/c_s
+  const double a_ppf = alpha_dot - g.barrier_weight * te.zeta * te.z - g.k2 * s;
+
+  // 3. fuzzy term on inputs normalised by the envelope: eta/beta and eta_dot/omega_x
+  const double beta = 0.5 * (env.beta_lower + env.beta_upper);
+  const std::array<double, 2> x_fuzzy{te.eta / beta, te.w / te.delta.delta / g.rate_scale};
+  std::array<double, AfppfFtc::kRules> basis{};
+  EvaluateBasis(rules, x_fuzzy.data(), basis.data());
+  const double* theta = x + AfppfFtc::kTheta;
+  double fuzzy = 0.0;
+  for (int j = 0; j < AfppfFtc::kRules; ++j) fuzzy += theta[j] * basis[static_cast<std::size_t>(j)];
+
+  // 2. disturbance observer: d_hat = p + L v, p_dot = -L (d_hat + a_cmd), so that
+  //    d_hat_dot = L (d - d_hat) with d = v_dot - a_cmd the lumped unknown acceleration
+  const bool observer = g.omega_o > 0.0;
+  const double d_hat = observer ? x[AfppfFtc::kP] + g.omega_o * v : 0.0;
+
+  // command: a_cmd = a_ppf - d_hat - f_hat, F_des = l + J a_cmd, F* = (F_des - phi_hat)/mu_hat
+  const double a_cmd = a_ppf - d_hat - fuzzy;
+  const double f_des = load + inertia * a_cmd;
+  // the state holds mu_hat - 1 (0 at rest, so that every controller starts from a zero state)
+  const double mu_hat = std::clamp(1.0 + x[AfppfFtc::kMuDev], g.mu_min, 1.0);
+  const double phi_hat = x[AfppfFtc::kPhiHat];
+  const double command = (f_des - phi_hat) / mu_hat;
+  x_dot[AfppfFtc::kP] = observer ? -g.omega_o * (d_hat + a_cmd) : 0.0;
+
+  // 4. effectiveness (projection onto [mu_min, 1]) and bias
+  double mu_rate = g.mu_rate * s * command / inertia;
+  const double mu_state = 1.0 + x[AfppfFtc::kMuDev];
+  if ((mu_state <= g.mu_min && mu_rate < 0.0) || (mu_state >= 1.0 && mu_rate > 0.0)) {
+    mu_rate = 0.0;
+  }
+  x_dot[AfppfFtc::kMuDev] = mu_rate;
+  x_dot[AfppfFtc::kPhiHat] = g.bias_rate * s / inertia;
+
+  // fuzzy adaptation theta_dot = gamma_f s S - sigma_f theta (sigma_f: leakage rate, 1/s)
+  double* theta_dot = x_dot + AfppfFtc::kTheta;
+  for (int j = 0; j < AfppfFtc::kRules; ++j) {
+    theta_dot[j] =
+        g.fuzzy_rate * s * basis[static_cast<std::size_t>(j)] - g.fuzzy_leakage * theta[j];
+  }
+  return {.command = command, .s = s, .d_hat = d_hat, .mu_hat = mu_hat, .fuzzy = fuzzy};
+}
+
+/// 1/c_s = (omega_b/zeta_inf)^2, zeta_inf = 1/(beta delta_inf) the slope of z at e = 0 for
+/// t -> inf (beta: the mean of the two bounds)
+double BarrierWeight(const PerformanceEnvelope& env, double omega_b) {
+  const double zeta_inf = 1.0 / (0.5 * (env.beta_lower + env.beta_upper) * env.delta.delta_inf);
+  return (omega_b / zeta_inf) * (omega_b / zeta_inf);
+}
+
+FuzzyRuleBase FtcRuleBase() {
+  constexpr std::array<double, 5> kCentres{-1.0, -0.5, 0.0, 0.5, 1.0};
+  return GridRuleBase(2, kCentres.data(), static_cast<int>(kCentres.size()), 0.25);
+}
+
+}  // namespace
+
+void Validate(const AfppfFtcGains& gains) {
+  RequirePositive(gains.k1_per_s, "k1_per_s");
+  RequirePositive(gains.k2_per_s, "k2_per_s");
+  RequirePositive(gains.barrier_rate_heave_per_s, "barrier_rate_heave_per_s");
+  RequirePositive(gains.barrier_rate_pitch_per_s, "barrier_rate_pitch_per_s");
+  RequireNonNegative(gains.observer_bandwidth_per_s, "observer_bandwidth_per_s");
+  if (gains.observer_bandwidth_per_s > 500.0) {
+    throw std::invalid_argument(fmt::format(
+        "observer_bandwidth_per_s = {}: must be <= 500 (the observer pole is at -omega_o)",
+        gains.observer_bandwidth_per_s));
+  }
+  RequireNonNegative(gains.fuzzy_rate_heave_per_s2, "fuzzy_rate_heave_per_s2");
+  RequireNonNegative(gains.fuzzy_rate_pitch_per_s2, "fuzzy_rate_pitch_per_s2");
+  RequireNonNegative(gains.fuzzy_leakage_per_s, "fuzzy_leakage_per_s");
+  RequirePositive(gains.fuzzy_rate_scale_per_s, "fuzzy_rate_scale_per_s");
+  RequireNonNegative(gains.mu_rate_heave, "mu_rate_heave");
+  RequireNonNegative(gains.mu_rate_pitch, "mu_rate_pitch");
+  RequireNonNegative(gains.bias_rate_heave, "bias_rate_heave");
+  RequireNonNegative(gains.bias_rate_pitch, "bias_rate_pitch");
+  if (!(gains.mu_min > 0.0 && gains.mu_min <= 1.0)) {
+    throw std::invalid_argument(
+        fmt::format("mu_min = {}: must be in (0, 1]", gains.mu_min));
+  }
+  Validate(gains.heave, "heave");
+  Validate(gains.pitch, "pitch");
+}
+
+AfppfFtc::AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal)
+    : gains_(gains), nominal_(nominal), rules_(FtcRuleBase()) {
+  Validate(gains_);
+  Validate(nominal_);
+}
+
+AfppfFtc::State AfppfFtc::InitialState() const noexcept {
+  return {};
+}
+
+ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s,
+                                State& s_dot) const noexcept {
+  const TransformedError heave = TransformError(gains_.heave, y.t_s, y.x[kZs], y.x[kZsDot]);
+  const TransformedError pitch = TransformError(gains_.pitch, y.t_s, y.x[kPitch], y.x[kPitchDot]);
+  const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
+
+  const ChannelGains g1{gains_.k1_per_s,        gains_.k2_per_s, BarrierWeight(gains_.heave, gains_.barrier_rate_heave_per_s),
+                        gains_.observer_bandwidth_per_s, gains_.fuzzy_rate_heave_per_s2,
+                        gains_.fuzzy_leakage_per_s,      gains_.fuzzy_rate_scale_per_s,
+                        gains_.mu_rate_heave,            gains_.bias_rate_heave,
+                        gains_.mu_min};
+  const ChannelGains g2{gains_.k1_per_s,        gains_.k2_per_s, BarrierWeight(gains_.pitch, gains_.barrier_rate_pitch_per_s),
+                        gains_.observer_bandwidth_per_s, gains_.fuzzy_rate_pitch_per_s2,
+                        gains_.fuzzy_leakage_per_s,      gains_.fuzzy_rate_scale_per_s,
+                        gains_.mu_rate_pitch,            gains_.bias_rate_pitch,
+                        gains_.mu_min};
+  const ChannelLaw law1 = FtcChannel(heave, gains_.heave, rules_, g1, y.x[kZsDot], loads.heave_N,
+                                     nominal_.sprung_mass_kg, s.data(), s_dot.data());
+  const ChannelLaw law2 =
+      FtcChannel(pitch, gains_.pitch, rules_, g2, y.x[kPitchDot], -loads.pitch_Nm,
+                 nominal_.pitch_inertia_kg_m2, s.data() + kChannelStates,
+                 s_dot.data() + kChannelStates);
+
+  ControlOutput out;
+  out.command.heave_N = law1.command;
+  out.command.pitch_Nm = law2.command;
+  out.signals = {heave.z,    pitch.z,    law1.s,     law2.s,     law1.d_hat,
+                 law2.d_hat, law1.mu_hat, law2.mu_hat, law1.fuzzy, law2.fuzzy};
+  out.clamped_heave = heave.clamped;
+  out.clamped_pitch = pitch.clamped;
+  return out;
+}
+
+std::span<const std::string_view> AfppfFtc::SignalNames() const noexcept { return kSignalNames; }
+
+std::span<const std::string_view> AfppfFtc::StateNames() const noexcept { return kStateNames; }
+
+}  // namespace suspsim
