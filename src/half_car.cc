@@ -1,4 +1,5 @@
 #include "suspsim/half_car.h"
+#include "require.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -8,19 +9,10 @@
 namespace suspsim {
 namespace {
 
-void RequirePositive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(
-        fmt::format("{} = {}: must be finite and > 0", field, value));
-  }
-}
+using detail::RequireNonNegative;
+using detail::RequirePositive;
 
-void RequireNonNegative(double value, const char* field) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(
-        fmt::format("{} = {}: must be finite and >= 0", field, value));
-  }
-}
+
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "suspsim/controllers/adaptive_fuzzy_ppf.h"
+#include "../require.h"
 
 #include <fmt/format.h>
 
@@ -8,6 +9,9 @@
 namespace suspsim {
 namespace {
 
+using detail::RequireNonNegative;
+using detail::RequirePositive;
+
 constexpr std::array<std::string_view, 10> kSignalNames{
     "z1",   "z2",           "h1_per_s",       "h2_per_s", "eta1",
     "eta2", "theta_v_norm", "theta_psi_norm", "fuzzy_v",  "fuzzy_psi"};
@@ -16,17 +20,7 @@ constexpr std::array<std::string_view, AdaptiveFuzzyPpf::kRules * 2> kStateNames
     "theta_v_1",   "theta_v_2",   "theta_v_3",   "theta_v_4",   "theta_v_5",
     "theta_psi_1", "theta_psi_2", "theta_psi_3", "theta_psi_4", "theta_psi_5"};
 
-void RequirePositive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and > 0", field, value));
-  }
-}
 
-void RequireNonNegative(double value, const char* field) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and >= 0", field, value));
-  }
-}
 
 using Basis = std::array<double, AdaptiveFuzzyPpf::kRules>;
 

@@ -1,4 +1,5 @@
 #include "suspsim/controllers/afppf_ftc.h"
+#include "../require.h"
 
 #include <fmt/format.h>
 
@@ -8,6 +9,9 @@
 
 namespace suspsim {
 namespace {
+
+using detail::RequireNonNegative;
+using detail::RequirePositive;
 
 constexpr std::array<std::string_view, 10> kSignalNames{
     "z1",      "z2",      "s1_m_per_s",      "s2_rad_per_s",      "d_hat1_m_per_s2",
@@ -25,17 +29,7 @@ constexpr std::array<std::string_view, 2 * AfppfFtc::kChannelStates> kStateNames
     "theta2_18", "theta2_19", "theta2_20", "theta2_21", "theta2_22", "theta2_23",
     "theta2_24", "theta2_25"};
 
-void RequirePositive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and > 0", field, value));
-  }
-}
 
-void RequireNonNegative(double value, const char* field) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and >= 0", field, value));
-  }
-}
 
 /// Gains of one channel.
 struct ChannelGains {

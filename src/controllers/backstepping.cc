@@ -1,4 +1,5 @@
 #include "suspsim/controllers/backstepping.h"
+#include "../require.h"
 
 #include <fmt/format.h>
 
@@ -8,13 +9,11 @@
 namespace suspsim {
 namespace {
 
+using detail::RequireNonNegative;
+using detail::RequirePositive;
+
 constexpr std::array<std::string_view, 4> kSignalNames{"s1_m_per_s", "s2_rad_per_s", "v1", "v2"};
 
-void RequirePositive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and > 0", field, value));
-  }
-}
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "suspsim/controllers/backstepping_ppf.h"
+#include "../require.h"
 
 #include <fmt/format.h>
 
@@ -8,15 +9,13 @@
 namespace suspsim {
 namespace {
 
+using detail::RequireNonNegative;
+using detail::RequirePositive;
+
 constexpr std::array<std::string_view, 10> kSignalNames{
     "z1", "z2",   "s1_m_per_s", "s2_rad_per_s", "v1",
     "v2", "eta1", "eta2",       "zeta1_per_m",  "zeta2_per_rad"};
 
-void RequirePositive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and > 0", field, value));
-  }
-}
 
 /// One channel of Back-PPF: the error acceleration and the logged signals.
 struct ChannelLaw {
