@@ -4,5 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release
-cmake --build --preset release
+cmake --build --preset release --target suspsim_cli   # the CLI only: tests are scripts/test.sh
 build/release/suspsim paper --out "${1:-paper-out}"
