@@ -103,8 +103,8 @@ int Paper(const PaperOptions& o) {
   }
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) {
-    fmt::print("suspsim paper: 10 simulations in {:.2f} s, everything in {:.2f} s; wrote {}\n",
-               sim_s, total_s, out.string());
+    fmt::print("suspsim paper: {} simulations in {:.2f} s, everything in {:.2f} s; wrote {}\n",
+               cases.size(), sim_s, total_s, out.string());
   }
   bool all_ok = true;
   for (const PaperCase& c : cases) all_ok = all_ok && c.result.status.ok();
