@@ -47,4 +47,18 @@ struct PaperOptions {
 void AddPaperOptions(CLI::App& cmd, PaperOptions& options);
 int Paper(const PaperOptions& options);
 
+struct SweepOptions {
+  std::string study_file;
+  std::string out_dir;
+  long draws{0};       // 0: the study's
+  int threads{0};      // 0: all cores
+  bool resume{false};
+  bool no_figures{false};
+  bool quiet{false};
+  long stop_after{0};  // hidden, for tests: stop after this many runs (0: never)
+};
+void AddSweepOptions(CLI::App& cmd, SweepOptions& options);
+/// `suspsim sweep` (apps/suspsim/sweep_command.cc; docs/sweeps.md).
+int Sweep(const SweepOptions& options);
+
 }  // namespace suspsim::cli

@@ -46,6 +46,11 @@ int main(int argc, char** argv) {
       "paper", "Reproduce the paper: every controller, fault off and on, summary and figures");
   suspsim::cli::AddPaperOptions(*paper_cmd, paper);
 
+  suspsim::cli::SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a study: Monte Carlo and grid sweeps over scenario values (docs/sweeps.md)");
+  suspsim::cli::AddSweepOptions(*sweep_cmd, sweep);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -57,5 +62,6 @@ int main(int argc, char** argv) {
   if (*run_cmd) return suspsim::cli::Run(run);
   if (*dump_cmd) return suspsim::cli::Dump(dump_what);
   if (*paper_cmd) return suspsim::cli::Paper(paper);
+  if (*sweep_cmd) return suspsim::cli::Sweep(sweep);
   return suspsim::cli::kExitUsage;
 }

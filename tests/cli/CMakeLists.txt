@@ -117,3 +117,4 @@ set_tests_properties(cli.out_file_unwritable PROPERTIES PASS_REGULAR_EXPRESSION 
                                                         TIMEOUT 60 LABELS cli)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_cli.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)

@@ -1,0 +1,113 @@
+/// @file sweep/engine.cc
+/// One run (every case of the study on the run's scenario) and many runs on a oneTBB task
+/// arena: each of the arena's threads takes the next run index from a shared counter, so runs
+/// start in index order and the load balances itself (runs of 10 ms to 1 s are common).
+
+#include "suspsim/sweep/engine.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/info.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include "suspsim/scenario.h"
+
+namespace suspsim::sweep {
+
+RunResult ExecuteRun(const Study& study, long run) {
+  RunResult result;
+  result.point = DrawRun(study, run);
+  Scenario scenario;
+  std::string invalid_cause;
+  try {
+    scenario = BuildRunScenario(study, result.point);
+  } catch (const std::exception& e) {
+    invalid_cause = e.what();
+  }
+  for (const StudyCase& c : study.cases) {
+    CaseResult r;
+    r.study_case = c;
+    if (!invalid_cause.empty()) {
+      r.status = kStatusInvalid;
+      r.cause = invalid_cause;
+      result.cases.push_back(std::move(r));
+      continue;
+    }
+    try {
+      const Scenario s = CaseScenario(scenario, c);
+      const SimulationResult sim = Simulate(s);
+      r.report = MakeRunReport(sim, s.metric_windows, s.heave_envelope, s.pitch_envelope);
+      r.report.scenario = s.name;
+      r.report.controller = std::string(ControllerName(c.controller));
+      r.report.fault_enabled = c.fault;
+      r.has_report = true;
+      r.t_end_s = sim.status.t_s;
+      const double dt = s.simulation.log_period_s;
+      for (const EnvelopeEpisode& e : r.report.envelope_exits) {
+        (e.channel == "heave" ? r.envelope_exit_heave_s : r.envelope_exit_pitch_s) +=
+            e.end_s - e.start_s + dt;
+        r.envelope_worst_ratio = std::max(r.envelope_worst_ratio, e.worst_ratio);
+      }
+      r.status = std::string(TerminationName(sim.status.reason));
+      if (!sim.status.ok()) r.cause = sim.status.message;
+    } catch (const std::exception& e) {
+      // e.g. gains a controller's constructor rejects
+      r.status = kStatusInvalid;
+      r.cause = e.what();
+      r.has_report = false;
+    }
+    result.cases.push_back(std::move(r));
+  }
+  return result;
+}
+
+SimulationResult SimulateCase(const Study& study, long run, const StudyCase& c,
+                              Scenario* scenario_out) {
+  const Scenario s = CaseScenario(BuildRunScenario(study, DrawRun(study, run)), c);
+  if (scenario_out != nullptr) *scenario_out = s;
+  return Simulate(s);
+}
+
+int EffectiveThreads(int threads) {
+  return threads > 0 ? threads : tbb::info::default_concurrency();
+}
+
+long RunSweep(const Study& study, std::span<const long> runs, int threads, const RunDone& done) {
+  const int n_threads = EffectiveThreads(threads);
+  tbb::task_arena arena(n_threads);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex report_mutex;
+  long reported = 0;
+  auto worker = [&](int) {
+    try {
+      while (!stop.load(std::memory_order_relaxed)) {
+        const std::size_t i = next.fetch_add(1);
+        if (i >= runs.size()) return;
+        RunResult result = ExecuteRun(study, runs[i]);
+        const std::lock_guard lock(report_mutex);
+        if (stop.load()) return;
+        ++reported;
+        if (!done(std::move(result))) stop.store(true);
+      }
+    } catch (...) {
+      stop.store(true);  // the other threads stop after their current run
+      throw;             // rethrown by parallel_for in the calling thread
+    }
+  };
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, n_threads, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int t = r.begin(); t != r.end(); ++t) worker(t);
+        },
+        tbb::simple_partitioner{});
+  });
+  return reported;
+}
+
+}  // namespace suspsim::sweep
