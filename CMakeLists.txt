@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
 project(suspsim VERSION 0.1.0 DESCRIPTION "Half-car active suspension simulator and controllers"
-        LANGUAGES CXX)
+        LANGUAGES CXX C)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -14,6 +14,7 @@ option(SUSPSIM_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(SUSPSIM_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(SUSPSIM_WERROR "Treat warnings as errors" OFF)
 option(SUSPSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SUSPSIM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 include(cmake/SuspsimWarnings.cmake)
 
@@ -23,6 +24,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
+find_package(TBB REQUIRED)        # oneTBB: the threads of `suspsim sweep` (library, PRIVATE)
+find_package(MPI COMPONENTS CXX)  # optional: `mpirun suspsim sweep` (CLI only, docs/sweeps.md)
 
 # ---- the library: every .cc under src/ ----------------------------------------------------
 file(GLOB_RECURSE SUSPSIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
@@ -34,7 +37,8 @@ target_include_directories(suspsim PUBLIC
 target_compile_features(suspsim PUBLIC cxx_std_20)
 target_link_libraries(suspsim
   PUBLIC Boost::headers Eigen3::Eigen
-  PRIVATE suspsim_warnings fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE suspsim_warnings fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+          TBB::tbb)
 
 # ---- the command-line tool -----------------------------------------------------------------
 file(GLOB SUSPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/suspsim/*.cc)
@@ -42,6 +46,13 @@ add_executable(suspsim_cli ${SUSPSIM_CLI_SOURCES})
 set_target_properties(suspsim_cli PROPERTIES OUTPUT_NAME suspsim)
 target_link_libraries(suspsim_cli PRIVATE suspsim suspsim_warnings fmt::fmt CLI11::CLI11
                                           nlohmann_json::nlohmann_json)
+if(MPI_CXX_FOUND)  # the MPI glue is in apps/suspsim/sweep_command.cc only
+  target_link_libraries(suspsim_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(suspsim_cli PRIVATE SUSPSIM_HAVE_MPI=1)
+endif()
+
+add_subdirectory(python)
+add_subdirectory(examples)
 
 if(SUSPSIM_BUILD_TESTS)
   enable_testing()
@@ -50,3 +61,8 @@ endif()
 if(SUSPSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(SUSPSIM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+include(cmake/SuspsimInstall.cmake)

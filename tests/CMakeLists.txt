@@ -15,3 +15,6 @@ target_compile_definitions(suspsim_tests PRIVATE
 gtest_discover_tests(suspsim_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)
+add_subdirectory(c_api)
+add_subdirectory(python)
+add_subdirectory(install)

@@ -1,0 +1,2 @@
+# Examples, built with the project and run by ctest (tests/c_api, tests/python).
+add_subdirectory(c)

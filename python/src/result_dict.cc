@@ -1,0 +1,144 @@
+#include "result_dict.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+
+namespace suspsim::python {
+namespace {
+
+constexpr std::size_t kNumColumns = 38;
+
+/// One sample as the CSV row of TrajectoryCsv() (output.cc), column for column.
+std::array<double, kNumColumns> Row(const Sample& s, const PerformanceEnvelope& heave,
+                                    const PerformanceEnvelope& pitch) {
+  auto flag = [](bool b) { return b ? 1.0 : 0.0; };
+  return {s.t_s,
+          s.x[0],
+          s.x[1],
+          s.x[2],
+          s.x[3],
+          s.x[4],
+          s.x[5],
+          s.x[6],
+          s.x[7],
+          s.zs_ddot_m_per_s2,
+          s.pitch_ddot_rad_per_s2,
+          s.commanded.heave_N,
+          s.commanded.pitch_Nm,
+          s.applied.heave_N,
+          s.applied.pitch_Nm,
+          s.wheels.front_N,
+          s.wheels.rear_N,
+          s.road.z_front_m,
+          s.road.z_rear_m,
+          s.road.zdot_front_m_per_s,
+          s.road.zdot_rear_m_per_s,
+          s.out.suspension.deflection_front_m,
+          s.out.suspension.deflection_rear_m,
+          s.out.rsd_front,
+          s.out.rsd_rear,
+          s.out.tire_front_N,
+          s.out.tire_rear_N,
+          s.out.rtf_sum,
+          s.out.rtf_front,
+          s.out.rtf_rear,
+          heave.beta_upper * Evaluate(heave.delta, s.t_s).delta,
+          pitch.beta_upper * Evaluate(pitch.delta, s.t_s).delta,
+          flag(s.clamped_heave),
+          flag(s.clamped_pitch),
+          s.wheel_commands.front_N,
+          s.wheel_commands.rear_N,
+          flag(s.saturated_front),
+          flag(s.saturated_rear)};
+}
+
+}  // namespace
+
+py::dict MetricsDict(const RunReport& report) {
+  py::dict windows;
+  for (const WindowMetrics& m : report.windows) {
+    py::dict w;
+    w["start_s"] = m.window.start_s;
+    w["end_s"] = m.window.end_s;
+    w["num_samples"] = m.num_samples;
+    for (const auto& [name, value] : MetricFields(m)) w[py::str(std::string(name))] = value;
+    windows[py::str(m.window.name)] = w;
+  }
+  return windows;
+}
+
+namespace {
+
+py::dict Status(const SimulationStatus& s) {
+  py::dict d;
+  d["reason"] = std::string(TerminationName(s.reason));
+  d["ok"] = s.ok();
+  d["t_s"] = s.t_s;
+  d["message"] = s.message;
+  d["steps"] = s.steps;
+  d["rhs_evaluations"] = s.rhs_evaluations;
+  return d;
+}
+
+py::list Exits(const RunReport& report) {
+  py::list exits;
+  for (const EnvelopeEpisode& e : report.envelope_exits) {
+    py::dict d;
+    d["channel"] = e.channel;
+    d["start_s"] = e.start_s;
+    d["end_s"] = e.end_s;
+    d["worst_excess"] = e.worst_excess;
+    d["worst_ratio"] = e.worst_ratio;
+    exits.append(d);
+  }
+  return exits;
+}
+
+}  // namespace
+
+py::dict ResultDict(const SimulationResult& result, const RunReport& report,
+                    const Scenario& scenario) {
+  std::vector<std::string> columns = TrajectoryColumns();
+  if (columns.size() != kNumColumns) {
+    throw std::logic_error("suspsim._suspsim: TrajectoryColumns() has " +
+                           std::to_string(columns.size()) + " columns, the binding " +
+                           std::to_string(kNumColumns) + "; update python/src/result_dict.cc");
+  }
+  const Trajectory& traj = result.trajectory;
+  const std::size_t n = traj.samples.size();
+  const std::size_t num_signals = traj.signal_names.size();
+  std::vector<py::array_t<double>> arrays;
+  for (std::size_t c = 0; c < kNumColumns + num_signals; ++c) {
+    arrays.emplace_back(static_cast<py::ssize_t>(n));
+  }
+  std::vector<double*> out;
+  for (auto& a : arrays) out.push_back(a.mutable_data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const Sample& s = traj.samples[i];
+    const auto row = Row(s, scenario.heave_envelope, scenario.pitch_envelope);
+    for (std::size_t c = 0; c < kNumColumns; ++c) out[c][i] = row[c];
+    for (std::size_t k = 0; k < num_signals; ++k) out[kNumColumns + k][i] = s.signals[k];
+  }
+  for (const std::string& name : traj.signal_names) columns.push_back(name);
+
+  py::dict by_name;
+  for (std::size_t c = 0; c < columns.size(); ++c) by_name[py::str(columns[c])] = arrays[c];
+  py::dict d;
+  d["columns"] = columns;
+  d["arrays"] = by_name;
+  d["metrics"] = MetricsDict(report);
+  d["status"] = Status(result.status);
+  d["envelope_exits"] = Exits(report);
+  d["summary_json"] = RunSummaryJson(report);
+  d["scenario_toml"] = report.scenario_toml;
+  return d;
+}
+
+}  // namespace suspsim::python

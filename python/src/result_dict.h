@@ -1,0 +1,22 @@
+#pragma once
+// A finished run as Python objects: every trajectory CSV column as a numpy array, the metrics
+// per window, the status and the envelope exits (the content of `suspsim run`'s files).
+
+#include <pybind11/pybind11.h>
+
+#include "suspsim/output.h"
+#include "suspsim/scenario.h"
+
+namespace suspsim::python {
+
+/// {"columns": [names], "arrays": {name: float64 array}, "metrics": {window: {field: value}},
+///  "status": {...}, "envelope_exits": [...], "summary_json": str, "scenario_toml": str}.
+/// Columns are exactly the header of TrajectoryCsv(): TrajectoryColumns() then the
+/// controller's signals; values are the unrounded doubles the CSV prints with 10 digits.
+/// {window name: {"start_s", "end_s", "num_samples", every MetricFields() entry}}.
+pybind11::dict MetricsDict(const RunReport& report);
+
+pybind11::dict ResultDict(const SimulationResult& result, const RunReport& report,
+                          const Scenario& scenario);
+
+}  // namespace suspsim::python

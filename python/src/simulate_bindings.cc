@@ -1,0 +1,86 @@
+// simulate(): one run, as `suspsim run` does it (same overrides, same files with out_dir).
+
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "bindings.h"
+#include "result_dict.h"
+#include "suspsim/output.h"
+#include "suspsim/scenario.h"
+#include "suspsim/scenario_io.h"
+
+namespace py = pybind11;
+
+namespace suspsim::python {
+namespace {
+
+/// The scenario of the run: `controller` replaces the kind, fault False removes the faults,
+/// fault True requires some (as `suspsim run --controller NAME --fault on|off`).
+Scenario RunScenario(const Scenario& base, const std::optional<std::string>& controller,
+                     std::optional<bool> fault) {
+  Scenario s = base;
+  if (controller) s.controller.kind = ParseControllerKind(*controller);
+  if (fault && !*fault) s.faults = FaultSchedule{};
+  if (fault && *fault && s.faults.empty()) {
+    throw std::invalid_argument(
+        fmt::format("fault=True: scenario '{}' has no fault schedule", s.name));
+  }
+  s.provenance = ScenarioProvenance(s);
+  return s;
+}
+
+py::dict SimulateScenario(const Scenario& base, const std::optional<std::string>& controller,
+                          std::optional<bool> fault,
+                          const std::optional<std::filesystem::path>& out_dir) {
+  const Scenario scenario = RunScenario(base, controller, fault);
+  Validate(scenario);
+  SimulationResult result;
+  RunReport report;
+  {
+    py::gil_scoped_release release;
+    const auto t0 = std::chrono::steady_clock::now();
+    result = Simulate(scenario);
+    report = MakeRunReport(result, scenario.metric_windows, scenario.heave_envelope,
+                           scenario.pitch_envelope);
+    report.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.scenario = scenario.name;
+    report.controller = std::string(ControllerName(scenario.controller.kind));
+    report.fault_enabled = !scenario.faults.empty();
+    report.scenario_toml = SaveScenarioToString(scenario);
+    report.provenance = scenario.provenance;
+    if (out_dir) {
+      std::filesystem::create_directories(*out_dir);
+      WriteFileAtomically(
+          *out_dir / "trajectory.csv",
+          TrajectoryCsv(result.trajectory, scenario.heave_envelope, scenario.pitch_envelope));
+      WriteFileAtomically(*out_dir / "summary.json", RunSummaryJson(report));
+      WriteFileAtomically(*out_dir / "scenario.toml", report.scenario_toml);
+    }
+  }
+  return ResultDict(result, report, scenario);
+}
+
+}  // namespace
+
+void BindSimulate(py::module_& m) {
+  m.def("simulate", &SimulateScenario, py::arg("scenario"), py::arg("controller") = py::none(),
+        py::arg("fault") = py::none(), py::arg("out_dir") = py::none(),
+        "Validates and simulates; returns the run as a dict (see suspsim.Result).");
+  m.def("trajectory_columns", &TrajectoryColumns,
+        "The trajectory CSV columns before the controller's signals.");
+  m.def("controller_names", [] {
+    std::vector<std::string> names;
+    for (const ControllerInfo& info : ControllerCatalogue()) names.emplace_back(info.name);
+    return names;
+  });
+}
+
+}  // namespace suspsim::python

@@ -1,0 +1,204 @@
+// The controller core of controller_c.h: one suspsim controller with its internal state,
+// stepped in the simulator's sampled-data mode (src/simulator.cc, control_period_s > 0): the
+// derivative computed at one step is held and integrated by forward Euler up to the next.
+
+#include "suspsim/controller_c.h"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <type_traits>
+#include <variant>
+
+#include "c_api_convert.h"
+#include "c_api_error.h"
+#include "suspsim/controller_config.h"
+#include "suspsim/scenario.h"
+#include "suspsim/scenario_io.h"
+
+namespace suspsim::c_api {
+namespace {
+
+/// One controller type with its state, the derivative held since the last step and that
+/// step's time. Fixed size: stepping never allocates.
+template <class C>
+struct Core {
+  C controller;
+  typename C::State state{};
+  typename C::State state_dot{};
+  double last_t_s{0.0};
+  bool stepped{false};
+
+  explicit Core(const C& c) : controller(c), state(c.InitialState()) {}
+  void Reset() noexcept {
+    state = controller.InitialState();
+    state_dot = {};
+    stepped = false;
+  }
+};
+
+template <class... Cs>
+std::variant<Core<Cs>...> CoreVariantOf(std::variant<Cs...>*);
+using AnyCore = decltype(CoreVariantOf(static_cast<AnyController*>(nullptr)));
+
+AnyCore MakeCore(const AnyController& controller) {
+  return std::visit([](const auto& c) -> AnyCore { return Core<std::decay_t<decltype(c)>>(c); },
+                    controller);
+}
+
+template <std::size_t N>
+bool AllFinite(const std::array<double, N>& v) noexcept {
+  return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+}
+
+}  // namespace
+}  // namespace suspsim::c_api
+
+struct suspsim_controller {
+  suspsim::c_api::AnyCore core;
+  suspsim::ControllerKind kind;
+  double c_m;  ///< nominal axle distances for the split of eq. (42)
+  double d_m;
+  suspsim::VirtualForces last_command{};
+};
+
+namespace {
+
+using suspsim::c_api::Fail;
+using suspsim::c_api::Guard;
+
+suspsim_status Create(const suspsim::ControllerConfig& config,
+                      const suspsim::HalfCarParams& nominal, suspsim_controller** out) {
+  suspsim::Validate(nominal);
+  const suspsim::AnyController controller = suspsim::MakeController(config, nominal);
+  *out = new suspsim_controller{suspsim::c_api::MakeCore(controller),
+                                config.kind,
+                                nominal.cg_to_front_axle_m,
+                                nominal.cg_to_rear_axle_m,
+                                {}};
+  return SUSPSIM_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+void suspsim_half_car_params_default(suspsim_half_car_params* params) {
+  if (params != nullptr) *params = suspsim::c_api::ToC(suspsim::HalfCarParams{});
+}
+
+void suspsim_controller_config_default(suspsim_controller_config* config) {
+  if (config != nullptr) *config = suspsim::c_api::ToC(suspsim::ControllerConfig{});
+}
+
+suspsim_status suspsim_controller_create(const suspsim_controller_config* config,
+                                         const suspsim_half_car_params* nominal,
+                                         suspsim_controller** out) {
+  if (out == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "out: NULL");
+  *out = nullptr;
+  if (config == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "config: NULL");
+  if (nominal == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "nominal: NULL");
+  return Guard(
+      [&] { return Create(suspsim::c_api::ToCpp(*config), suspsim::c_api::ToCpp(*nominal), out); });
+}
+
+suspsim_status suspsim_controller_create_from_scenario(const char* name_or_file,
+                                                       suspsim_controller** out) {
+  if (out == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "out: NULL");
+  *out = nullptr;
+  if (name_or_file == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "name_or_file: NULL");
+  return Guard([&] {
+    const suspsim::Scenario s = suspsim::ResolveScenario(name_or_file);
+    suspsim::Validate(s);
+    return Create(s.controller, s.nominal, out);
+  });
+}
+
+suspsim_status suspsim_controller_step(suspsim_controller* controller, double t_s,
+                                       const double state[SUSPSIM_NUM_STATES],
+                                       double forces_out[2]) {
+  if (controller == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "controller: NULL");
+  if (state == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "state: NULL");
+  if (forces_out == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "forces_out: NULL");
+  suspsim::Measurement y{t_s, {}};
+  std::copy_n(state, SUSPSIM_NUM_STATES, y.x.begin());
+  if (!std::isfinite(t_s) || !suspsim::c_api::AllFinite(y.x)) {
+    return Fail(SUSPSIM_ERROR_NON_FINITE, "step: time or state is NaN or infinite");
+  }
+  return std::visit(
+      [&](auto& core) -> suspsim_status {
+        auto next = core.state;
+        if (core.stepped) {
+          const double dt = t_s - core.last_t_s;
+          if (dt < 0.0) {
+            return Fail(SUSPSIM_ERROR_INVALID_ARGUMENT,
+                        "step: t_s is before the previous step's time");
+          }
+          // forward Euler over the hold interval, with the derivative held since the last step
+          for (std::size_t i = 0; i < next.size(); ++i) next[i] += dt * core.state_dot[i];
+        }
+        auto next_dot = core.state_dot;
+        const suspsim::ControlOutput u = core.controller.Compute(y, next, next_dot);
+        const bool passive = controller->kind == suspsim::ControllerKind::kPassive;
+        const suspsim::WheelForces w =
+            passive ? suspsim::WheelForces{}
+                    : suspsim::SplitForces(u.command, controller->c_m, controller->d_m);
+        if (!std::isfinite(w.front_N) || !std::isfinite(w.rear_N) ||
+            !suspsim::c_api::AllFinite(next) || !suspsim::c_api::AllFinite(next_dot)) {
+          return Fail(SUSPSIM_ERROR_NON_FINITE, "step: the controller produced NaN or Inf");
+        }
+        core.state = next;
+        core.state_dot = next_dot;
+        core.last_t_s = t_s;
+        core.stepped = true;
+        controller->last_command = u.command;
+        forces_out[0] = w.front_N;
+        forces_out[1] = w.rear_N;
+        return SUSPSIM_OK;
+      },
+      controller->core);
+}
+
+suspsim_status suspsim_controller_last_command(const suspsim_controller* controller,
+                                               double virtual_out[2]) {
+  if (controller == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "controller: NULL");
+  if (virtual_out == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "virtual_out: NULL");
+  virtual_out[0] = controller->last_command.heave_N;
+  virtual_out[1] = controller->last_command.pitch_Nm;
+  return SUSPSIM_OK;
+}
+
+suspsim_status suspsim_controller_reset(suspsim_controller* controller) {
+  if (controller == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "controller: NULL");
+  std::visit([](auto& core) { core.Reset(); }, controller->core);
+  controller->last_command = {};
+  return SUSPSIM_OK;
+}
+
+int suspsim_controller_num_states(const suspsim_controller* controller) {
+  if (controller == nullptr) return -1;
+  return std::visit([](const auto& core) { return static_cast<int>(core.state.size()); },
+                    controller->core);
+}
+
+suspsim_status suspsim_controller_get_state(const suspsim_controller* controller, double* out,
+                                            int capacity) {
+  if (controller == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "controller: NULL");
+  if (out == nullptr && capacity > 0) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "out: NULL");
+  std::visit(
+      [&](const auto& core) {
+        const int n = std::min(capacity, static_cast<int>(core.state.size()));
+        for (int i = 0; i < n; ++i) out[i] = core.state[static_cast<std::size_t>(i)];
+      },
+      controller->core);
+  return SUSPSIM_OK;
+}
+
+const char* suspsim_controller_name(const suspsim_controller* controller) {
+  if (controller == nullptr) return "";
+  return suspsim::ControllerName(controller->kind).data();
+}
+
+void suspsim_controller_destroy(suspsim_controller* controller) { delete controller; }
+
+}  // extern "C"

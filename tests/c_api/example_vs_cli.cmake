@@ -1,0 +1,30 @@
+# ctest script: the C example (examples/c/run_scenario.c) against `suspsim run` on the same
+# scenario with the same control period.
+#   -DCLI=... -DEXAMPLE=... -DCOMPARE=... -DSCENARIO=... -DPERIOD=0.001 -DREL_TOL=... -DWORK=...
+#   [-DINTEGRATOR=rk4] (the CLI's integrator; default: the scenario's)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+execute_process(COMMAND ${CLI} dump ${SCENARIO} OUTPUT_VARIABLE toml RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "suspsim dump ${SCENARIO} failed (${rc})")
+endif()
+string(REGEX REPLACE "\ncontrol_period_s = [^\n]*" "\ncontrol_period_s = ${PERIOD}" toml "${toml}")
+file(WRITE ${WORK}/sampled.toml "${toml}")
+set(integrator_option "")
+if(INTEGRATOR)
+  set(integrator_option --integrator ${INTEGRATOR})
+endif()
+execute_process(COMMAND ${CLI} run ${WORK}/sampled.toml ${integrator_option} --out ${WORK}/cli -q
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "suspsim run failed (${rc})")
+endif()
+execute_process(COMMAND ${EXAMPLE} ${WORK}/sampled.toml ${WORK}/c.csv ${PERIOD} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "run_scenario failed (${rc})")
+endif()
+execute_process(COMMAND ${COMPARE} ${WORK}/cli/trajectory.csv ${WORK}/c.csv ${REL_TOL} 1e-12
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the C example deviates from suspsim run beyond ${REL_TOL} (relative to each column's peak)")
+endif()
