@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "suspsim/controller_config.h"
+#include "suspsim/metrics.h"
 #include "suspsim/scenario.h"
 #include "suspsim/simulator.h"
 
@@ -51,7 +52,7 @@ void BM_ControlStep(benchmark::State& state) {
       },
       controller);
 }
-BENCHMARK(BM_ControlStep)->DenseRange(0, 4);
+BENCHMARK(BM_ControlStep)->DenseRange(0, static_cast<int>(ControllerKind::kAfppfFtc));
 
 void BM_PaperRun(benchmark::State& state) {
   Scenario s = BuiltinScenario("paper");
@@ -77,5 +78,27 @@ BENCHMARK(BM_PaperRun)
     ->Args({static_cast<int>(ControllerKind::kAfppf),
             static_cast<int>(IntegratorKind::kDormandPrince45)})
     ->Unit(benchmark::kMillisecond);
+
+/// The paper's four metric windows of one back-ppf run: one window at a time (the comfort
+/// filters run per window) against all at once (state.range(0) = 1; filtered once).
+void BM_WindowMetrics(benchmark::State& state) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = ControllerKind::kBacksteppingPpf;
+  const SimulationResult r = Simulate(BuildPlant(s), MakeController(s.controller, s.nominal),
+                                      s.simulation, s.initial_state);
+  const std::vector<TimeWindow> windows{
+      {"0-15s", 0.0, 15.0}, {"2-15s", 2.0, 15.0}, {"5-10s", 5.0, 10.0}, {"5.5-10s", 5.5, 10.0}};
+  state.SetLabel(state.range(0) == 0 ? "one window at a time" : "all windows at once");
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      for (const TimeWindow& w : windows) {
+        benchmark::DoNotOptimize(ComputeWindowMetrics(r.trajectory, w));
+      }
+    } else {
+      benchmark::DoNotOptimize(ComputeAllWindowMetrics(r.trajectory, windows));
+    }
+  }
+}
+BENCHMARK(BM_WindowMetrics)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -123,4 +123,117 @@ void EvaluateBasis(const FuzzyRuleBase& rules, const double* x, double* s) noexc
   for (int k = 0; k < n; ++k) s[k] /= sum;
 }
 
+std::optional<DiagonalRuleBase> MakeDiagonalRuleBase(const FuzzyRuleBase& rules) noexcept {
+  const int n = rules.num_rules;
+  const int m = rules.num_inputs;
+  if (n < 1 || n > kMaxFuzzyRules || m < 1 || m > kMaxFuzzyInputs) return std::nullopt;
+  DiagonalRuleBase d;
+  d.num_rules = n;
+  d.num_inputs = m;
+  d.first_centre = rules.centre[0][0];
+  d.spacing = n > 1 ? rules.centre[1][0] - rules.centre[0][0] : 1.0;
+  if (!(d.spacing > 0.0) || !std::isfinite(d.spacing) || !std::isfinite(d.first_centre)) {
+    return std::nullopt;
+  }
+  // the recurrence assumes c_k = c_0 + k spacing exactly; accept the rounding of a centre
+  // table written as c_0 + k spacing (or read from a file), nothing more
+  constexpr double kUlps = 8.0 * std::numeric_limits<double>::epsilon();
+  for (int k = 0; k < n; ++k) {
+    const double c = d.first_centre + k * d.spacing;
+    for (int i = 0; i < m; ++i) {
+      const double actual = rules.centre[k][i];
+      if (!(std::abs(actual - c) <= kUlps * std::max(std::abs(c), d.spacing))) {
+        return std::nullopt;
+      }
+    }
+  }
+  d.sum_inv_width_sq = 0.0;
+  for (int i = 0; i < m; ++i) {
+    if (!(rules.width_sq[i] > 0.0) || !std::isfinite(rules.width_sq[i])) return std::nullopt;
+    d.inv_width_sq[i] = 1.0 / rules.width_sq[i];
+    d.sum_inv_width_sq += d.inv_width_sq[i];
+  }
+  d.ratio_step = std::exp(-2.0 * d.spacing * d.spacing * d.sum_inv_width_sq);
+  d.position_scale = 1.0 / (d.sum_inv_width_sq * d.spacing);
+  d.position_offset = d.first_centre / d.spacing;
+  return d;
+}
+
+void EvaluateBasis(const DiagonalRuleBase& rules, const double* x, double* s) noexcept {
+  const int n = rules.num_rules;
+  const double c0 = rules.first_centre;
+  const double h = rules.spacing;
+  // NaN, infinite or huge inputs: the direct computation, for EvaluateBasis's semantics (the
+  // uniform vector when an exponent is NaN or every one is -inf). The test is written so that a
+  // NaN fails it.
+  bool tame = true;
+  double weighted_sum = 0.0;  // M = sum_i x_i / w_i
+  for (int i = 0; i < rules.num_inputs; ++i) {
+    tame = tame && std::abs(x[i]) <= 1e100;
+    weighted_sum += x[i] * rules.inv_width_sq[i];
+  }
+  if (!tame) {
+    double best = -std::numeric_limits<double>::infinity();
+    bool has_nan = false;
+    for (int k = 0; k < n; ++k) {
+      double exponent = 0.0;
+      for (int i = 0; i < rules.num_inputs; ++i) {
+        const double d = x[i] - (c0 + k * h);
+        exponent -= d * d * rules.inv_width_sq[i];
+      }
+      s[k] = exponent;
+      has_nan = has_nan || std::isnan(exponent);
+      best = std::max(best, exponent);
+    }
+    if (has_nan || !std::isfinite(best)) {
+      for (int k = 0; k < n; ++k) s[k] = 1.0 / n;
+      return;
+    }
+    double sum = 0.0;
+    for (int k = 0; k < n; ++k) {
+      s[k] = std::exp(s[k] - best);
+      sum += s[k];
+    }
+    for (int k = 0; k < n; ++k) s[k] /= sum;
+    return;
+  }
+
+  // The exponent is largest at the centre nearest the weighted mean M/W; that rule gets
+  // membership 1 and the others follow by ratios <= 1 outwards, so nothing overflows and the
+  // far rules underflow gracefully, as in the log-space direct computation.
+  const double w = rules.sum_inv_width_sq;
+  // the index of the centre nearest M/W; rounding here only picks the starting rule (a
+  // neighbour of the best one would do as well, its ratios staying near 1)
+  const double position = weighted_sum * rules.position_scale - rules.position_offset;
+  const double clamped = std::clamp(position + 0.5, 0.0, static_cast<double>(n - 1));
+  const int best = static_cast<int>(clamped);  // truncation of a value >= 0: the floor
+  const double c_best = c0 + best * h;
+  s[best] = 1.0;
+  double sum = 1.0;
+  if (best + 1 < n) {
+    // m_{k+1}/m_k = exp(2 h (M - W (c_k + h/2))), times exp(-2 h^2 W) for each further rule
+    double ratio = std::exp(2.0 * h * (weighted_sum - w * (c_best + 0.5 * h)));
+    double value = 1.0;
+    for (int k = best + 1; k < n; ++k) {
+      value *= ratio;
+      s[k] = value;
+      sum += value;
+      ratio *= rules.ratio_step;
+    }
+  }
+  if (best > 0) {
+    // m_{k-1}/m_k = exp(-2 h (M - W (c_k - h/2))), with the same factor per further rule
+    double ratio = std::exp(-2.0 * h * (weighted_sum - w * (c_best - 0.5 * h)));
+    double value = 1.0;
+    for (int k = best - 1; k >= 0; --k) {
+      value *= ratio;
+      s[k] = value;
+      sum += value;
+      ratio *= rules.ratio_step;
+    }
+  }
+  const double inv_sum = 1.0 / sum;
+  for (int k = 0; k < n; ++k) s[k] *= inv_sum;
+}
+
 }  // namespace suspsim

@@ -1,4 +1,5 @@
 #include "suspsim/half_car.h"
+#include "fast_sincos.h"
 #include "require.h"
 
 #include <cmath>
@@ -48,8 +49,10 @@ VirtualForces CombineForces(const WheelForces& f, double c_m, double d_m) noexce
 SuspensionForces CalcSuspensionForces(const HalfCarParams& p, const HalfCarState& x) noexcept {
   // E1/E2: psi > 0 lowers the front; the body point over the front axle is z_s - c sin(psi),
   // over the rear axle z_s + d sin(psi); the damper rates are their exact time derivatives.
-  const double s = std::sin(x[kPitch]);
-  const double c = std::cos(x[kPitch]);
+  // sin and cos together by the fdlibm kernels (fast_sincos.h): a pitch angle is within pi/4
+  const detail::SinCosValue pitch = detail::SinCos(x[kPitch]);
+  const double s = pitch.sin;
+  const double c = pitch.cos;
   const double a = p.cg_to_front_axle_m;
   const double b = p.cg_to_rear_axle_m;
   SuspensionForces out;
@@ -84,7 +87,7 @@ HalfCarState CalcDerivatives(const HalfCarParams& p, MomentArms arms, const Half
   // virtual-work arms carry cos(psi) on every body-side force.
   double moment = body.pitch_Nm + p.cg_to_front_axle_m * susp.front_N -
                   p.cg_to_rear_axle_m * susp.rear_N;
-  if (arms == MomentArms::kExactCos) moment *= std::cos(x[kPitch]);
+  if (arms == MomentArms::kExactCos) moment *= detail::SinCos(x[kPitch]).cos;
 
   HalfCarState dx;
   dx[kZs] = x[kZsDot];

@@ -20,16 +20,43 @@ struct Accumulator {
   double Rms(int n) const noexcept { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
 };
 
-}  // namespace
+/// The Wk-weighted heave and We-weighted pitch accelerations of the whole trajectory (filters
+/// from t = 0), or empty when the sample rate is too low for the weighting.
+struct WeightedSignals {
+  std::vector<double> wk;
+  std::vector<double> we;
+};
 
-WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindow& window) {
+double SamplePeriod(const Trajectory& trajectory) noexcept {
+  const auto& samples = trajectory.samples;
+  return samples.size() > 1 ? samples[1].t_s - samples[0].t_s : 0.0;
+}
+
+WeightedSignals WeightAccelerations(const Trajectory& trajectory) {
+  WeightedSignals w;
+  const auto& samples = trajectory.samples;
+  const double dt = SamplePeriod(trajectory);
+  // Comfort weighting needs a uniform sample rate of at least 250 Hz (ISO 2631-1).
+  if (samples.size() > 1 && dt > 0.0 && dt <= 1.0 / kMinWeightingSampleRate_Hz) {
+    std::vector<double> heave(samples.size()), pitch_acc_raw(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      heave[i] = samples[i].zs_ddot_m_per_s2;
+      pitch_acc_raw[i] = samples[i].pitch_ddot_rad_per_s2;
+    }
+    w.wk = ApplyWeighting(Iso2631Weighting::kWk, dt, heave);
+    w.we = ApplyWeighting(Iso2631Weighting::kWe, dt, pitch_acc_raw);
+  }
+  return w;
+}
+
+WindowMetrics MetricsOfWindow(const Trajectory& trajectory, const TimeWindow& window,
+                              const WeightedSignals& weighted) {
   WindowMetrics m;
   m.window = window;
   Accumulator zs, pitch, zs_acc, pitch_acc, rsd_f, rsd_r, rtf, rtf_f, rtf_r, fv, fpsi, fuf, fur;
   const double tol = 1e-9 * std::max(1.0, std::abs(window.end_s));
-  double dt = 0.0;
+  const double dt = SamplePeriod(trajectory);
   const auto& samples = trajectory.samples;
-  if (samples.size() > 1) dt = samples[1].t_s - samples[0].t_s;
   // Half-open [start, end), like the fault windows: a window ending where a fault ends must not
   // take the first post-fault sample (its force step) into the fault's statistics. The horizon's
   // last sample is included when the window ends there.
@@ -62,15 +89,9 @@ WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindo
     if (s.saturated_rear) m.saturation_time_rear_s += dt;
   }
   const int n = m.num_samples;
-  // Comfort weighting needs a uniform sample rate of at least 250 Hz (ISO 2631-1).
-  if (samples.size() > 1 && dt > 0.0 && dt <= 1.0 / kMinWeightingSampleRate_Hz) {
-    std::vector<double> heave(samples.size()), pitch_acc_raw(samples.size());
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      heave[i] = samples[i].zs_ddot_m_per_s2;
-      pitch_acc_raw[i] = samples[i].pitch_ddot_rad_per_s2;
-    }
-    const std::vector<double> wk = ApplyWeighting(Iso2631Weighting::kWk, dt, heave);
-    const std::vector<double> we = ApplyWeighting(Iso2631Weighting::kWe, dt, pitch_acc_raw);
+  if (!weighted.wk.empty()) {
+    const std::vector<double>& wk = weighted.wk;
+    const std::vector<double>& we = weighted.we;
     double sum_wk2 = 0.0, sum_wk4 = 0.0, sum_we2 = 0.0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
       if (!inside(samples[i].t_s)) continue;
@@ -102,6 +123,22 @@ WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindo
   m.rms_front_force_N = fuf.Rms(n);
   m.rms_rear_force_N = fur.Rms(n);
   return m;
+}
+
+}  // namespace
+
+WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindow& window) {
+  return MetricsOfWindow(trajectory, window, WeightAccelerations(trajectory));
+}
+
+std::vector<WindowMetrics> ComputeAllWindowMetrics(const Trajectory& trajectory,
+                                                   std::span<const TimeWindow> windows) {
+  std::vector<WindowMetrics> out;
+  if (windows.empty()) return out;
+  out.reserve(windows.size());
+  const WeightedSignals weighted = WeightAccelerations(trajectory);
+  for (const TimeWindow& w : windows) out.push_back(MetricsOfWindow(trajectory, w, weighted));
+  return out;
 }
 
 std::vector<EnvelopeEpisode> FindEnvelopeExits(const Trajectory& trajectory,

@@ -67,7 +67,7 @@ RunReport MakeRunReport(const SimulationResult& result, const std::vector<TimeWi
                         const PerformanceEnvelope& heave, const PerformanceEnvelope& pitch) {
   RunReport r;
   r.status = result.status;
-  for (const TimeWindow& w : windows) r.windows.push_back(ComputeWindowMetrics(result.trajectory, w));
+  r.windows = ComputeAllWindowMetrics(result.trajectory, windows);  // comfort filters run once
   r.envelope_exits = FindEnvelopeExits(result.trajectory, heave, pitch);
   return r;
 }

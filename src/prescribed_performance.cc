@@ -16,12 +16,30 @@ std::string Field(const char* prefix, const char* field) {
 
 }  // namespace
 
-PerformanceValue Evaluate(const PerformanceFunction& f, double t_s) noexcept {
-  // eq. (15): delta = (delta_0 - delta_inf) exp(-gamma t) + delta_inf and its derivatives
-  const double decaying = (f.delta_0 - f.delta_inf) * std::exp(-f.rate_per_s * t_s);
+namespace {
+
+/// eq. (15) given exp_decay = exp(-gamma t).
+PerformanceValue FromDecay(const PerformanceFunction& f, double exp_decay) noexcept {
+  const double decaying = (f.delta_0 - f.delta_inf) * exp_decay;
   return {.delta = decaying + f.delta_inf,
           .delta_dot = -f.rate_per_s * decaying,
           .delta_ddot = f.rate_per_s * f.rate_per_s * decaying};
+}
+
+}  // namespace
+
+PerformanceValue Evaluate(const PerformanceFunction& f, double t_s) noexcept {
+  // eq. (15): delta = (delta_0 - delta_inf) exp(-gamma t) + delta_inf and its derivatives
+  return FromDecay(f, std::exp(-f.rate_per_s * t_s));
+}
+
+PerformanceValuePair Evaluate(const PerformanceFunction& first, const PerformanceFunction& second,
+                              double t_s) noexcept {
+  const double decay_first = std::exp(-first.rate_per_s * t_s);
+  const double decay_second = second.rate_per_s == first.rate_per_s
+                                  ? decay_first
+                                  : std::exp(-second.rate_per_s * t_s);
+  return {FromDecay(first, decay_first), FromDecay(second, decay_second)};
 }
 
 void Validate(const PerformanceFunction& f, const char* name) {
@@ -57,8 +75,13 @@ void Validate(const PerformanceEnvelope& env, const char* name) {
 
 TransformedError TransformError(const PerformanceEnvelope& env, double t_s, double e,
                                 double e_dot) noexcept {
+  return TransformError(env, Evaluate(env.delta, t_s), e, e_dot);
+}
+
+TransformedError TransformError(const PerformanceEnvelope& env, const PerformanceValue& delta_value,
+                                double e, double e_dot) noexcept {
   TransformedError out;
-  out.delta = Evaluate(env.delta, t_s);
+  out.delta = delta_value;
   const double delta = out.delta.delta;
   const double rate = out.delta.delta_dot / delta;  // delta_dot / delta, 1/s
   const double b_l = env.beta_lower;
@@ -85,12 +108,15 @@ TransformedError TransformError(const PerformanceEnvelope& env, double t_s, doub
   out.e_dot = e_dot;
   out.eta = eta;
 
-  // eq. (23), written as 1/2 [ln(1 + eta/b_l) - ln(1 - eta/b_u)] so that z(0) = 0 exactly
-  out.z = 0.5 * (std::log1p(eta / b_l) - std::log1p(-eta / b_u));
-
-  // zeta = dz/de = g(eta)/(2 delta), g = 1/(eta + b_l) + 1/(b_u - eta)
   const double inv_low = 1.0 / (eta + b_l);
   const double inv_high = 1.0 / (b_u - eta);
+
+  // eq. (23): z = 1/2 ln[(1 + eta/b_l) / (1 - eta/b_u)], as ONE log1p of the ratio minus 1,
+  // eta (b_l + b_u) / (b_l (b_u - eta)): z(0) = 0 exactly, full relative accuracy for small
+  // eta, and half the logarithms of the two-log1p form (1/2 [log1p(eta/b_l) - log1p(-eta/b_u)])
+  out.z = 0.5 * std::log1p(eta * ((b_l + b_u) / b_l) * inv_high);
+
+  // zeta = dz/de = g(eta)/(2 delta), g = 1/(eta + b_l) + 1/(b_u - eta)
   const double g = inv_low + inv_high;
   const double g_prime = inv_high * inv_high - inv_low * inv_low;
   out.zeta = g / (2.0 * delta);

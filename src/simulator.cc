@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <type_traits>
 
@@ -29,8 +30,13 @@ template <class C>
 class ClosedLoop {
  public:
   static constexpr std::size_t kControllerStates = std::tuple_size_v<typename C::State>;
+  static constexpr bool kActuated = !std::is_same_v<C, Passive>;
   static constexpr std::size_t kActuatorOffset = kNumHalfCarStates;
-  static constexpr std::size_t kControllerOffset = kActuatorOffset + kNumActuatorStates;
+  // The passive suspension has no actuator and so no lag states: its 8-state vector has the
+  // same Dormand-Prince steps as with two zero states (their error is 0 in the max norm), at
+  // four fifths of the vector work.
+  static constexpr std::size_t kControllerOffset =
+      kActuatorOffset + (kActuated ? kNumActuatorStates : 0);
   static constexpr std::size_t kStates = kControllerOffset + kControllerStates;
   using State = std::array<double, kStates>;
 
@@ -44,7 +50,7 @@ class ClosedLoop {
   };
 
   ClosedLoop(const Plant& plant, const C& controller)
-      : plant_(plant), controller_(controller), actuated_(!std::is_same_v<C, Passive>) {}
+      : plant_(plant), controller_(controller) {}
 
   static HalfCarState PlantState(const State& xs) noexcept {
     HalfCarState x;
@@ -68,20 +74,22 @@ class ClosedLoop {
   /// midpoint, so an RK stage that lands exactly on a window edge still sees the segment's
   /// regime. Logging evaluates with regime_t = t. `held` is the zero-order-hold output in
   /// sampled-data mode, nullptr for continuous-time control on the true state.
-  Evaluation Evaluate(const State& xs, double t, double regime_t,
-                      const HeldControl<C>* held) const noexcept {
+  /// Always inlined: in the integrator's right-hand side only dx is used, and inlining lets
+  /// the compiler drop the stores of everything else (about a tenth of a passive run).
+  [[gnu::always_inline]] inline Evaluation Evaluate(const State& xs, double t, double regime_t,
+                                                    const HeldControl<C>* held) const noexcept {
     const HalfCarState x = PlantState(xs);
     typename C::State cs_dot{};
     Evaluation e;
-    e.road = EvaluateRoad(plant_.road, t);
+    e.road = Road(t);
     if (held != nullptr) {
       e.control = held->output;
       cs_dot = held->state_dot;
     } else {
       e.control = controller_.Compute(Measurement{t, x}, ControllerState(xs), cs_dot);
     }
-    const ActuatorConfig& act = plant_.actuators;
-    if (actuated_) {
+    if constexpr (kActuated) {
+      const ActuatorConfig& act = plant_.actuators;
       // eq. (4) on the virtual channels, the split of eq. (42), saturation, the actuator lag,
       // then faults on the physical actuators; what reaches the body is recombined by eq. (2).
       const double c = plant_.truth.cg_to_front_axle_m;
@@ -128,14 +136,35 @@ class ClosedLoop {
   }
 
  private:
+  /// EvaluateRoad(plant_.road, t), remembered for the last two times: the road is a pure
+  /// function of t and the stages revisit times (RK4's two midpoint stages, Dormand-Prince's
+  /// stage 6 and its FSAL derivative at t + h, the sample logged at a step's end), so a hit
+  /// returns exactly what the evaluation would.
+  RoadInput Road(double t) const noexcept {
+    if (t == road_t_[0]) return road_[0];
+    if (t == road_t_[1]) return road_[1];
+    road_slot_ ^= 1;
+    road_t_[road_slot_] = t;
+    road_[road_slot_] = EvaluateRoad(plant_.road, t);
+    return road_[road_slot_];
+  }
+
   const Plant& plant_;
   const C& controller_;
-  bool actuated_;
+  // the road cache: one closed loop belongs to one run on one thread
+  mutable std::array<double, 2> road_t_{std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN()};
+  mutable std::array<RoadInput, 2> road_{};
+  mutable unsigned road_slot_{0};
 };
 
 template <std::size_t N>
 bool AllFinite(const std::array<double, N>& v) noexcept {
-  return std::all_of(v.begin(), v.end(), [](double a) { return std::isfinite(a); });
+  // v * 0 is 0 for finite v and NaN for NaN or +-inf: one branch-free (vectorisable) sum
+  // instead of a search with a test per element, at every step
+  double probe = 0.0;
+  for (const double a : v) probe += a * 0.0;
+  return probe == 0.0;
 }
 
 bool SampleFinite(const Sample& s) noexcept {

@@ -3,6 +3,7 @@
 /// The paper's metrics over named time windows (section 4; errata E6, E7) and the
 /// prescribed-performance envelope check.
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,12 @@ struct WindowMetrics {
 /// Metrics over the samples with start <= t < end (and the horizon's last sample when end is
 /// the horizon). Peaks are of absolute values.
 WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindow& window);
+
+/// ComputeWindowMetrics for every window, in order, with the same values, but the ISO 2631
+/// comfort filters run once over the trajectory instead of once per window (use this for
+/// several windows of one run, e.g. in sweeps).
+std::vector<WindowMetrics> ComputeAllWindowMetrics(const Trajectory& trajectory,
+                                                   std::span<const TimeWindow> windows);
 
 /// One excursion of an error to or beyond beta * delta(t) (the transform is undefined there).
 struct EnvelopeEpisode {

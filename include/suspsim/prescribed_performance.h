@@ -21,6 +21,15 @@ struct PerformanceValue {
 };
 PerformanceValue Evaluate(const PerformanceFunction& f, double t_s) noexcept;
 
+/// delta of two channels at one instant, equal to Evaluate of each, with one exponential when
+/// both decay at the same rate (the paper's envelopes do): a control step needs both.
+struct PerformanceValuePair {
+  PerformanceValue first;
+  PerformanceValue second;
+};
+PerformanceValuePair Evaluate(const PerformanceFunction& first, const PerformanceFunction& second,
+                              double t_s) noexcept;
+
 /// Throws std::invalid_argument unless delta_0 > delta_inf > 0 and gamma > 0 (all finite).
 /// The message names the field as "<name>.delta_0" etc. (name may be empty).
 void Validate(const PerformanceFunction& f, const char* name);
@@ -58,6 +67,9 @@ struct TransformedError {
 /// g(eta) = 1/(eta + b_l) + 1/(b_u - eta) and eta_dot = w/delta.
 TransformedError TransformError(const PerformanceEnvelope& env, double t_s, double e,
                                 double e_dot) noexcept;
+/// The same with delta(t) already evaluated (Evaluate(env.delta, t_s) or the pair above).
+TransformedError TransformError(const PerformanceEnvelope& env, const PerformanceValue& delta,
+                                double e, double e_dot) noexcept;
 
 /// Q(z) of eq. (17) with the offset of (23), such that e = delta Q(z) inverts TransformError:
 /// eta = (b_u b_l (exp(2 z) - 1)) / (b_l exp(2 z) + b_u). Returns eta (multiply by delta(t) for

@@ -35,11 +35,15 @@ struct ChannelLaw {
 /// `load` is the suspension term the channel cancels: SF (heave) or -M_s (pitch); `inertia` is
 /// the nominal m or I. theta and theta_dot point at the channel's 5 adaptive weights.
 ChannelLaw AfppfChannel(AfppfLaw law, const TransformedError& te, const FuzzyRuleBase& rules,
-                        const double* x_fuzzy, const double* theta, double* theta_dot, double load,
-                        double inertia, double k, double kappa, double adapt_rate,
-                        double sigma) noexcept {
+                        const std::optional<DiagonalRuleBase>& diagonal, const double* x_fuzzy,
+                        const double* theta, double* theta_dot, double load, double inertia,
+                        double k, double kappa, double adapt_rate, double sigma) noexcept {
   Basis basis;
-  EvaluateBasis(rules, x_fuzzy, basis.data());
+  if (diagonal) {
+    EvaluateBasis(*diagonal, x_fuzzy, basis.data());
+  } else {
+    EvaluateBasis(rules, x_fuzzy, basis.data());
+  }
   double fuzzy = 0.0;
   double norm_sq = 0.0;
   for (int j = 0; j < AdaptiveFuzzyPpf::kRules; ++j) {
@@ -85,7 +89,11 @@ void Validate(const AdaptiveFuzzyPpfGains& gains) {
 
 AdaptiveFuzzyPpf::AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& gains,
                                    const HalfCarParams& nominal)
-    : law_(law), gains_(gains), nominal_(nominal), rules_(PaperRuleBase(2)) {
+    : law_(law),
+      gains_(gains),
+      nominal_(nominal),
+      rules_(PaperRuleBase(2)),
+      diagonal_(MakeDiagonalRuleBase(rules_)) {
   if (law_ != AfppfLaw::kPrinted && law_ != AfppfLaw::kConsistent) {
     throw std::invalid_argument(
         fmt::format("law = {}: must be kPrinted or kConsistent", static_cast<int>(law_)));
@@ -96,20 +104,24 @@ AdaptiveFuzzyPpf::AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& ga
 
 ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
                                         State& s_dot) const noexcept {
-  const TransformedError heave = TransformError(gains_.heave, y.t_s, y.x[kZs], y.x[kZsDot]);
-  const TransformedError pitch = TransformError(gains_.pitch, y.t_s, y.x[kPitch], y.x[kPitchDot]);
+  // both envelopes at once: one exponential when they decay at the same rate
+  const PerformanceValuePair deltas = Evaluate(gains_.heave.delta, gains_.pitch.delta, y.t_s);
+  const TransformedError heave = TransformError(gains_.heave, deltas.first, y.x[kZs], y.x[kZsDot]);
+  const TransformedError pitch =
+      TransformError(gains_.pitch, deltas.second, y.x[kPitch], y.x[kPitchDot]);
   const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
 
   // fuzzy inputs X_v = [x1, x2], X_psi = [x3, x4] (unscaled, as in the paper)
   const std::array<double, 2> x_v{y.x[kZs], y.x[kZsDot]};
   const std::array<double, 2> x_psi{y.x[kPitch], y.x[kPitchDot]};
-  const ChannelLaw law1 = AfppfChannel(law_, heave, rules_, x_v.data(), s.data(), s_dot.data(),
-                                       loads.heave_N, nominal_.sprung_mass_kg, gains_.k1,
-                                       gains_.kappa1_per_s, gains_.zeta_v, gains_.rho_v);
+  const ChannelLaw law1 =
+      AfppfChannel(law_, heave, rules_, diagonal_, x_v.data(), s.data(), s_dot.data(),
+                   loads.heave_N, nominal_.sprung_mass_kg, gains_.k1, gains_.kappa1_per_s,
+                   gains_.zeta_v, gains_.rho_v);
   const ChannelLaw law2 =
-      AfppfChannel(law_, pitch, rules_, x_psi.data(), s.data() + kRules, s_dot.data() + kRules,
-                   -loads.pitch_Nm, nominal_.pitch_inertia_kg_m2, gains_.k2, gains_.kappa2_per_s,
-                   gains_.zeta_psi, gains_.rho_psi);
+      AfppfChannel(law_, pitch, rules_, diagonal_, x_psi.data(), s.data() + kRules,
+                   s_dot.data() + kRules, -loads.pitch_Nm, nominal_.pitch_inertia_kg_m2, gains_.k2,
+                   gains_.kappa2_per_s, gains_.zeta_psi, gains_.rho_psi);
 
   ControlOutput out;
   out.command.heave_N = law1.command;

@@ -44,11 +44,18 @@ struct ChannelLaw {
   double fuzzy{};
 };
 
+// the grid of each channel: these centres on both inputs, exp(-(x - c)^2 / 0.25)
+constexpr std::size_t kAxisSets = 5;
+constexpr std::array<double, kAxisSets> kCentres{-1.0, -0.5, 0.0, 0.5, 1.0};
+constexpr double kWidthSq = 0.25;
+static_assert(kAxisSets * kAxisSets == AfppfFtc::kRules);
+
 /// One channel. `load` is SF (heave) or -M_s (pitch), `inertia` the nominal m or I, `v` the
 /// measured (unclamped) error rate. x points at the channel's kChannelStates values.
 ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env,
-                      const FuzzyRuleBase& rules, const ChannelGains& g, double v, double load,
-                      double inertia, const double* x, double* x_dot) noexcept {
+                      const FuzzyRuleBase& rules, const std::optional<DiagonalRuleBase>& axis,
+                      const ChannelGains& g, double v, double load, double inertia,
+                      const double* x, double* x_dot) noexcept {
   // 1. PPF backstepping core (Back-PPF, errata C)
   const double rate = te.delta.delta_dot / te.delta.delta;
   const double alpha = te.e * rate - g.k1 * te.z / te.zeta;
@@ -61,7 +68,21 @@ ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env
   const double beta = 0.5 * (env.beta_lower + env.beta_upper);
   const std::array<double, 2> x_fuzzy{te.eta / beta, te.w / te.delta.delta / g.rate_scale};
   std::array<double, AfppfFtc::kRules> basis{};
-  EvaluateBasis(rules, x_fuzzy.data(), basis.data());
+  // NaN, infinite or huge inputs take the direct grid, whose uniform vector does not factorise
+  const bool tame = std::abs(x_fuzzy[0]) <= 1e100 && std::abs(x_fuzzy[1]) <= 1e100;
+  if (axis && tame) {
+    // the normalised grid basis factorises: exp(-(a - c_i)^2/w - (b - c_j)^2/w) over the sum of
+    // all products is S_i(a) S_j(b), rule index 5 i + j (the last input varies fastest)
+    std::array<double, kAxisSets> first{};
+    std::array<double, kAxisSets> second{};
+    EvaluateBasis(*axis, &x_fuzzy[0], first.data());
+    EvaluateBasis(*axis, &x_fuzzy[1], second.data());
+    for (std::size_t i = 0; i < kAxisSets; ++i) {
+      for (std::size_t j = 0; j < kAxisSets; ++j) basis[kAxisSets * i + j] = first[i] * second[j];
+    }
+  } else {
+    EvaluateBasis(rules, x_fuzzy.data(), basis.data());
+  }
   const double* theta = x + AfppfFtc::kTheta;
   double fuzzy = 0.0;
   for (int j = 0; j < AfppfFtc::kRules; ++j) fuzzy += theta[j] * basis[static_cast<std::size_t>(j)];
@@ -106,8 +127,7 @@ double BarrierWeight(const PerformanceEnvelope& env, double omega_b) {
 }
 
 FuzzyRuleBase FtcRuleBase() {
-  constexpr std::array<double, 5> kCentres{-1.0, -0.5, 0.0, 0.5, 1.0};
-  return GridRuleBase(2, kCentres.data(), static_cast<int>(kCentres.size()), 0.25);
+  return GridRuleBase(2, kCentres.data(), static_cast<int>(kCentres.size()), kWidthSq);
 }
 
 }  // namespace
@@ -140,7 +160,11 @@ void Validate(const AfppfFtcGains& gains) {
 }
 
 AfppfFtc::AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal)
-    : gains_(gains), nominal_(nominal), rules_(FtcRuleBase()) {
+    : gains_(gains),
+      nominal_(nominal),
+      rules_(FtcRuleBase()),
+      axis_(MakeDiagonalRuleBase(
+          GridRuleBase(1, kCentres.data(), static_cast<int>(kCentres.size()), kWidthSq))) {
   Validate(gains_);
   Validate(nominal_);
 }
@@ -151,8 +175,11 @@ AfppfFtc::State AfppfFtc::InitialState() const noexcept {
 
 ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s,
                                 State& s_dot) const noexcept {
-  const TransformedError heave = TransformError(gains_.heave, y.t_s, y.x[kZs], y.x[kZsDot]);
-  const TransformedError pitch = TransformError(gains_.pitch, y.t_s, y.x[kPitch], y.x[kPitchDot]);
+  // both envelopes at once: one exponential when they decay at the same rate
+  const PerformanceValuePair deltas = Evaluate(gains_.heave.delta, gains_.pitch.delta, y.t_s);
+  const TransformedError heave = TransformError(gains_.heave, deltas.first, y.x[kZs], y.x[kZsDot]);
+  const TransformedError pitch =
+      TransformError(gains_.pitch, deltas.second, y.x[kPitch], y.x[kPitchDot]);
   const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
 
   const ChannelGains g1{gains_.k1_per_s,        gains_.k2_per_s, BarrierWeight(gains_.heave, gains_.barrier_rate_heave_per_s),
@@ -165,10 +192,11 @@ ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s,
                         gains_.fuzzy_leakage_per_s,      gains_.fuzzy_rate_scale_per_s,
                         gains_.mu_rate_pitch,            gains_.bias_rate_pitch,
                         gains_.mu_min};
-  const ChannelLaw law1 = FtcChannel(heave, gains_.heave, rules_, g1, y.x[kZsDot], loads.heave_N,
-                                     nominal_.sprung_mass_kg, s.data(), s_dot.data());
+  const ChannelLaw law1 = FtcChannel(heave, gains_.heave, rules_, axis_, g1, y.x[kZsDot],
+                                     loads.heave_N, nominal_.sprung_mass_kg, s.data(),
+                                     s_dot.data());
   const ChannelLaw law2 =
-      FtcChannel(pitch, gains_.pitch, rules_, g2, y.x[kPitchDot], -loads.pitch_Nm,
+      FtcChannel(pitch, gains_.pitch, rules_, axis_, g2, y.x[kPitchDot], -loads.pitch_Nm,
                  nominal_.pitch_inertia_kg_m2, s.data() + kChannelStates,
                  s_dot.data() + kChannelStates);
 

@@ -51,8 +51,11 @@ BacksteppingPpf::BacksteppingPpf(const BacksteppingPpfGains& gains, const HalfCa
 }
 
 ControlOutput BacksteppingPpf::Compute(const Measurement& y, const State&, State&) const noexcept {
-  const TransformedError heave = TransformError(gains_.heave, y.t_s, y.x[kZs], y.x[kZsDot]);
-  const TransformedError pitch = TransformError(gains_.pitch, y.t_s, y.x[kPitch], y.x[kPitchDot]);
+  // both envelopes at once: one exponential when they decay at the same rate
+  const PerformanceValuePair deltas = Evaluate(gains_.heave.delta, gains_.pitch.delta, y.t_s);
+  const TransformedError heave = TransformError(gains_.heave, deltas.first, y.x[kZs], y.x[kZsDot]);
+  const TransformedError pitch =
+      TransformError(gains_.pitch, deltas.second, y.x[kPitch], y.x[kPitchDot]);
   const ChannelLaw law1 = BackPpfChannel(heave, gains_.k1_per_s, gains_.k2_per_s);
   const ChannelLaw law2 = BackPpfChannel(pitch, gains_.k1_per_s, gains_.k2_per_s);
   const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);

@@ -11,6 +11,8 @@
 /// Both use the adaptation laws (31), (40):
 ///      theta_v_dot = zeta_v (h1 S_v - rho_v theta_v), theta_p_dot = zeta_psi (h2 S_p - rho_psi theta_p)
 
+#include <optional>
+
 #include "suspsim/controller.h"
 #include "suspsim/fuzzy_basis.h"
 #include "suspsim/prescribed_performance.h"
@@ -44,7 +46,7 @@ class AdaptiveFuzzyPpf {
   static constexpr int kRules = 5;  ///< the paper's 5 rules per channel
   /// theta_hat_v[0..5), theta_hat_psi[0..5), initialised at 0. Element j belongs to rule
   /// l = j + 1, centre l - 3 (StateNames: theta_v_1..theta_v_5, theta_psi_1..theta_psi_5).
-  using State = std::array<double, 2 * kRules>;
+  using State = std::array<double, std::size_t{2} * kRules>;
   AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& gains, const HalfCarParams& nominal);
   State InitialState() const noexcept { return {}; }
   /// Signals (CSV names):
@@ -66,6 +68,8 @@ class AdaptiveFuzzyPpf {
   AdaptiveFuzzyPpfGains gains_;
   HalfCarParams nominal_;
   FuzzyRuleBase rules_;
+  /// rules_ in diagonal form (always present for PaperRuleBase): 2 exponentials per basis
+  std::optional<DiagonalRuleBase> diagonal_;
 };
 
 }  // namespace suspsim

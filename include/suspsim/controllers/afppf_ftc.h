@@ -24,6 +24,8 @@
 /// term; gamma_mu = gamma_phi = 0: mu_hat = 1, phi_hat = 0), which is how the designs A, B, C
 /// of docs/ftc-design.md are compared. The defaults are the chosen design (B: core + DOB).
 
+#include <optional>
+
 #include "suspsim/controller.h"
 #include "suspsim/fuzzy_basis.h"
 #include "suspsim/prescribed_performance.h"
@@ -70,7 +72,7 @@ class AfppfFtc {
   ///   p (observer, d_hat = p + omega_o v), mu_hat - 1, phi_hat, theta_1..theta_25.
   static constexpr int kChannelStates = 3 + kRules;
   enum ChannelIndex : int { kP = 0, kMuDev = 1, kPhiHat = 2, kTheta = 3 };
-  using State = std::array<double, 2 * kChannelStates>;
+  using State = std::array<double, std::size_t{2} * kChannelStates>;
 
   AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal);
   /// All zero: observer at rest for x0 = 0 (p = 0: d_hat(0) = omega_o v(0)), mu_hat = 1,
@@ -90,6 +92,9 @@ class AfppfFtc {
   AfppfFtcGains gains_;
   HalfCarParams nominal_;
   FuzzyRuleBase rules_;
+  /// The grid is the product of one 5-set axis per input: S = S_axis(x1) (x) S_axis(x2), each
+  /// factor by the diagonal recurrence (4 exponentials per channel instead of 25).
+  std::optional<DiagonalRuleBase> axis_;
 };
 
 }  // namespace suspsim

@@ -1,0 +1,221 @@
+// Tests of the faster formulas of the control step and the metrics: the diagonal fuzzy basis by
+// recurrence against the direct one, the one-log1p error transform against the two-log1p form,
+// the shared exponential of the two envelopes, and the multi-window metrics against one window
+// at a time.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "suspsim/fuzzy_basis.h"
+#include "suspsim/metrics.h"
+#include "suspsim/prescribed_performance.h"
+
+namespace suspsim {
+namespace {
+
+/// max_k |S_recurrence - S_direct| at x.
+double BasisDifference(const FuzzyRuleBase& rules, const DiagonalRuleBase& diagonal,
+                       const double* x) {
+  FuzzyVector direct{};
+  FuzzyVector fast{};
+  EvaluateBasis(rules, x, direct.data());
+  EvaluateBasis(diagonal, x, fast.data());
+  double worst = 0.0;
+  for (int k = 0; k < rules.num_rules; ++k) {
+    worst = std::max(worst, std::abs(direct[k] - fast[k]));
+  }
+  return worst;
+}
+
+TEST(FuzzyRecurrenceTest, EqualsTheDirectBasisTo1e14) {
+  std::mt19937_64 rng(2024);
+  for (int inputs = 1; inputs <= kMaxFuzzyInputs; ++inputs) {
+    const FuzzyRuleBase rules = PaperRuleBase(inputs);
+    const std::optional<DiagonalRuleBase> diagonal = MakeDiagonalRuleBase(rules);
+    ASSERT_TRUE(diagonal.has_value()) << inputs;
+    // beyond +-3 the direct form's own rounding (exponent cancellation, ulp(25) = 3.6e-15 per
+    // term) is what a 1e-14 comparison would measure
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    double worst = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+      double x[kMaxFuzzyInputs];
+      // wide inputs, and the tiny ones of the paper's states (errata E8)
+      const double scale = i % 3 == 0 ? 1e-3 : 1.0;
+      for (int j = 0; j < inputs; ++j) x[j] = scale * u(rng);
+      worst = std::max(worst, BasisDifference(rules, *diagonal, x));
+    }
+    EXPECT_LE(worst, 1e-14) << inputs << " inputs";
+    // centres, midpoints and far out (where the memberships underflow)
+    for (const double a : {-2.0, -1.5, 0.0, 0.5, 2.0, 2.5, -40.0, 50.0}) {
+      const double x[kMaxFuzzyInputs] = {a, a, a, a};
+      EXPECT_LE(BasisDifference(rules, *diagonal, x), 1e-14) << a;
+    }
+  }
+}
+
+TEST(FuzzyRecurrenceTest, OtherSpacingsWidthsAndCounts) {
+  // a one-input grid is diagonal; unequal widths per input; one and many rules
+  const double centres[7] = {-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3};
+  for (int n : {1, 2, 3, 7}) {
+    const FuzzyRuleBase grid = GridRuleBase(1, centres, n, 0.02);
+    const std::optional<DiagonalRuleBase> diagonal = MakeDiagonalRuleBase(grid);
+    ASSERT_TRUE(diagonal.has_value()) << n;
+    for (double x = -1.0; x <= 1.0; x += 0.01) {
+      EXPECT_LE(BasisDifference(grid, *diagonal, &x), 1e-14) << n << " rules, x = " << x;
+    }
+  }
+  FuzzyRuleBase uneven = PaperRuleBase(3);
+  uneven.width_sq = {0.5, 4.0, 9.0, 1.0};
+  const std::optional<DiagonalRuleBase> diagonal = MakeDiagonalRuleBase(uneven);
+  ASSERT_TRUE(diagonal.has_value());
+  for (double a = -3.0; a <= 3.0; a += 0.37) {
+    for (double b = -3.0; b <= 3.0; b += 0.41) {
+      const double x[3] = {a, b, 0.5 * (a - b)};
+      EXPECT_LE(BasisDifference(uneven, *diagonal, x), 1e-14);
+    }
+  }
+}
+
+TEST(FuzzyRecurrenceTest, OnlyDiagonalEvenlySpacedRuleBases) {
+  const double centres[3] = {-1.0, 0.0, 1.0};
+  EXPECT_FALSE(MakeDiagonalRuleBase(GridRuleBase(2, centres, 3, 1.0)).has_value());
+  const double uneven[3] = {-1.0, 0.0, 2.0};
+  EXPECT_FALSE(MakeDiagonalRuleBase(GridRuleBase(1, uneven, 3, 1.0)).has_value());
+  const double decreasing[3] = {1.0, 0.0, -1.0};
+  EXPECT_FALSE(MakeDiagonalRuleBase(GridRuleBase(1, decreasing, 3, 1.0)).has_value());
+  FuzzyRuleBase off_diagonal = PaperRuleBase(2);
+  off_diagonal.centre[2][1] = 0.1;
+  EXPECT_FALSE(MakeDiagonalRuleBase(off_diagonal).has_value());
+  EXPECT_FALSE(MakeDiagonalRuleBase(FuzzyRuleBase{}).has_value());
+}
+
+TEST(FuzzyRecurrenceTest, GridBasisIsTheProductOfItsAxes) {
+  // how afppf-ftc evaluates its 5 x 5 grid: S_5i+j(a, b) = S_i(a) S_j(b)
+  const double centres[5] = {-1.0, -0.5, 0.0, 0.5, 1.0};
+  const FuzzyRuleBase grid = GridRuleBase(2, centres, 5, 0.25);
+  const DiagonalRuleBase axis = MakeDiagonalRuleBase(GridRuleBase(1, centres, 5, 0.25)).value();
+  double worst = 0.0;
+  for (double a = -2.0; a <= 2.0; a += 0.093) {
+    for (double b = -2.0; b <= 2.0; b += 0.071) {
+      const double x[2] = {a, b};
+      FuzzyVector direct{};
+      EvaluateBasis(grid, x, direct.data());
+      FuzzyVector first{};
+      FuzzyVector second{};
+      EvaluateBasis(axis, &x[0], first.data());
+      EvaluateBasis(axis, &x[1], second.data());
+      for (int i = 0; i < 5; ++i) {
+        for (int j = 0; j < 5; ++j) {
+          worst = std::max(worst, std::abs(direct[5 * i + j] - first[i] * second[j]));
+        }
+      }
+    }
+  }
+  EXPECT_LE(worst, 1e-14);
+}
+
+TEST(FuzzyRecurrenceTest, NonFiniteAndHugeInputsBehaveLikeTheDirectBasis) {
+  const FuzzyRuleBase rules = PaperRuleBase(2);
+  const DiagonalRuleBase diagonal = MakeDiagonalRuleBase(rules).value();
+  FuzzyVector s{};
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity(), 1e200}) {
+    const double x[2] = {0.1, bad};
+    FuzzyVector direct{};
+    EvaluateBasis(rules, x, direct.data());
+    EvaluateBasis(diagonal, x, s.data());
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(s[k], direct[k]) << bad << " rule " << k;
+  }
+  const double x[2] = {0.1, std::nan("")};
+  EvaluateBasis(diagonal, x, s.data());
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(s[k], 0.2);
+  EXPECT_EQ(s[5], 0.0);  // entries past num_rules are left untouched
+}
+
+TEST(ErrorTransformSpeedTest, OneLog1pEqualsTheTwoLog1pForm) {
+  const PerformanceEnvelope env{{0.058, 0.006, 1.2}, 0.98, 0.7, 0.999};
+  const double t = 0.8;
+  const double delta = Evaluate(env.delta, t).delta;
+  double worst = 0.0;
+  for (double eta = -0.97; eta < 0.69; eta += 1e-4) {
+    const TransformedError te = TransformError(env, t, eta * delta, 0.0);
+    const double two_logs =
+        0.5 * (std::log1p(te.eta / env.beta_lower) - std::log1p(-te.eta / env.beta_upper));
+    if (te.eta != 0.0) worst = std::max(worst, std::abs(te.z - two_logs) / std::abs(two_logs));
+  }
+  EXPECT_LE(worst, 1e-14);
+  EXPECT_EQ(TransformError(env, t, 0.0, 0.0).z, 0.0);
+  // full relative accuracy for tiny errors:
+  // z = eta (1/b_l + 1/b_u)/2 + eta^2 (1/b_u^2 - 1/b_l^2)/4 + O(eta^3)
+  const TransformedError tiny = TransformError(env, t, 1e-12 * delta, 0.0);
+  const double eta = tiny.eta;
+  const double series = 0.5 * eta * (1.0 / 0.98 + 1.0 / 0.7) +
+                        0.25 * eta * eta * (1.0 / (0.7 * 0.7) - 1.0 / (0.98 * 0.98));
+  EXPECT_NEAR(tiny.z, series, 1e-15 * tiny.z);
+}
+
+TEST(ErrorTransformSpeedTest, SharedExponentialIsExactlyEachEvaluation) {
+  const PerformanceFunction heave{0.058, 0.006, 1.2};
+  const PerformanceFunction pitch{0.3, 0.03, 1.2};
+  const PerformanceFunction other{0.3, 0.03, 0.7};
+  for (const double t : {0.0, 0.3, 1.0, 7.5, 15.0}) {
+    for (const PerformanceFunction& second : {pitch, other}) {
+      const PerformanceValuePair pair = Evaluate(heave, second, t);
+      const PerformanceValue a = Evaluate(heave, t);
+      const PerformanceValue b = Evaluate(second, t);
+      EXPECT_EQ(pair.first.delta, a.delta);
+      EXPECT_EQ(pair.first.delta_dot, a.delta_dot);
+      EXPECT_EQ(pair.first.delta_ddot, a.delta_ddot);
+      EXPECT_EQ(pair.second.delta, b.delta);
+      EXPECT_EQ(pair.second.delta_dot, b.delta_dot);
+      EXPECT_EQ(pair.second.delta_ddot, b.delta_ddot);
+    }
+    const PerformanceEnvelope env{heave, 0.98, 0.98, 0.999};
+    const TransformedError by_time = TransformError(env, t, 0.004, -0.01);
+    const TransformedError by_value = TransformError(env, Evaluate(heave, t), 0.004, -0.01);
+    EXPECT_EQ(by_time.z, by_value.z);
+    EXPECT_EQ(by_time.zeta, by_value.zeta);
+    EXPECT_EQ(by_time.zeta_dot, by_value.zeta_dot);
+    EXPECT_EQ(by_time.r, by_value.r);
+  }
+}
+
+TEST(MetricsSpeedTest, AllWindowsAtOnceEqualOneWindowAtATime) {
+  Trajectory tr;
+  for (int k = 0; k <= 15000; ++k) {
+    Sample s;
+    s.t_s = 1e-3 * k;
+    s.x[kZs] = 0.01 * std::sin(7.0 * s.t_s);
+    s.x[kPitch] = 0.002 * std::cos(3.0 * s.t_s);
+    s.zs_ddot_m_per_s2 = std::sin(31.0 * s.t_s) + 0.2 * std::cos(90.0 * s.t_s);
+    s.pitch_ddot_rad_per_s2 = 0.3 * std::sin(11.0 * s.t_s);
+    s.applied = {100.0 * std::sin(s.t_s), -20.0};
+    s.wheels = {30.0, -40.0 * std::cos(s.t_s)};
+    s.out.rtf_front = 1.1 * std::sin(2.0 * s.t_s);
+    tr.samples.push_back(s);
+  }
+  const std::vector<TimeWindow> windows{
+      {"0-15s", 0.0, 15.0}, {"2-15s", 2.0, 15.0}, {"5-10s", 5.0, 10.0}, {"5.5-10s", 5.5, 10.0}};
+  const std::vector<WindowMetrics> all = ComputeAllWindowMetrics(tr, windows);
+  ASSERT_EQ(all.size(), windows.size());
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const WindowMetrics one = ComputeWindowMetrics(tr, windows[i]);
+    EXPECT_EQ(all[i].window, one.window);
+    EXPECT_EQ(all[i].num_samples, one.num_samples);
+    EXPECT_EQ(all[i].rms_zs_ddot_m_per_s2, one.rms_zs_ddot_m_per_s2);
+    EXPECT_EQ(all[i].peak_pitch_rad, one.peak_pitch_rad);
+    EXPECT_EQ(all[i].rms_front_force_N, one.rms_front_force_N);
+    EXPECT_EQ(all[i].liftoff_time_front_s, one.liftoff_time_front_s);
+    EXPECT_EQ(all[i].wk_rms_zs_ddot_m_per_s2, one.wk_rms_zs_ddot_m_per_s2);
+    EXPECT_EQ(all[i].vdv_zs_ddot_m_per_s175, one.vdv_zs_ddot_m_per_s175);
+    EXPECT_EQ(all[i].we_rms_pitch_ddot_rad_per_s2, one.we_rms_pitch_ddot_rad_per_s2);
+    EXPECT_GT(one.wk_rms_zs_ddot_m_per_s2, 0.0);
+  }
+  EXPECT_TRUE(ComputeAllWindowMetrics(tr, {}).empty());
+}
+
+}  // namespace
+}  // namespace suspsim
