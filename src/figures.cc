@@ -653,6 +653,7 @@ std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
 
   for (std::size_t k = 0; k < spec.panels.size(); ++k) {
     const Panel& p = spec.panels[k];
+    // NOLINTNEXTLINE(bugprone-integer-division): the grid row index, truncation intended.
     const double row = static_cast<double>(k / static_cast<std::size_t>(spec.cols));
     const double col = static_cast<double>(k % static_cast<std::size_t>(spec.cols));
     const double left_px = kLeft_px + col * (plot_w + kGap_px);
@@ -677,7 +678,7 @@ std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
       fmt::format_to(out,
                      "    set yrange [-1:1]\n    set label 1 \"no run to draw\" at graph 0.5, "
                      "graph 0.5 center\n");
-      elements.push_back("2 notitle");
+      elements.emplace_back("2 notitle");
     } else {
       fmt::format_to(out, "    set autoscale y; set autoscale yfix\n    unset label 1\n");
     }
@@ -879,11 +880,11 @@ std::vector<fs::path> WritePaperFigures(const fs::path& out_dir, const std::vect
     job.log = figures_dir / (spec.name + ".log");
     WriteText(job.script, WriteScript(ctx, spec));
     if (options.png)
-      job.images.push_back(
-          {figures_dir / (spec.name + ".png.part"), figures_dir / (spec.name + ".png")});
+      job.images.emplace_back(figures_dir / (spec.name + ".png.part"),
+                              figures_dir / (spec.name + ".png"));
     if (options.svg)
-      job.images.push_back(
-          {figures_dir / (spec.name + ".svg.part"), figures_dir / (spec.name + ".svg")});
+      job.images.emplace_back(figures_dir / (spec.name + ".svg.part"),
+                              figures_dir / (spec.name + ".svg"));
     jobs.push_back(std::move(job));
   }
   if (!options.png && !options.svg) return {};
@@ -906,7 +907,7 @@ std::vector<fs::path> WritePaperFigures(const fs::path& out_dir, const std::vect
       try {
         start(jobs[next++]);
       } catch (const std::exception& e) {
-        errors.push_back(e.what());
+        errors.emplace_back(e.what());
       }
     }
     bool progressed = false;

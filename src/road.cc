@@ -9,7 +9,9 @@
 #include <cmath>
 #include <cstddef>
 #include <fstream>
+#include <limits>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -17,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "fast_sincos.h"
 #include "suspsim/units.h"
 
 namespace suspsim {
@@ -25,19 +28,37 @@ namespace {
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kIsoN0_cycle_per_m = 0.1;
 constexpr double kMaxSamples = 1e8;
+// A measured road is resampled only to even out its spacing, so a grid far finer than its rows
+// is no information and only memory: 1e7 points (500 km at 5 cm, 240 MB with the spline) is
+// the ceiling. Found by fuzz_road: a 3-row file spanning 1310 km asked for 2.6e7 points and
+// ran into the fuzzer's timeout (tests/fuzz_regressions/road/).
+constexpr double kMaxResampledPoints = 1e7;
 constexpr int kMaxComponents = 1'000'000;
 
 // ---- evaluation --------------------------------------------------------------------------
 
+/// sin and cos of the rear phase, a constant of the road that every Runge-Kutta stage needs:
+/// the last phase is remembered per thread (the same libm values, without the two calls).
+detail::SinCosValue PhaseSinCos(double phase_rad) noexcept {
+  thread_local double cached_phase_rad = std::numeric_limits<double>::quiet_NaN();
+  thread_local detail::SinCosValue cached{};
+  if (!(phase_rad == cached_phase_rad)) {
+    cached = {std::sin(phase_rad), std::cos(phase_rad)};
+    cached_phase_rad = phase_rad;
+  }
+  return cached;
+}
+
 RoadInput EvaluateSine(const SineRoad& road, double t_s) noexcept {
   // Reduce the phase to one period before the trigonometry, so that long runs keep full
-  // accuracy; sin and cos of the same argument compile to one sincos.
+  // accuracy; the reduced phase in cycles goes to the quadrant-reducing kernel (fast_sincos.h).
   const double cycles = road.frequency_Hz * t_s;
-  const double theta = kTwoPi * (cycles - std::round(cycles));
-  const double s = std::sin(theta);
-  const double c = std::cos(theta);
-  const double sp = std::sin(road.rear_phase_rad);
-  const double cp = std::cos(road.rear_phase_rad);
+  const detail::SinCosValue front = detail::SinCosCycles(cycles - detail::RoundToInteger(cycles));
+  const double s = front.sin;
+  const double c = front.cos;
+  const detail::SinCosValue phase = PhaseSinCos(road.rear_phase_rad);
+  const double sp = phase.sin;
+  const double cp = phase.cos;
   const double a = road.amplitude_m;
   const double a_omega = a * kTwoPi * road.frequency_Hz;
   RoadInput out;
@@ -376,15 +397,12 @@ SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
   return road;
 }
 
-SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed_m_per_s,
-                             double wheelbase_m, double spacing_m) {
-  RequireNonNegative("LoadMeasuredRoad", "speed_m_per_s", speed_m_per_s);
-  RequireNonNegative("LoadMeasuredRoad", "wheelbase_m", wheelbase_m);
-  RequirePositive("LoadMeasuredRoad", "spacing_m", spacing_m);
+namespace {
 
-  const std::string file = csv_path.string();
-  std::ifstream in(csv_path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", file));
+// The CSV reader behind LoadMeasuredRoad and ParseMeasuredRoad; `file` names the source in
+// messages. The parameters are checked by the callers.
+SampledRoad ReadMeasuredRoad(std::istream& in, const std::string& file, double speed_m_per_s,
+                             double wheelbase_m, double spacing_m) {
   auto fail = [&file](std::size_t at_line, std::string_view what) {
     ThrowAtLine(file, at_line, what);
   };
@@ -465,9 +483,9 @@ SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed
     road.height_m.reserve(rows.size());
     for (const CsvRow& row : rows) road.height_m.push_back(row.height_m);
   } else {
-    if (!(span_m / spacing_m <= kMaxSamples)) {
+    if (!(span_m / spacing_m <= kMaxResampledPoints)) {
       fail(rows.back().line,
-           fmt::format("distances span {} m, more than 1e8 samples at spacing_m = {} m",
+           fmt::format("distances span {} m, more than 1e7 resampled points at spacing_m = {} m",
                        span_m, spacing_m));
     }
     const auto num_samples =
@@ -493,6 +511,30 @@ SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed
   }
   PrepareSpline(road);
   return road;
+}
+
+void CheckMeasuredRoadParameters(double speed_m_per_s, double wheelbase_m, double spacing_m) {
+  RequireNonNegative("LoadMeasuredRoad", "speed_m_per_s", speed_m_per_s);
+  RequireNonNegative("LoadMeasuredRoad", "wheelbase_m", wheelbase_m);
+  RequirePositive("LoadMeasuredRoad", "spacing_m", spacing_m);
+}
+
+}  // namespace
+
+SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed_m_per_s,
+                             double wheelbase_m, double spacing_m) {
+  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
+  const std::string file = csv_path.string();
+  std::ifstream in(csv_path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", file));
+  return ReadMeasuredRoad(in, file, speed_m_per_s, wheelbase_m, spacing_m);
+}
+
+SampledRoad ParseMeasuredRoad(std::string_view csv_text, std::string_view source_name,
+                              double speed_m_per_s, double wheelbase_m, double spacing_m) {
+  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
+  std::istringstream in{std::string(csv_text)};
+  return ReadMeasuredRoad(in, std::string(source_name), speed_m_per_s, wheelbase_m, spacing_m);
 }
 
 void PrepareSpline(SampledRoad& road) {

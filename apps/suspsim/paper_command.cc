@@ -84,6 +84,7 @@ int Paper(const PaperOptions& o) {
       return kExitCannotWrite;
     }
     std::vector<FigureRun> runs;
+    runs.reserve(cases.size());
     for (const PaperCase& c : cases) {
       runs.push_back({std::string(ControllerName(c.controller)), c.fault,
                       out / "runs" / (PaperCaseStem(c) + ".csv")});

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -128,12 +129,18 @@ SampledRoad MakeIso8608Road(const Iso8608Spec& spec);
 /// distance. If the distances are uniform (every interval within 1e-6 relative of their mean),
 /// the samples are splined as they are, on their own spacing, and `spacing_m` is unused;
 /// otherwise the rows are resampled by linear interpolation on first + k spacing_m, k = 0, 1, ...,
-/// up to the last distance (a tail shorter than spacing_m is dropped), then splined.
+/// up to the last distance (a tail shorter than spacing_m is dropped), at most 1e7 points
+/// (span / spacing_m <= 1e7), then splined.
 /// Throws std::runtime_error "FILE:LINE: what is wrong, what is allowed" for bad content and
 /// "FILE: cannot open" for an unreadable file; std::invalid_argument for a non-finite or
 /// negative speed or wheelbase, or a non-positive spacing_m.
 SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed_m_per_s,
                              double wheelbase_m, double spacing_m = 0.05);
+
+/// The same rules for CSV text already in memory (the fuzzer's entry point, and for callers
+/// that do not read files); `source_name` stands for FILE in the messages.
+SampledRoad ParseMeasuredRoad(std::string_view csv_text, std::string_view source_name,
+                              double speed_m_per_s, double wheelbase_m, double spacing_m = 0.05);
 
 /// Computes the natural-spline moments (h'' = 0 at both ends) of `road.height_m` by the Thomas
 /// algorithm; must be called after filling it. Throws std::invalid_argument for fewer than 2
