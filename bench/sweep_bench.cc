@@ -19,8 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kStudy = fs::path(__FILE__).parent_path().parent_path() / "studies" /
-                        "paper-robustness.toml";
+const fs::path kStudy =
+    fs::path(__FILE__).parent_path().parent_path() / "studies" / "paper-robustness.toml";
 
 double RunsPerSecond(const suspsim::sweep::Study& study, int threads) {
   std::vector<long> runs(static_cast<std::size_t>(study.NumRuns()));

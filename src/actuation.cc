@@ -49,8 +49,8 @@ bool SensorConfig::has_noise() const noexcept {
 void Validate(const SensorConfig& s) {
   for (std::size_t i = 0; i < s.noise_std.size(); ++i) {
     if (!std::isfinite(s.noise_std[i]) || s.noise_std[i] < 0.0) {
-      throw std::invalid_argument(fmt::format(
-          "sensors.noise_std[{}] = {}: must be finite and >= 0", i, s.noise_std[i]));
+      throw std::invalid_argument(
+          fmt::format("sensors.noise_std[{}] = {}: must be finite and >= 0", i, s.noise_std[i]));
     }
   }
   RequireNonNegative(s.delay_s, "sensors.delay_s");

@@ -14,17 +14,17 @@ void ValidateChannel(const std::vector<FaultWindow>& windows, const char* channe
     const FaultWindow& w = windows[i];
     const auto where = fmt::format("faults.{}[{}]", channel, i);
     if (!std::isfinite(w.start_s) || !std::isfinite(w.end_s) || w.start_s < 0.0) {
-      throw std::invalid_argument(fmt::format(
-          "{}: start_s = {}, end_s = {}: must be finite with start_s >= 0", where, w.start_s,
-          w.end_s));
+      throw std::invalid_argument(
+          fmt::format("{}: start_s = {}, end_s = {}: must be finite with start_s >= 0", where,
+                      w.start_s, w.end_s));
     }
     if (w.end_s <= w.start_s) {
-      throw std::invalid_argument(fmt::format("{}: end_s = {} is not after start_s = {}", where,
-                                              w.end_s, w.start_s));
+      throw std::invalid_argument(
+          fmt::format("{}: end_s = {} is not after start_s = {}", where, w.end_s, w.start_s));
     }
     if (!std::isfinite(w.effectiveness) || w.effectiveness < 0.0 || w.effectiveness > 1.0) {
-      throw std::invalid_argument(fmt::format("{}: effectiveness = {}: must be in [0, 1]",
-                                              where, w.effectiveness));
+      throw std::invalid_argument(
+          fmt::format("{}: effectiveness = {}: must be in [0, 1]", where, w.effectiveness));
     }
     if (!std::isfinite(w.bias)) {
       throw std::invalid_argument(fmt::format("{}: bias = {}: must be finite", where, w.bias));
@@ -50,8 +50,7 @@ void Validate(const FaultSchedule& f) {
   ValidateChannel(f.rear, "rear");
 }
 
-double ApplyFault(const std::vector<FaultWindow>& windows, double t_s,
-                  double commanded) noexcept {
+double ApplyFault(const std::vector<FaultWindow>& windows, double t_s, double commanded) noexcept {
   for (const FaultWindow& w : windows) {
     if (t_s >= w.start_s && t_s < w.end_s) return w.effectiveness * commanded + w.bias;
   }

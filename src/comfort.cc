@@ -35,12 +35,9 @@ struct WeightingParams {
 
 WeightingParams ParamsOf(Iso2631Weighting weighting) {
   switch (weighting) {
-    case Iso2631Weighting::kWk:
-      return {0.4, 100.0, 12.5, 12.5, 0.63, true, 2.37, 0.91, 3.35, 0.91};
-    case Iso2631Weighting::kWd:
-      return {0.4, 100.0, 2.0, 2.0, 0.63, false, 0.0, 0.0, 0.0, 0.0};
-    case Iso2631Weighting::kWe:
-      return {0.4, 100.0, 1.0, 1.0, 0.63, false, 0.0, 0.0, 0.0, 0.0};
+    case Iso2631Weighting::kWk: return {0.4, 100.0, 12.5, 12.5, 0.63, true, 2.37, 0.91, 3.35, 0.91};
+    case Iso2631Weighting::kWd: return {0.4, 100.0, 2.0, 2.0, 0.63, false, 0.0, 0.0, 0.0, 0.0};
+    case Iso2631Weighting::kWe: return {0.4, 100.0, 1.0, 1.0, 0.63, false, 0.0, 0.0, 0.0, 0.0};
   }
   throw std::invalid_argument("Iso2631Weighting: unknown enumerator " +
                               std::to_string(static_cast<int>(weighting)));

@@ -27,18 +27,14 @@ constexpr std::array<ControllerInfo, 6> kCatalogue{{
 
 AnyController MakeController(const ControllerConfig& config, const HalfCarParams& nominal) {
   switch (config.kind) {
-    case ControllerKind::kPassive:
-      return Passive{};
-    case ControllerKind::kBackstepping:
-      return Backstepping(config.backstepping, nominal);
-    case ControllerKind::kBacksteppingPpf:
-      return BacksteppingPpf(config.backstepping_ppf, nominal);
+    case ControllerKind::kPassive: return Passive{};
+    case ControllerKind::kBackstepping: return Backstepping(config.backstepping, nominal);
+    case ControllerKind::kBacksteppingPpf: return BacksteppingPpf(config.backstepping_ppf, nominal);
     case ControllerKind::kAfppfPrinted:
       return AdaptiveFuzzyPpf(AfppfLaw::kPrinted, config.afppf, nominal);
     case ControllerKind::kAfppf:
       return AdaptiveFuzzyPpf(AfppfLaw::kConsistent, config.afppf, nominal);
-    case ControllerKind::kAfppfFtc:
-      return AfppfFtc(config.afppf_ftc, nominal);
+    case ControllerKind::kAfppfFtc: return AfppfFtc(config.afppf_ftc, nominal);
   }
   throw std::invalid_argument(
       fmt::format("controller kind = {}: not a ControllerKind", static_cast<int>(config.kind)));

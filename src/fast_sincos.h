@@ -24,7 +24,7 @@ inline constexpr double kQuarterPi = 0.785398163397448309616;
 /// without SSE4.1): adding and subtracting 1.5 * 2^52 rounds in the FPU's default mode. Values
 /// of 2^51 and more are integers already.
 inline double RoundToInteger(double x) noexcept {
-  constexpr double kShift = 6755399441055744.0;  // 1.5 * 2^52
+  constexpr double kShift = 6755399441055744.0;                         // 1.5 * 2^52
   return std::abs(x) < 2251799813685248.0 ? (x + kShift) - kShift : x;  // 2^51
 }
 

@@ -17,8 +17,7 @@ struct GainRef {
 
 std::vector<GainRef> Gains(ControllerConfig& c) {
   switch (c.kind) {
-    case ControllerKind::kPassive:
-      return {};
+    case ControllerKind::kPassive: return {};
     case ControllerKind::kBackstepping:
       return {{"k1", &c.backstepping.k1_per_s}, {"k2", &c.backstepping.k2_per_s}};
     case ControllerKind::kBacksteppingPpf:
@@ -70,9 +69,10 @@ void SetGain(ControllerConfig& config, std::string_view name, double value) {
     }
   }
   const auto names = GainNames(config.kind);
-  throw std::invalid_argument(fmt::format(
-      "gain '{}' is not a gain of controller '{}': allowed are {}", name,
-      ControllerName(config.kind), names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+  throw std::invalid_argument(
+      fmt::format("gain '{}' is not a gain of controller '{}': allowed are {}", name,
+                  ControllerName(config.kind),
+                  names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
 }
 
 void ApplyGainOverride(ControllerConfig& config, std::string_view assignment) {

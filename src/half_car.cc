@@ -13,8 +13,6 @@ namespace {
 using detail::RequireNonNegative;
 using detail::RequirePositive;
 
-
-
 }  // namespace
 
 void Validate(const HalfCarParams& p) {
@@ -36,14 +34,15 @@ void Validate(const HalfCarParams& p) {
   RequirePositive(p.gravity_m_per_s2, "gravity_m_per_s2");
 }
 
-WheelForces SplitForces(const VirtualForces& f, double c_m, double d_m) noexcept {
+WheelForces SplitForces(const VirtualForces& virtual_forces, double c_m, double d_m) noexcept {
   const double wheelbase = c_m + d_m;
-  return {.front_N = (d_m * f.heave_N - f.pitch_Nm) / wheelbase,
-          .rear_N = (c_m * f.heave_N + f.pitch_Nm) / wheelbase};
+  return {.front_N = (d_m * virtual_forces.heave_N - virtual_forces.pitch_Nm) / wheelbase,
+          .rear_N = (c_m * virtual_forces.heave_N + virtual_forces.pitch_Nm) / wheelbase};
 }
 
-VirtualForces CombineForces(const WheelForces& f, double c_m, double d_m) noexcept {
-  return {.heave_N = f.front_N + f.rear_N, .pitch_Nm = d_m * f.rear_N - c_m * f.front_N};
+VirtualForces CombineForces(const WheelForces& wheel_forces, double c_m, double d_m) noexcept {
+  return {.heave_N = wheel_forces.front_N + wheel_forces.rear_N,
+          .pitch_Nm = d_m * wheel_forces.rear_N - c_m * wheel_forces.front_N};
 }
 
 SuspensionForces CalcSuspensionForces(const HalfCarParams& p, const HalfCarState& x) noexcept {
@@ -60,10 +59,9 @@ SuspensionForces CalcSuspensionForces(const HalfCarParams& p, const HalfCarState
   out.deflection_rear_m = x[kZs] + b * s - x[kZur];
   const double rate_front = x[kZsDot] - a * c * x[kPitchDot] - x[kZufDot];
   const double rate_rear = x[kZsDot] + b * c * x[kPitchDot] - x[kZurDot];
-  out.front_N = p.spring_front_N_per_m * out.deflection_front_m +
-                p.damper_front_Ns_per_m * rate_front;
-  out.rear_N = p.spring_rear_N_per_m * out.deflection_rear_m +
-               p.damper_rear_Ns_per_m * rate_rear;
+  out.front_N =
+      p.spring_front_N_per_m * out.deflection_front_m + p.damper_front_Ns_per_m * rate_front;
+  out.rear_N = p.spring_rear_N_per_m * out.deflection_rear_m + p.damper_rear_Ns_per_m * rate_rear;
   return out;
 }
 
@@ -85,8 +83,8 @@ HalfCarState CalcDerivatives(const HalfCarParams& p, MomentArms arms, const Half
 
   // Pitch moment of suspension and actuators; eq. (1) uses constant arms, the exact
   // virtual-work arms carry cos(psi) on every body-side force.
-  double moment = body.pitch_Nm + p.cg_to_front_axle_m * susp.front_N -
-                  p.cg_to_rear_axle_m * susp.rear_N;
+  double moment =
+      body.pitch_Nm + p.cg_to_front_axle_m * susp.front_N - p.cg_to_rear_axle_m * susp.rear_N;
   if (arms == MomentArms::kExactCos) moment *= detail::SinCos(x[kPitch]).cos;
 
   HalfCarState dx;
@@ -104,10 +102,10 @@ HalfCarState CalcDerivatives(const HalfCarParams& p, MomentArms arms, const Half
 WheelForces StaticWheelLoads(const HalfCarParams& p) noexcept {
   const double wheelbase = p.cg_to_front_axle_m + p.cg_to_rear_axle_m;
   const double g = p.gravity_m_per_s2;
-  return {.front_N = (p.sprung_mass_kg * p.cg_to_rear_axle_m / wheelbase +
-                      p.unsprung_mass_front_kg) * g,
-          .rear_N = (p.sprung_mass_kg * p.cg_to_front_axle_m / wheelbase +
-                     p.unsprung_mass_rear_kg) * g};
+  return {.front_N =
+              (p.sprung_mass_kg * p.cg_to_rear_axle_m / wheelbase + p.unsprung_mass_front_kg) * g,
+          .rear_N =
+              (p.sprung_mass_kg * p.cg_to_front_axle_m / wheelbase + p.unsprung_mass_rear_kg) * g};
 }
 
 HalfCarOutputs CalcOutputs(const HalfCarParams& p, const HalfCarState& x,
@@ -121,10 +119,9 @@ HalfCarOutputs CalcOutputs(const HalfCarParams& p, const HalfCarState& x,
   out.tire_rear_N = p.tire_stiffness_rear_N_per_m * (x[kZur] - road.z_rear_m) +
                     p.tire_damping_rear_Ns_per_m * (x[kZurDot] - road.zdot_rear_m_per_s);
   const double total_weight_N =
-      (p.sprung_mass_kg + p.unsprung_mass_front_kg + p.unsprung_mass_rear_kg) *
-      p.gravity_m_per_s2;
+      (p.sprung_mass_kg + p.unsprung_mass_front_kg + p.unsprung_mass_rear_kg) * p.gravity_m_per_s2;
   out.rtf_sum = (out.tire_front_N + out.tire_rear_N) / total_weight_N;  // eq. (13)
-  const WheelForces static_load = StaticWheelLoads(p);                    // errata E7
+  const WheelForces static_load = StaticWheelLoads(p);                  // errata E7
   out.rtf_front = out.tire_front_N / static_load.front_N;
   out.rtf_rear = out.tire_rear_N / static_load.rear_N;
   return out;

@@ -176,8 +176,9 @@ std::vector<EnvelopeEpisode> FindEnvelopeExits(const Trajectory& trajectory,
   for (Channel& ch : channels) {
     if (ch.open) episodes.push_back(ch.current);
   }
-  std::sort(episodes.begin(), episodes.end(),
-            [](const EnvelopeEpisode& a, const EnvelopeEpisode& b) { return a.start_s < b.start_s; });
+  std::sort(
+      episodes.begin(), episodes.end(),
+      [](const EnvelopeEpisode& a, const EnvelopeEpisode& b) { return a.start_s < b.start_s; });
   return episodes;
 }
 

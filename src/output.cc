@@ -6,21 +6,49 @@
 #include <system_error>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 namespace suspsim {
 
 std::vector<std::string> TrajectoryColumns() {
-  return {"t_s",          "z_s_m",          "z_s_dot_m_per_s", "psi_rad",
-          "psi_dot_rad_per_s", "z_uf_m",    "z_uf_dot_m_per_s", "z_ur_m",
-          "z_ur_dot_m_per_s", "z_s_ddot_m_per_s2", "psi_ddot_rad_per_s2", "Fv_cmd_N",
-          "Fpsi_cmd_Nm",  "Fv_N",           "Fpsi_Nm",         "Fuf_N",
-          "Fur_N",        "z_rf_m",         "z_rr_m",          "z_rf_dot_m_per_s",
-          "z_rr_dot_m_per_s", "defl_f_m",   "defl_r_m",        "rsd_f",
-          "rsd_r",        "tire_f_N",       "tire_r_N",        "rtf",
-          "rtf_f",        "rtf_r",          "bound_heave_m",   "bound_pitch_rad",
-          "clamped_heave", "clamped_pitch", "Fuf_cmd_N", "Fur_cmd_N", "saturated_f",
+  return {"t_s",
+          "z_s_m",
+          "z_s_dot_m_per_s",
+          "psi_rad",
+          "psi_dot_rad_per_s",
+          "z_uf_m",
+          "z_uf_dot_m_per_s",
+          "z_ur_m",
+          "z_ur_dot_m_per_s",
+          "z_s_ddot_m_per_s2",
+          "psi_ddot_rad_per_s2",
+          "Fv_cmd_N",
+          "Fpsi_cmd_Nm",
+          "Fv_N",
+          "Fpsi_Nm",
+          "Fuf_N",
+          "Fur_N",
+          "z_rf_m",
+          "z_rr_m",
+          "z_rf_dot_m_per_s",
+          "z_rr_dot_m_per_s",
+          "defl_f_m",
+          "defl_r_m",
+          "rsd_f",
+          "rsd_r",
+          "tire_f_N",
+          "tire_r_N",
+          "rtf",
+          "rtf_f",
+          "rtf_r",
+          "bound_heave_m",
+          "bound_pitch_rad",
+          "clamped_heave",
+          "clamped_pitch",
+          "Fuf_cmd_N",
+          "Fur_cmd_N",
+          "saturated_f",
           "saturated_r"};
 }
 
@@ -29,25 +57,45 @@ std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelop
   fmt::memory_buffer buf;
   const auto columns = TrajectoryColumns();
   fmt::format_to(std::back_inserter(buf), "{}", fmt::join(columns, ","));
-  for (const auto& name : trajectory.signal_names) fmt::format_to(std::back_inserter(buf), ",{}", name);
+  for (const auto& name : trajectory.signal_names)
+    fmt::format_to(std::back_inserter(buf), ",{}", name);
   buf.push_back('\n');
   const std::size_t num_signals = trajectory.signal_names.size();
   for (const Sample& s : trajectory.samples) {
     const double bound_heave = heave.beta_upper * Evaluate(heave.delta, s.t_s).delta;
     const double bound_pitch = pitch.beta_upper * Evaluate(pitch.delta, s.t_s).delta;
     const double values[] = {s.t_s,
-                             s.x[0], s.x[1], s.x[2], s.x[3], s.x[4], s.x[5], s.x[6], s.x[7],
-                             s.zs_ddot_m_per_s2, s.pitch_ddot_rad_per_s2,
-                             s.commanded.heave_N, s.commanded.pitch_Nm,
-                             s.applied.heave_N, s.applied.pitch_Nm,
-                             s.wheels.front_N, s.wheels.rear_N,
-                             s.road.z_front_m, s.road.z_rear_m,
-                             s.road.zdot_front_m_per_s, s.road.zdot_rear_m_per_s,
-                             s.out.suspension.deflection_front_m, s.out.suspension.deflection_rear_m,
-                             s.out.rsd_front, s.out.rsd_rear,
-                             s.out.tire_front_N, s.out.tire_rear_N,
-                             s.out.rtf_sum, s.out.rtf_front, s.out.rtf_rear,
-                             bound_heave, bound_pitch};
+                             s.x[0],
+                             s.x[1],
+                             s.x[2],
+                             s.x[3],
+                             s.x[4],
+                             s.x[5],
+                             s.x[6],
+                             s.x[7],
+                             s.zs_ddot_m_per_s2,
+                             s.pitch_ddot_rad_per_s2,
+                             s.commanded.heave_N,
+                             s.commanded.pitch_Nm,
+                             s.applied.heave_N,
+                             s.applied.pitch_Nm,
+                             s.wheels.front_N,
+                             s.wheels.rear_N,
+                             s.road.z_front_m,
+                             s.road.z_rear_m,
+                             s.road.zdot_front_m_per_s,
+                             s.road.zdot_rear_m_per_s,
+                             s.out.suspension.deflection_front_m,
+                             s.out.suspension.deflection_rear_m,
+                             s.out.rsd_front,
+                             s.out.rsd_rear,
+                             s.out.tire_front_N,
+                             s.out.tire_rear_N,
+                             s.out.rtf_sum,
+                             s.out.rtf_front,
+                             s.out.rtf_rear,
+                             bound_heave,
+                             bound_pitch};
     fmt::format_to(std::back_inserter(buf), "{:.10g}", values[0]);
     for (std::size_t i = 1; i < std::size(values); ++i) {
       fmt::format_to(std::back_inserter(buf), ",{:.10g}", values[i]);

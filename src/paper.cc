@@ -93,9 +93,10 @@ std::string PaperSummaryCsv(const std::vector<PaperCase>& cases) {
       for (const auto& [name, value] : MetricFields(m)) fmt::format_to(out, ",{:.8g}", value);
       const Reduction vs_ppf = AccelerationReduction(m, ppf->report.windows[i]);
       const Reduction vs_passive = AccelerationReduction(m, passive->report.windows[i]);
-      const double dt = c.result.trajectory.samples.size() > 1
-                            ? c.result.trajectory.samples[1].t_s - c.result.trajectory.samples[0].t_s
-                            : 0.0;
+      const double dt =
+          c.result.trajectory.samples.size() > 1
+              ? c.result.trajectory.samples[1].t_s - c.result.trajectory.samples[0].t_s
+              : 0.0;
       fmt::format_to(out, ",{:.4f},{:.4f},{:.4f},{:.4f},{},{:.3f},{:.3f},{:.4f},{:.4f}\n",
                      vs_ppf.heave_percent, vs_ppf.pitch_percent, vs_passive.heave_percent,
                      vs_passive.pitch_percent, c.report.envelope_exits.size(),
@@ -156,17 +157,18 @@ std::string PaperSummaryMarkdown(const std::vector<PaperCase>& cases, const Scen
                    "\nReduction of RMS acceleration, percent (positive = lower than the "
                    "reference; the paper claims {} % for the proposed law against Back-PPF):\n\n",
                    kPaperClaimedReductionPercent);
-    fmt::format_to(out,
-                   "| controller | fault | heave vs back-ppf | pitch vs back-ppf | heave vs passive "
-                   "| pitch vs passive | paper's claim |\n|---|---|---:|---:|---:|---:|---:|\n");
+    fmt::format_to(
+        out,
+        "| controller | fault | heave vs back-ppf | pitch vs back-ppf | heave vs passive "
+        "| pitch vs passive | paper's claim |\n|---|---|---:|---:|---:|---:|---:|\n");
     for (const PaperCase& c : cases) {
       const WindowMetrics& m = c.report.windows[i];
-      const Reduction vs_ppf =
-          AccelerationReduction(m, Find(cases, ControllerKind::kBacksteppingPpf, c.fault)->report.windows[i]);
-      const Reduction vs_passive =
-          AccelerationReduction(m, Find(cases, ControllerKind::kPassive, c.fault)->report.windows[i]);
-      const bool proposed = c.controller == ControllerKind::kAfppf ||
-                            c.controller == ControllerKind::kAfppfPrinted;
+      const Reduction vs_ppf = AccelerationReduction(
+          m, Find(cases, ControllerKind::kBacksteppingPpf, c.fault)->report.windows[i]);
+      const Reduction vs_passive = AccelerationReduction(
+          m, Find(cases, ControllerKind::kPassive, c.fault)->report.windows[i]);
+      const bool proposed =
+          c.controller == ControllerKind::kAfppf || c.controller == ControllerKind::kAfppfPrinted;
       fmt::format_to(out, "| {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {} |\n",
                      ControllerName(c.controller), Fault(c.fault), vs_ppf.heave_percent,
                      vs_ppf.pitch_percent, vs_passive.heave_percent, vs_passive.pitch_percent,

@@ -36,9 +36,8 @@ PerformanceValue Evaluate(const PerformanceFunction& f, double t_s) noexcept {
 PerformanceValuePair Evaluate(const PerformanceFunction& first, const PerformanceFunction& second,
                               double t_s) noexcept {
   const double decay_first = std::exp(-first.rate_per_s * t_s);
-  const double decay_second = second.rate_per_s == first.rate_per_s
-                                  ? decay_first
-                                  : std::exp(-second.rate_per_s * t_s);
+  const double decay_second =
+      second.rate_per_s == first.rate_per_s ? decay_first : std::exp(-second.rate_per_s * t_s);
   return {FromDecay(first, decay_first), FromDecay(second, decay_second)};
 }
 

@@ -278,11 +278,11 @@ double Iso8608ClassCentre_m3(char road_class) {
                          : road_class;
   if (upper < 'A' || upper > 'H') {
     const bool printable = road_class >= 0x20 && road_class < 0x7f;
-    throw std::invalid_argument(fmt::format(
-        "ISO 8608 road class {} is invalid; allowed: one of A, B, C, D, E, F, G, H "
-        "(either case)",
-        printable ? fmt::format("'{}'", road_class)
-                  : fmt::format("code {}", static_cast<int>(road_class))));
+    throw std::invalid_argument(
+        fmt::format("ISO 8608 road class {} is invalid; allowed: one of A, B, C, D, E, F, G, H "
+                    "(either case)",
+                    printable ? fmt::format("'{}'", road_class)
+                              : fmt::format("code {}", static_cast<int>(road_class))));
   }
   return kCentres_m3[upper - 'A'];
 }
@@ -310,14 +310,14 @@ void Validate(const Iso8608Spec& spec) {
                fmt::format("<= 1 / (2 spacing_m) = {} (Nyquist)", nyquist_cycle_per_m));
   }
   if (spec.num_components < 1 || spec.num_components > kMaxComponents) {
-    throw std::invalid_argument(fmt::format(
-        "Iso8608Spec.num_components = {} is invalid; allowed: 1 to {}", spec.num_components,
-        kMaxComponents));
+    throw std::invalid_argument(
+        fmt::format("Iso8608Spec.num_components = {} is invalid; allowed: 1 to {}",
+                    spec.num_components, kMaxComponents));
   }
   if (!(spec.length_m / spec.spacing_m <= kMaxSamples)) {
-    ThrowField(kOwner, "spacing_m", spec.spacing_m,
-               fmt::format(">= length_m / 1e8 = {} (at most 1e8 samples)",
-                           spec.length_m / kMaxSamples));
+    ThrowField(
+        kOwner, "spacing_m", spec.spacing_m,
+        fmt::format(">= length_m / 1e8 = {} (at most 1e8 samples)", spec.length_m / kMaxSamples));
   }
 }
 
@@ -338,8 +338,8 @@ SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
   road.height_m.assign(num_samples, 0.0);
 
   const int num_components = spec.num_components;
-  const double dn = (spec.n_max_cycle_per_m - spec.n_min_cycle_per_m) /
-                    static_cast<double>(num_components);
+  const double dn =
+      (spec.n_max_cycle_per_m - spec.n_min_cycle_per_m) / static_cast<double>(num_components);
   // Draw every phase first, in component order, so that the stream does not depend on how the
   // sum is evaluated below.
   std::mt19937_64 gen(spec.seed);
@@ -436,13 +436,13 @@ SampledRoad ReadMeasuredRoad(std::istream& in, const std::string& file, double s
     }
     const std::string_view second = Trim(rest);
     if (!first_is_number) {
-      fail(line, fmt::format("distance '{}' is not a number; allowed: a finite decimal number",
-                             first));
+      fail(line,
+           fmt::format("distance '{}' is not a number; allowed: a finite decimal number", first));
     }
     double height_m = 0.0;
     if (!ParseDouble(second, &height_m)) {
-      fail(line, fmt::format("height '{}' is not a number; allowed: a finite decimal number",
-                             second));
+      fail(line,
+           fmt::format("height '{}' is not a number; allowed: a finite decimal number", second));
     }
     if (!std::isfinite(distance_m)) {
       fail(line, fmt::format("distance {} is not finite; allowed: finite", distance_m));
@@ -463,8 +463,7 @@ SampledRoad ReadMeasuredRoad(std::istream& in, const std::string& file, double s
          "no data rows; at least 2 rows distance_m,height_m are required");
   }
   if (rows.size() < 2) {
-    fail(rows.front().line,
-         "only 1 data row; at least 2 rows distance_m,height_m are required");
+    fail(rows.front().line, "only 1 data row; at least 2 rows distance_m,height_m are required");
   }
 
   SampledRoad road;
@@ -540,8 +539,8 @@ SampledRoad ParseMeasuredRoad(std::string_view csv_text, std::string_view source
 void PrepareSpline(SampledRoad& road) {
   const std::size_t n = road.height_m.size();
   if (n < 2) {
-    throw std::invalid_argument(fmt::format(
-        "PrepareSpline: SampledRoad.height_m has {} samples; allowed: at least 2", n));
+    throw std::invalid_argument(
+        fmt::format("PrepareSpline: SampledRoad.height_m has {} samples; allowed: at least 2", n));
   }
   if (!(std::isfinite(road.spacing_m) && road.spacing_m > 0.0)) {
     ThrowField("SampledRoad", "spacing_m", road.spacing_m, "finite and > 0");
@@ -549,16 +548,16 @@ void PrepareSpline(SampledRoad& road) {
   const std::vector<double>& y = road.height_m;
   for (std::size_t k = 0; k < n; ++k) {
     if (!std::isfinite(y[k])) {
-      throw std::invalid_argument(fmt::format(
-          "SampledRoad.height_m[{}] = {} is invalid; allowed: finite", k, y[k]));
+      throw std::invalid_argument(
+          fmt::format("SampledRoad.height_m[{}] = {} is invalid; allowed: finite", k, y[k]));
     }
   }
   std::vector<double>& m = road.second_derivative_per_m;
   m.assign(n, 0.0);  // natural ends: M_0 = M_{n-1} = 0
   if (n == 2) return;
 
-  // Interior equations, i = 1..n-2:  M_{i-1} + 4 M_i + M_{i+1} = 6 (y_{i+1} - 2 y_i + y_{i-1}) / h^2.
-  // Thomas algorithm: forward sweep storing the modified super-diagonal in `c_prime` and the
+  // Interior equations, i = 1..n-2:  M_{i-1} + 4 M_i + M_{i+1} = 6 (y_{i+1} - 2 y_i + y_{i-1}) /
+  // h^2. Thomas algorithm: forward sweep storing the modified super-diagonal in `c_prime` and the
   // modified right-hand side in m, then back substitution. Diagonally dominant, so stable.
   const double scale = 6.0 / (road.spacing_m * road.spacing_m);
   std::vector<double> c_prime(n, 0.0);

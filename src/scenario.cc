@@ -38,33 +38,31 @@ Scenario MakePaperScenario() {
   s.controller.backstepping_ppf.pitch = s.pitch_envelope;
   s.controller.afppf.heave = s.heave_envelope;
   s.controller.afppf.pitch = s.pitch_envelope;
-  s.metric_windows = {{"0-15s", 0.0, 15.0},
-                      {"2-15s", 2.0, 15.0},
-                      {"5-10s", 5.0, 10.0},
-                      {"5.5-10s", 5.5, 10.0}};
+  s.metric_windows = {
+      {"0-15s", 0.0, 15.0}, {"2-15s", 2.0, 15.0}, {"5-10s", 5.0, 10.0}, {"5.5-10s", 5.5, 10.0}};
   // Provenance: the paper's own value unless paper-scenario.md marks it assumed (ideal
   // actuators and sensors are the paper's). Solver settings, metric windows, the noise seed,
   // the eta clamp and the gains of controllers the paper does not have carry no tag.
   const auto is_paper_controller = [](const std::string& key) {
-    return key.starts_with("controller.backstepping.") ||
-           key.starts_with("controller.back_ppf.") || key.starts_with("controller.afppf.");
+    return key.starts_with("controller.backstepping.") || key.starts_with("controller.back_ppf.") ||
+           key.starts_with("controller.afppf.");
   };
   for (const std::string& key : ScenarioNumericKeys(s)) {
-    if (key.starts_with("simulation.") || key.starts_with("metrics.") ||
-        key == "sensors.seed" || key.ends_with(".eta_clamp_fraction") ||
+    if (key.starts_with("simulation.") || key.starts_with("metrics.") || key == "sensors.seed" ||
+        key.ends_with(".eta_clamp_fraction") ||
         (key.starts_with("controller.") && !is_paper_controller(key))) {
       continue;
     }
     s.provenance[key] = key.starts_with("initial_state.") ? "assumed" : "paper";
   }
   for (const char* key :
-       {"plant.nominal.stroke_limit_m", "plant.truth.stroke_limit_m",
-        "plant.truth.sprung_mass_kg", "plant.truth.pitch_inertia_kg_m2",
-        "plant.truth.spring_front_N_per_m", "plant.truth.spring_rear_N_per_m",
-        "plant.truth.damper_front_Ns_per_m", "plant.truth.damper_rear_Ns_per_m",
-        "faults.heave[0].bias", "faults.pitch[0].bias", "simulation.duration_s",
-        "controller.afppf.heave.beta_lower", "controller.afppf.heave.beta_upper",
-        "controller.afppf.pitch.beta_lower", "controller.afppf.pitch.beta_upper"}) {
+       {"plant.nominal.stroke_limit_m", "plant.truth.stroke_limit_m", "plant.truth.sprung_mass_kg",
+        "plant.truth.pitch_inertia_kg_m2", "plant.truth.spring_front_N_per_m",
+        "plant.truth.spring_rear_N_per_m", "plant.truth.damper_front_Ns_per_m",
+        "plant.truth.damper_rear_Ns_per_m", "faults.heave[0].bias", "faults.pitch[0].bias",
+        "simulation.duration_s", "controller.afppf.heave.beta_lower",
+        "controller.afppf.heave.beta_upper", "controller.afppf.pitch.beta_lower",
+        "controller.afppf.pitch.beta_upper"}) {
     s.provenance[key] = "assumed";
   }
   return s;
@@ -76,9 +74,8 @@ std::vector<std::string_view> BuiltinScenarioNames() { return {"paper"}; }
 
 Scenario BuiltinScenario(std::string_view name) {
   if (name == "paper") return MakePaperScenario();
-  throw std::invalid_argument(
-      fmt::format("unknown built-in scenario '{}': allowed are {}", name,
-                  fmt::join(BuiltinScenarioNames(), ", ")));
+  throw std::invalid_argument(fmt::format("unknown built-in scenario '{}': allowed are {}", name,
+                                          fmt::join(BuiltinScenarioNames(), ", ")));
 }
 
 void Validate(const Scenario& s) {
@@ -125,8 +122,8 @@ RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double
 }
 
 Plant BuildPlant(const Scenario& s) {
-  return Plant{s.truth, s.arms, BuildRoad(s.road, s.truth, s.simulation.duration_s), s.faults,
-               s.actuators, s.sensors};
+  return Plant{s.truth,  s.arms,      BuildRoad(s.road, s.truth, s.simulation.duration_s),
+               s.faults, s.actuators, s.sensors};
 }
 
 SimulationResult Simulate(const Scenario& s) {

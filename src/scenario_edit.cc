@@ -19,11 +19,11 @@ namespace {
 struct EditJob {
   enum class Mode { kList, kGet, kSet };
   Mode mode{Mode::kList};
-  std::string_view target;          ///< kGet, kSet
+  std::string_view target;           ///< kGet, kSet
   const ScenarioValue* in{nullptr};  ///< kSet
   ScenarioValue out;                 ///< kGet
   bool found{false};
-  std::vector<std::string> keys;     ///< kList
+  std::vector<std::string> keys;  ///< kList
   std::string source;
 };
 
@@ -217,8 +217,9 @@ void Walk(Scenario& scenario, EditJob& job) {
     if (!table.empty() && k.starts_with(table)) near.push_back(k);
   }
   if (near.empty()) {
-    Fail(job, "unknown key; allowed: a key of the scenario file (see ScenarioKeys or "
-              "`suspsim dump`)");
+    Fail(job,
+         "unknown key; allowed: a key of the scenario file (see ScenarioKeys or "
+         "`suspsim dump`)");
   }
   Fail(job, fmt::format("unknown key; allowed: {}", fmt::join(near, ", ")));
 }

@@ -122,10 +122,10 @@ Var MakeAlternative(std::size_t index, std::index_sequence<I...>) {
 // ---- loading ------------------------------------------------------------------------------
 
 struct LoadContext {
-  std::string file;                               ///< as given, for messages
-  std::filesystem::path base_dir;                 ///< anchors relative paths
+  std::string file;                ///< as given, for messages
+  std::filesystem::path base_dir;  ///< anchors relative paths
   std::map<std::string, std::string>* provenance{nullptr};
-  std::map<std::string, long> lines;              ///< dotted key -> line, for every key read
+  std::map<std::string, long> lines;  ///< dotted key -> line, for every key read
 };
 
 [[noreturn]] void Fail(const LoadContext& c, long line, std::string_view key,
@@ -181,8 +181,8 @@ class Loader {
     const std::string dotted = Dotted(path_, key);
     constexpr auto kMax = std::min<std::uintmax_t>(std::numeric_limits<T>::max(),
                                                    std::numeric_limits<std::int64_t>::max());
-    const std::string range = fmt::format("an integer from {} to {}",
-                                          std::numeric_limits<T>::min(), kMax);
+    const std::string range =
+        fmt::format("an integer from {} to {}", std::numeric_limits<T>::min(), kMax);
     if (node == nullptr) {
       if (need == FieldNeed::kRequired) Missing(dotted, range);
       return;
@@ -196,8 +196,7 @@ class Loader {
     }
     const std::int64_t v = integer->get();
     if (!std::in_range<T>(v)) {
-      Fail(context_, line, dotted,
-           fmt::format("value {} is out of range; allowed: {}", v, range));
+      Fail(context_, line, dotted, fmt::format("value {} is out of range; allowed: {}", v, range));
     }
     out = static_cast<T>(v);
   }
@@ -333,8 +332,8 @@ class Loader {
         out[i] = ReadNumber(*array->get(i), item);
       }
     } else {
-      Fail(context_, line, dotted, fmt::format("expected a table or an array, found {}; {}",
-                                               TypeName(*node), allowed));
+      Fail(context_, line, dotted,
+           fmt::format("expected a table or an array, found {}; {}", TypeName(*node), allowed));
     }
   }
 
@@ -474,8 +473,8 @@ std::size_t IdentifierLength(std::string_view s, bool with_path) {
   std::size_t n = 0;
   while (n < s.size()) {
     const auto ch = static_cast<unsigned char>(s[n]);
-    const bool ok = std::isalnum(ch) != 0 || ch == '_' ||
-                    (with_path && (ch == '.' || ch == '[' || ch == ']'));
+    const bool ok =
+        std::isalnum(ch) != 0 || ch == '_' || (with_path && (ch == '.' || ch == '[' || ch == ']'));
     if (!ok) break;
     ++n;
   }
@@ -545,8 +544,8 @@ void ValidateRoad(const Scenario& s, const LoadContext& c) {
     // As BuildRoad will synthesise it: true wheelbase, long enough for the horizon.
     Iso8608Spec built = *iso;
     built.wheelbase_m = wheelbase_m;
-    built.length_m = std::max(built.length_m,
-                              built.speed_m_per_s * s.simulation.duration_s + wheelbase_m + 1.0);
+    built.length_m =
+        std::max(built.length_m, built.speed_m_per_s * s.simulation.duration_s + wheelbase_m + 1.0);
     Check(c, "road", [&] { Validate(built); });
   } else if (const auto* measured = std::get_if<MeasuredRoadConfig>(&s.road)) {
     try {
@@ -573,9 +572,9 @@ void ValidateWindows(const Scenario& s, const LoadContext& c) {
            "empty name; allowed: a non-empty string");
     }
     if (!names.insert(w.name).second) {
-      Fail(c, LineFor(c, item + ".name"), item + ".name",
-           fmt::format("{} names an earlier window too; allowed: a name used once",
-                       Quoted(w.name)));
+      Fail(
+          c, LineFor(c, item + ".name"), item + ".name",
+          fmt::format("{} names an earlier window too; allowed: a name used once", Quoted(w.name)));
     }
     if (!(std::isfinite(w.start_s) && w.start_s >= 0.0)) {
       Fail(c, LineFor(c, item + ".start_s"), item + ".start_s",
@@ -583,8 +582,8 @@ void ValidateWindows(const Scenario& s, const LoadContext& c) {
     }
     if (!(std::isfinite(w.end_s) && w.end_s > w.start_s)) {
       Fail(c, LineFor(c, item + ".end_s"), item + ".end_s",
-           fmt::format("value {} is not after start_s = {}; allowed: finite and > start_s",
-                       w.end_s, w.start_s));
+           fmt::format("value {} is not after start_s = {}; allowed: finite and > start_s", w.end_s,
+                       w.start_s));
     }
   }
 }
@@ -648,7 +647,7 @@ Scenario LoadingDefaults() {
 struct OutTable {
   struct Child {
     std::string key;
-    bool is_array{false};         ///< [[key]] elements rather than one [key]
+    bool is_array{false};  ///< [[key]] elements rather than one [key]
     std::vector<OutTable> tables;
   };
   std::vector<std::pair<std::string, std::string>> scalars;  ///< key, rendered value
@@ -672,8 +671,7 @@ class Saver {
   void Text(std::string_view key, std::string& value, FieldNeed = FieldNeed::kOptional) {
     Put(key, Quoted(value));
   }
-  void Path(std::string_view key, std::filesystem::path& value,
-            FieldNeed = FieldNeed::kOptional) {
+  void Path(std::string_view key, std::filesystem::path& value, FieldNeed = FieldNeed::kOptional) {
     Put(key, Quoted(value.generic_string()));
   }
   template <class T>
@@ -740,8 +738,7 @@ class Saver {
   std::string path_;
 };
 
-void Emit(const OutTable& table, const std::string& path, bool array_element,
-          std::string& out) {
+void Emit(const OutTable& table, const std::string& path, bool array_element, std::string& out) {
   if (!path.empty() && (array_element || !table.scalars.empty())) {
     if (!out.empty()) out += '\n';
     out += array_element ? fmt::format("[[{}]]\n", path) : fmt::format("[{}]\n", path);
@@ -803,9 +800,7 @@ class KeyLister {
   }
 
  private:
-  void Add(std::string_view key, double value) {
-    values_.emplace_back(Dotted(path_, key), value);
-  }
+  void Add(std::string_view key, double value) { values_.emplace_back(Dotted(path_, key), value); }
 
   std::vector<std::pair<std::string, double>>& values_;
   std::string path_;
@@ -813,8 +808,7 @@ class KeyLister {
 
 }  // namespace
 
-ScenarioError::ScenarioError(std::string file, long line, std::string key,
-                             std::string_view problem)
+ScenarioError::ScenarioError(std::string file, long line, std::string key, std::string_view problem)
     : std::runtime_error(Compose(file, line, key, problem)),
       file_(std::move(file)),
       line_(line),
@@ -824,16 +818,15 @@ Scenario LoadScenarioString(std::string_view toml_text, std::string_view source_
   LoadContext context;
   context.file = std::string(source_name);
   const std::filesystem::path folder = std::filesystem::path(source_name).parent_path();
-  context.base_dir = folder.empty() ? std::filesystem::current_path()
-                                    : std::filesystem::absolute(folder);
+  context.base_dir =
+      folder.empty() ? std::filesystem::current_path() : std::filesystem::absolute(folder);
 
   toml::table root;
   try {
     root = toml::parse(toml_text, std::string(source_name));
   } catch (const toml::parse_error& e) {
     Fail(context, LineOf(e.source(), 1), "toml",
-         fmt::format("syntax error: {}; allowed: TOML v1.0.0 (https://toml.io)",
-                     e.description()));
+         fmt::format("syntax error: {}; allowed: TOML v1.0.0 (https://toml.io)", e.description()));
   }
 
   Scenario s = LoadingDefaults();

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include <boost/numeric/odeint.hpp>
 #include <fmt/format.h>
+#include <boost/numeric/odeint.hpp>
 
 namespace suspsim {
 namespace {
@@ -49,8 +49,7 @@ class ClosedLoop {
     WheelForces wheel_commands;
   };
 
-  ClosedLoop(const Plant& plant, const C& controller)
-      : plant_(plant), controller_(controller) {}
+  ClosedLoop(const Plant& plant, const C& controller) : plant_(plant), controller_(controller) {}
 
   static HalfCarState PlantState(const State& xs) noexcept {
     HalfCarState x;
@@ -211,8 +210,7 @@ class Run {
     }
     merged.back() = t_end;
     breakpoints_ = std::move(merged);
-    num_samples_ =
-        static_cast<long long>(std::floor(t_end / config.log_period_s + 1e-9)) + 1;
+    num_samples_ = static_cast<long long>(std::floor(t_end / config.log_period_s + 1e-9)) + 1;
     result_.trajectory.samples.reserve(static_cast<std::size_t>(num_samples_));
     const auto names = controller.SignalNames();
     result_.trajectory.signal_names.assign(names.begin(), names.end());
@@ -226,9 +224,9 @@ class Run {
       if (config_.integrator == IntegratorKind::kRungeKutta4) {
         Integrate(xs, [this](State& x, double ta, double tb) { return AdvanceRk4(x, ta, tb); });
       } else {
-        auto dense = odeint::make_dense_output(config_.absolute_tolerance,
-                                               config_.relative_tolerance, config_.max_step_s,
-                                               odeint::runge_kutta_dopri5<State>());
+        auto dense =
+            odeint::make_dense_output(config_.absolute_tolerance, config_.relative_tolerance,
+                                      config_.max_step_s, odeint::runge_kutta_dopri5<State>());
         Integrate(xs, [this, &dense](State& x, double ta, double tb) {
           return AdvanceDopri(dense, x, ta, tb);
         });
@@ -258,9 +256,10 @@ class Run {
       const std::size_t slot = static_cast<std::size_t>(num_control_samples_ % history_.size());
       history_[slot] = measured;
       const long long past = num_control_samples_ - delay_steps_;
-      measured = past >= 0 ? history_[static_cast<std::size_t>(past % static_cast<long long>(
-                                 history_.size()))]
-                           : initial_state_;
+      measured =
+          past >= 0
+              ? history_[static_cast<std::size_t>(past % static_cast<long long>(history_.size()))]
+              : initial_state_;
     }
     ++num_control_samples_;
     noise_.Corrupt(measured);
@@ -271,8 +270,7 @@ class Run {
   bool Log(const State& xs, double t) {
     const Sample s = loop_.MakeSample(xs, t, Held());
     if (!SampleFinite(s)) {
-      Fail(Termination::kNonFinite, t,
-           fmt::format("non-finite state or force at t = {:.6f} s", t));
+      Fail(Termination::kNonFinite, t, fmt::format("non-finite state or force at t = {:.6f} s", t));
       return false;
     }
     result_.trajectory.samples.push_back(s);
@@ -307,14 +305,13 @@ class Run {
     while (!Near(t, tb)) {
       double target = tb;
       bool log_due = false;
-      if (SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb) &&
-          NextLogTime() > t) {
+      if (SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb) && NextLogTime() > t) {
         target = NextLogTime();
         log_due = true;
       }
       const double span = target - t;
-      const auto n = static_cast<long long>(
-          std::max(1.0, std::ceil(span / config_.fixed_step_s - 1e-9)));
+      const auto n =
+          static_cast<long long>(std::max(1.0, std::ceil(span / config_.fixed_step_s - 1e-9)));
       const double h = span / static_cast<double>(n);
       for (long long i = 0; i < n; ++i) {
         stepper.do_step(system, xs, t + static_cast<double>(i) * h, h);
@@ -423,7 +420,8 @@ class Run {
 
 void RequirePositive(double v, const char* field) {
   if (!std::isfinite(v) || v <= 0.0) {
-    throw std::invalid_argument(fmt::format("simulation.{} = {}: must be finite and > 0", field, v));
+    throw std::invalid_argument(
+        fmt::format("simulation.{} = {}: must be finite and > 0", field, v));
   }
 }
 
@@ -448,19 +446,19 @@ void Validate(const SimulationConfig& c) {
   RequirePositive(c.min_step_s, "min_step_s");
   RequirePositive(c.log_period_s, "log_period_s");
   if (c.log_period_s > c.duration_s) {
-    throw std::invalid_argument(fmt::format(
-        "simulation.log_period_s = {}: must not exceed duration_s = {}", c.log_period_s,
-        c.duration_s));
+    throw std::invalid_argument(
+        fmt::format("simulation.log_period_s = {}: must not exceed duration_s = {}", c.log_period_s,
+                    c.duration_s));
   }
   if (c.duration_s / c.log_period_s > 1e8) {
-    throw std::invalid_argument(fmt::format(
-        "simulation.log_period_s = {}: more than 1e8 samples over duration_s = {}",
-        c.log_period_s, c.duration_s));
+    throw std::invalid_argument(
+        fmt::format("simulation.log_period_s = {}: more than 1e8 samples over duration_s = {}",
+                    c.log_period_s, c.duration_s));
   }
   if (!std::isfinite(c.wall_time_budget_s) || c.wall_time_budget_s < 0.0) {
-    throw std::invalid_argument(fmt::format(
-        "simulation.wall_time_budget_s = {}: must be finite and >= 0 (0: no budget)",
-        c.wall_time_budget_s));
+    throw std::invalid_argument(
+        fmt::format("simulation.wall_time_budget_s = {}: must be finite and >= 0 (0: no budget)",
+                    c.wall_time_budget_s));
   }
   if (!std::isfinite(c.control_period_s) || c.control_period_s < 0.0 ||
       c.control_period_s > c.duration_s) {

@@ -17,17 +17,17 @@ inline constexpr int kExitStoppedEarly = 3;
 inline constexpr int kExitCannotWrite = 4;
 
 struct RunOptions {
-  std::string scenario_file;          // positional FILE (TOML) or built-in name, optional
-  std::string scenario{"paper"};      // built-in name or .toml file
-  std::string controller;             // empty: the scenario's
-  std::string fault{"scenario"};      // on | off | scenario
-  std::string out_dir;                // empty: no files
-  std::string integrator;             // empty: the scenario's
+  std::string scenario_file;      // positional FILE (TOML) or built-in name, optional
+  std::string scenario{"paper"};  // built-in name or .toml file
+  std::string controller;         // empty: the scenario's
+  std::string fault{"scenario"};  // on | off | scenario
+  std::string out_dir;            // empty: no files
+  std::string integrator;         // empty: the scenario's
   double step_s{0.0};
   double rtol{0.0};
   double duration_s{0.0};
-  std::string arms;                   // constant | exact
-  std::vector<std::string> gains;     // NAME=VALUE
+  std::string arms;                // constant | exact
+  std::vector<std::string> gains;  // NAME=VALUE
   bool quiet{false};
 };
 void AddRunOptions(CLI::App& cmd, RunOptions& options);
@@ -50,8 +50,8 @@ int Paper(const PaperOptions& options);
 struct SweepOptions {
   std::string study_file;
   std::string out_dir;
-  long draws{0};       // 0: the study's
-  int threads{0};      // 0: all cores
+  long draws{0};   // 0: the study's
+  int threads{0};  // 0: all cores
   bool resume{false};
   bool no_figures{false};
   bool quiet{false};

@@ -1,10 +1,10 @@
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "suspsim/figures.h"
@@ -26,10 +26,9 @@ namespace {
 
 /// A bar on a terminal, plain lines otherwise.
 void ShowProgress(int done, int total, const PaperCase& c, bool tty) {
-  const std::string what = fmt::format("{} fault {}: {} ({:.0f} ms)", ControllerName(c.controller),
-                                       c.fault ? "on" : "off",
-                                       TerminationName(c.result.status.reason),
-                                       1e3 * c.report.wall_time_s);
+  const std::string what = fmt::format(
+      "{} fault {}: {} ({:.0f} ms)", ControllerName(c.controller), c.fault ? "on" : "off",
+      TerminationName(c.result.status.reason), 1e3 * c.report.wall_time_s);
   if (tty) {
     const int width = 30;
     const int filled = width * done / total;
@@ -64,9 +63,9 @@ int Paper(const PaperOptions& o) {
   try {
     std::filesystem::create_directories(out / "runs");
     for (const PaperCase& c : cases) {
-      WriteFileAtomically(out / "runs" / (PaperCaseStem(c) + ".csv"),
-                          TrajectoryCsv(c.result.trajectory, scenario.heave_envelope,
-                                        scenario.pitch_envelope));
+      WriteFileAtomically(
+          out / "runs" / (PaperCaseStem(c) + ".csv"),
+          TrajectoryCsv(c.result.trajectory, scenario.heave_envelope, scenario.pitch_envelope));
     }
     WriteFileAtomically(out / "scenario.toml", SaveScenarioToString(scenario));
     WriteFileAtomically(out / "summary.csv", PaperSummaryCsv(cases));
@@ -102,7 +101,8 @@ int Paper(const PaperOptions& o) {
       return kExitCannotWrite;
     }
   }
-  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double total_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet) {
     fmt::print("suspsim paper: {} simulations in {:.2f} s, everything in {:.2f} s; wrote {}\n",
                cases.size(), sim_s, total_s, out.string());

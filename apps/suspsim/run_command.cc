@@ -4,8 +4,8 @@
 #include <map>
 #include <stdexcept>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "suspsim/gain_overrides.h"
@@ -62,8 +62,7 @@ void DropChangedProvenance(Scenario& s, const Scenario& original) {
 }
 
 Scenario BuildRunScenario(const RunOptions& o) {
-  const Scenario original =
-      ResolveScenario(o.scenario_file.empty() ? o.scenario : o.scenario_file);
+  const Scenario original = ResolveScenario(o.scenario_file.empty() ? o.scenario : o.scenario_file);
   Scenario s = original;
   if (!o.controller.empty()) s.controller.kind = ParseControllerKind(o.controller);
   if (o.fault == "off") s.faults = FaultSchedule{};
@@ -86,19 +85,18 @@ Scenario BuildRunScenario(const RunOptions& o) {
 void PrintReport(const RunReport& r) {
   fmt::print("{} / {} / fault {}: {} at t = {:.3f} s ({} steps, {:.1f} ms)\n", r.scenario,
              r.controller,
-             !r.fault_enabled               ? "off"
+             !r.fault_enabled            ? "off"
              : r.controller == "passive" ? "on (no actuator: no effect)"
                                          : "on",
-             TerminationName(r.status.reason), r.status.t_s, r.status.steps,
-             1e3 * r.wall_time_s);
-  fmt::print("{:>8} {:>12} {:>12} {:>14} {:>14} {:>8} {:>8} {:>8} {:>8}\n", "window",
-             "rms_zs_m", "rms_psi_rad", "rms_zs_acc", "rms_psi_acc", "rsd_f", "rsd_r", "rtf_f",
-             "rtf_r");
+             TerminationName(r.status.reason), r.status.t_s, r.status.steps, 1e3 * r.wall_time_s);
+  fmt::print("{:>8} {:>12} {:>12} {:>14} {:>14} {:>8} {:>8} {:>8} {:>8}\n", "window", "rms_zs_m",
+             "rms_psi_rad", "rms_zs_acc", "rms_psi_acc", "rsd_f", "rsd_r", "rtf_f", "rtf_r");
   for (const WindowMetrics& m : r.windows) {
-    fmt::print("{:>8} {:>12.4e} {:>12.4e} {:>14.4e} {:>14.4e} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f}\n",
-               m.window.name, m.rms_zs_m, m.rms_pitch_rad, m.rms_zs_ddot_m_per_s2,
-               m.rms_pitch_ddot_rad_per_s2, m.peak_abs_rsd_front, m.peak_abs_rsd_rear,
-               m.peak_abs_rtf_front, m.peak_abs_rtf_rear);
+    fmt::print(
+        "{:>8} {:>12.4e} {:>12.4e} {:>14.4e} {:>14.4e} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f}\n",
+        m.window.name, m.rms_zs_m, m.rms_pitch_rad, m.rms_zs_ddot_m_per_s2,
+        m.rms_pitch_ddot_rad_per_s2, m.peak_abs_rsd_front, m.peak_abs_rsd_rear,
+        m.peak_abs_rtf_front, m.peak_abs_rtf_rear);
   }
 }
 
@@ -155,9 +153,9 @@ int Run(const RunOptions& o) {
     try {
       std::filesystem::create_directories(o.out_dir);
       const std::filesystem::path dir(o.out_dir);
-      WriteFileAtomically(dir / "trajectory.csv",
-                          TrajectoryCsv(result.trajectory, scenario.heave_envelope,
-                                        scenario.pitch_envelope));
+      WriteFileAtomically(
+          dir / "trajectory.csv",
+          TrajectoryCsv(result.trajectory, scenario.heave_envelope, scenario.pitch_envelope));
       WriteFileAtomically(dir / "summary.json", RunSummaryJson(report));
       WriteFileAtomically(dir / "scenario.toml", report.scenario_toml);
     } catch (const std::exception& e) {

@@ -17,8 +17,8 @@
 #include <utility>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #ifdef SUSPSIM_HAVE_MPI
 #define OMPI_SKIP_MPICXX 1  // the C API only: no deprecated C++ bindings
@@ -38,8 +38,7 @@ namespace suspsim::cli {
 
 void AddSweepOptions(CLI::App& cmd, SweepOptions& o) {
   cmd.add_option("study", o.study_file, "Study file (.toml, docs/sweeps.md)")->required();
-  cmd.add_option("--out", o.out_dir,
-                 "Output folder: runs.csv, summary.md, summary.json, figures/")
+  cmd.add_option("--out", o.out_dir, "Output folder: runs.csv, summary.md, summary.json, figures/")
       ->required();
   cmd.add_option("--draws", o.draws, "Number of random draws (default: the study's)")
       ->check(CLI::PositiveNumber);
@@ -61,8 +60,8 @@ using sweep::RunResult;
 class MpiSession {
  public:
   MpiSession() {
-    const bool launched = std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr ||
-                          std::getenv("PMI_SIZE") != nullptr;
+    const bool launched =
+        std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr;
 #ifdef SUSPSIM_HAVE_MPI
     if (launched) {
       int provided = 0;
@@ -164,7 +163,8 @@ class RowQueue {
 
 void PrintOutcome(const sweep::SweepOutput& output, bool figures) {
   fmt::print("suspsim sweep: wrote {0}/runs.csv, {0}/summary.md, {0}/summary.json{1}\n",
-             output.dir().string(), figures ? fmt::format(", {}/figures/", output.dir().string()) : "");
+             output.dir().string(),
+             figures ? fmt::format(", {}/figures/", output.dir().string()) : "");
 }
 
 }  // namespace
@@ -332,8 +332,7 @@ int Sweep(const SweepOptions& o) {
   if (!root) return kExitOk;
   progress->Finish();
   if (stopped) {
-    fmt::print(stderr,
-               "suspsim sweep: stopped after {} runs (--stop-after); --resume continues\n",
+    fmt::print(stderr, "suspsim sweep: stopped after {} runs (--stop-after); --resume continues\n",
                appended);
     return kExitStoppedEarly;
   }

@@ -32,9 +32,10 @@ double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force
 
 /// Noise and delay on what the controller measures. Both need sampled-data control.
 struct SensorConfig {
-  HalfCarState noise_std{};   ///< standard deviation per state, in the state's unit (m, m/s, rad, rad/s)
+  HalfCarState
+      noise_std{};  ///< standard deviation per state, in the state's unit (m, m/s, rad, rad/s)
   std::uint64_t seed{1};
-  double delay_s{0.0};        ///< a multiple of the control period
+  double delay_s{0.0};  ///< a multiple of the control period
   bool operator==(const SensorConfig&) const = default;
   bool has_noise() const noexcept;
 };

@@ -14,9 +14,9 @@ namespace suspsim {
 
 struct FaultWindow {
   double start_s{0.0};
-  double end_s{0.0};           ///< exclusive
-  double effectiveness{1.0};   ///< mu in [0, 1]
-  double bias{0.0};            ///< phi: N for force channels, N m for the pitch channel
+  double end_s{0.0};          ///< exclusive
+  double effectiveness{1.0};  ///< mu in [0, 1]
+  double bias{0.0};           ///< phi: N for force channels, N m for the pitch channel
   bool operator==(const FaultWindow&) const = default;
 };
 
@@ -27,7 +27,9 @@ struct FaultSchedule {
   std::vector<FaultWindow> front;  ///< F_uf (N), physical front actuator
   std::vector<FaultWindow> rear;   ///< F_ur (N), physical rear actuator
   bool operator==(const FaultSchedule&) const = default;
-  bool empty() const noexcept { return heave.empty() && pitch.empty() && front.empty() && rear.empty(); }
+  bool empty() const noexcept {
+    return heave.empty() && pitch.empty() && front.empty() && rear.empty();
+  }
 };
 
 /// Throws std::invalid_argument when a window has end <= start, a non-finite value,

@@ -25,13 +25,15 @@ inline constexpr int kMaxControllerSignals = 10;
 using ControllerSignals = std::array<double, kMaxControllerSignals>;
 
 struct ControlOutput {
-  VirtualForces command;       ///< F_v*, F_psi*
-  ControllerSignals signals{}; ///< first SignalNames().size() entries are meaningful
-  bool clamped_heave{false};   ///< the PPF transform clamped eta on the heave channel
+  VirtualForces command;        ///< F_v*, F_psi*
+  ControllerSignals signals{};  ///< first SignalNames().size() entries are meaningful
+  bool clamped_heave{false};    ///< the PPF transform clamped eta on the heave channel
   bool clamped_pitch{false};
 };
 
 /// State is a std::array<double, N> (N may be 0).
+// clang-format 14 would spell the noexcept requirement below "noexcept->".
+// clang-format off
 template <class C>
 concept Controller = requires(const C& c, const Measurement& y, const typename C::State& s,
                               typename C::State& s_dot) {
@@ -40,5 +42,6 @@ concept Controller = requires(const C& c, const Measurement& y, const typename C
   { c.SignalNames() } -> std::same_as<std::span<const std::string_view>>;
   { c.StateNames() } -> std::same_as<std::span<const std::string_view>>;
 };
+// clang-format on
 
 }  // namespace suspsim

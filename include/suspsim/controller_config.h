@@ -15,8 +15,14 @@
 
 namespace suspsim {
 
-enum class ControllerKind { kPassive, kBackstepping, kBacksteppingPpf, kAfppfPrinted, kAfppf,
-                            kAfppfFtc };
+enum class ControllerKind {
+  kPassive,
+  kBackstepping,
+  kBacksteppingPpf,
+  kAfppfPrinted,
+  kAfppf,
+  kAfppfFtc
+};
 
 /// Every controller's gains; only those of `kind` are used.
 struct ControllerConfig {
@@ -28,7 +34,8 @@ struct ControllerConfig {
   bool operator==(const ControllerConfig&) const = default;
 };
 
-using AnyController = std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf, AfppfFtc>;
+using AnyController =
+    std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf, AfppfFtc>;
 
 /// Builds the controller from NOMINAL parameters; throws std::invalid_argument on bad gains.
 AnyController MakeController(const ControllerConfig& config, const HalfCarParams& nominal);

@@ -66,7 +66,14 @@ inline constexpr std::array<NamedValue<ControllerKind>, 6> kControllerKindNames{
 }};
 
 inline constexpr std::array<NamedValue<char>, 8> kIso8608ClassNames{{
-    {'A', "A"}, {'B', "B"}, {'C', "C"}, {'D', "D"}, {'E', "E"}, {'F', "F"}, {'G', "G"}, {'H', "H"},
+    {'A', "A"},
+    {'B', "B"},
+    {'C', "C"},
+    {'D', "D"},
+    {'E', "E"},
+    {'F', "F"},
+    {'G', "G"},
+    {'H', "H"},
 }};
 
 /// `road.type`, indexed like the alternatives of RoadConfig.
@@ -79,8 +86,7 @@ inline constexpr std::array<std::string_view, kNumHalfCarStates> kStateKeys{
     "z_uf_m", "z_uf_dot_m_per_s", "z_ur_m",  "z_ur_dot_m_per_s"};
 
 /// Provenance tags a value may carry.
-inline constexpr std::array<std::string_view, 3> kProvenanceSources{"paper", "assumed",
-                                                                    "measured"};
+inline constexpr std::array<std::string_view, 3> kProvenanceSources{"paper", "assumed", "measured"};
 
 template <class V>
 void VisitFields(HalfCarParams& p, V& v) {

@@ -28,8 +28,7 @@ FuzzyRuleBase PaperRuleBase(int num_inputs = 2);
 /// A full grid: every combination of the given centres for every input (centres^inputs rules),
 /// in lexicographic order (the last input varies fastest). Throws std::invalid_argument when
 /// that exceeds kMaxFuzzyRules, or for bad counts, non-finite centres or width_sq <= 0.
-FuzzyRuleBase GridRuleBase(int num_inputs, const double* centres, int num_centres,
-                           double width_sq);
+FuzzyRuleBase GridRuleBase(int num_inputs, const double* centres, int num_centres, double width_sq);
 
 /// Throws std::invalid_argument for counts out of range or non-positive widths.
 void Validate(const FuzzyRuleBase& rules);
@@ -51,15 +50,15 @@ void EvaluateBasis(const FuzzyRuleBase& rules, const double* x, double* s) noexc
 struct DiagonalRuleBase {
   int num_rules{0};
   int num_inputs{0};
-  double first_centre{};                         ///< c_0
-  double spacing{};                              ///< c_{k+1} - c_k, > 0
+  double first_centre{};                               ///< c_0
+  double spacing{};                                    ///< c_{k+1} - c_k, > 0
   std::array<double, kMaxFuzzyInputs> inv_width_sq{};  ///< 1 / width_sq[i]
-  double sum_inv_width_sq{};                     ///< W
+  double sum_inv_width_sq{};                           ///< W
   /// The best rule is the nearest integer to M position_scale - position_offset, i.e.
   /// (M / W - c_0) / spacing: position_scale = 1 / (W spacing), position_offset = c_0 / spacing.
   double position_scale{};
   double position_offset{};
-  double ratio_step{};                           ///< exp(-2 spacing^2 W)
+  double ratio_step{};  ///< exp(-2 spacing^2 W)
 };
 
 /// The diagonal form of `rules` when every rule has one centre on all inputs and the centres

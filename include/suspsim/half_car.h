@@ -31,22 +31,22 @@ enum class MomentArms {
 
 /// Physical parameters of the half-car (Table 1). Aggregate; defaults are the paper's nominal.
 struct HalfCarParams {
-  double sprung_mass_kg{1200.0};         ///< m_s (body plus passengers)
-  double pitch_inertia_kg_m2{600.0};     ///< I
-  double unsprung_mass_front_kg{100.0};  ///< m_uf
-  double unsprung_mass_rear_kg{100.0};   ///< m_ur
-  double spring_front_N_per_m{15000.0};  ///< k_sf
-  double spring_rear_N_per_m{15000.0};   ///< k_sr
-  double damper_front_Ns_per_m{1500.0};  ///< c_df
-  double damper_rear_Ns_per_m{1500.0};   ///< c_dr
+  double sprung_mass_kg{1200.0};                  ///< m_s (body plus passengers)
+  double pitch_inertia_kg_m2{600.0};              ///< I
+  double unsprung_mass_front_kg{100.0};           ///< m_uf
+  double unsprung_mass_rear_kg{100.0};            ///< m_ur
+  double spring_front_N_per_m{15000.0};           ///< k_sf
+  double spring_rear_N_per_m{15000.0};            ///< k_sr
+  double damper_front_Ns_per_m{1500.0};           ///< c_df
+  double damper_rear_Ns_per_m{1500.0};            ///< c_dr
   double tire_stiffness_front_N_per_m{150000.0};  ///< k_tf
   double tire_stiffness_rear_N_per_m{200000.0};   ///< k_tr
   double tire_damping_front_Ns_per_m{1100.0};     ///< c_tf
   double tire_damping_rear_Ns_per_m{1200.0};      ///< c_tr
-  double cg_to_front_axle_m{1.2};  ///< c
-  double cg_to_rear_axle_m{1.5};   ///< d
-  double stroke_limit_m{0.3};      ///< z_M of eq. (12) (assumed; the paper gives none)
-  double gravity_m_per_s2{9.81};   ///< g of eq. (13); used only for the RTF normalisation
+  double cg_to_front_axle_m{1.2};                 ///< c
+  double cg_to_rear_axle_m{1.5};                  ///< d
+  double stroke_limit_m{0.3};     ///< z_M of eq. (12) (assumed; the paper gives none)
+  double gravity_m_per_s2{9.81};  ///< g of eq. (13); used only for the RTF normalisation
 
   bool operator==(const HalfCarParams&) const = default;
 };
@@ -106,13 +106,13 @@ HalfCarState CalcDerivatives(const HalfCarParams& p, MomentArms arms, const Half
 /// Derived outputs for logging and metrics, computed with the parameters given (true ones).
 struct HalfCarOutputs {
   SuspensionForces suspension;
-  double rsd_front{};      ///< deflection_front / z_M (errata E6)
-  double rsd_rear{};       ///< deflection_rear / z_M
-  double tire_front_N{};   ///< F_tf + F_cf, positive = load taken off the tire
-  double tire_rear_N{};    ///< F_tr + F_cr
-  double rtf_sum{};        ///< eq. (13), as printed: sum over axles / total weight
-  double rtf_front{};      ///< (F_tf + F_cf) / static front wheel load (errata E7)
-  double rtf_rear{};       ///< (F_tr + F_cr) / static rear wheel load
+  double rsd_front{};     ///< deflection_front / z_M (errata E6)
+  double rsd_rear{};      ///< deflection_rear / z_M
+  double tire_front_N{};  ///< F_tf + F_cf, positive = load taken off the tire
+  double tire_rear_N{};   ///< F_tr + F_cr
+  double rtf_sum{};       ///< eq. (13), as printed: sum over axles / total weight
+  double rtf_front{};     ///< (F_tf + F_cf) / static front wheel load (errata E7)
+  double rtf_rear{};      ///< (F_tr + F_cr) / static rear wheel load
 };
 HalfCarOutputs CalcOutputs(const HalfCarParams& p, const HalfCarState& x,
                            const RoadInput& road) noexcept;

@@ -28,12 +28,12 @@ struct WindowMetrics {
   double rms_pitch_rad{}, peak_pitch_rad{};                ///< pitch psi
   double rms_zs_ddot_m_per_s2{}, peak_zs_ddot_m_per_s2{};  ///< heave acceleration
   double rms_pitch_ddot_rad_per_s2{}, peak_pitch_ddot_rad_per_s2{};
-  double peak_abs_rsd_front{}, peak_abs_rsd_rear{};        ///< against 1 (errata E6)
-  double peak_abs_rtf_sum{};                               ///< eq. (13) as printed
-  double peak_abs_rtf_front{}, peak_abs_rtf_rear{};        ///< per wheel (errata E7)
-  double liftoff_time_front_s{}, liftoff_time_rear_s{};    ///< time with RTF_wheel >= 1
-  double rms_heave_force_N{}, rms_pitch_moment_Nm{};       ///< applied F_v, F_psi
-  double rms_front_force_N{}, rms_rear_force_N{};          ///< applied F_uf, F_ur
+  double peak_abs_rsd_front{}, peak_abs_rsd_rear{};            ///< against 1 (errata E6)
+  double peak_abs_rtf_sum{};                                   ///< eq. (13) as printed
+  double peak_abs_rtf_front{}, peak_abs_rtf_rear{};            ///< per wheel (errata E7)
+  double liftoff_time_front_s{}, liftoff_time_rear_s{};        ///< time with RTF_wheel >= 1
+  double rms_heave_force_N{}, rms_pitch_moment_Nm{};           ///< applied F_v, F_psi
+  double rms_front_force_N{}, rms_rear_force_N{};              ///< applied F_uf, F_ur
   double saturation_time_front_s{}, saturation_time_rear_s{};  ///< command beyond the force limit
   /// ISO 2631-1 comfort (comfort.h): Wk-weighted RMS heave acceleration and its vibration dose
   /// value (m/s^1.75), We-weighted RMS pitch acceleration (rad/s^2). The filters run from t = 0
@@ -54,11 +54,11 @@ std::vector<WindowMetrics> ComputeAllWindowMetrics(const Trajectory& trajectory,
 
 /// One excursion of an error to or beyond beta * delta(t) (the transform is undefined there).
 struct EnvelopeEpisode {
-  std::string channel;      ///< "heave" or "pitch"
-  double start_s{};         ///< first sample outside
-  double end_s{};           ///< last sample outside
-  double worst_excess{};    ///< max of |e| - bound over the episode (m or rad)
-  double worst_ratio{};     ///< max of |e| / bound
+  std::string channel;    ///< "heave" or "pitch"
+  double start_s{};       ///< first sample outside
+  double end_s{};         ///< last sample outside
+  double worst_excess{};  ///< max of |e| - bound over the episode (m or rad)
+  double worst_ratio{};   ///< max of |e| / bound
 };
 
 /// Episodes where e <= -beta_l delta or e >= beta_u delta, at output-sample resolution.

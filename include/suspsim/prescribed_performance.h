@@ -49,16 +49,16 @@ void Validate(const PerformanceEnvelope& env, const char* name);
 /// Everything the PPF laws need from one channel's error, at one instant.
 /// e is the tracking error, w = e_dot - e delta_dot/delta, r = d/dt(e delta_dot/delta).
 struct TransformedError {
-  double e{};          ///< error used by the law (clamped to the envelope when outside)
-  double e_dot{};      ///< its rate (e delta_dot/delta while clamped: eta_dot = 0)
-  double eta{};        ///< e / delta
-  double z{};          ///< eq. (23): 1/2 ln((eta + b_l)/(b_u - eta)) - 1/2 ln(b_l/b_u)
-  double zeta{};       ///< dz/de = (1/(2 delta)) (1/(eta + b_l) + 1/(b_u - eta)), unit 1/[e]
-  double zeta_dot{};   ///< d zeta / dt
-  double w{};          ///< e_dot - e delta_dot/delta;  z_dot = zeta w (eq. 24 corrected, E3)
-  double r{};          ///< d/dt (e delta_dot / delta)
+  double e{};         ///< error used by the law (clamped to the envelope when outside)
+  double e_dot{};     ///< its rate (e delta_dot/delta while clamped: eta_dot = 0)
+  double eta{};       ///< e / delta
+  double z{};         ///< eq. (23): 1/2 ln((eta + b_l)/(b_u - eta)) - 1/2 ln(b_l/b_u)
+  double zeta{};      ///< dz/de = (1/(2 delta)) (1/(eta + b_l) + 1/(b_u - eta)), unit 1/[e]
+  double zeta_dot{};  ///< d zeta / dt
+  double w{};         ///< e_dot - e delta_dot/delta;  z_dot = zeta w (eq. 24 corrected, E3)
+  double r{};         ///< d/dt (e delta_dot / delta)
   PerformanceValue delta;
-  bool clamped{false}; ///< the raw error reached the clamp (the envelope was left)
+  bool clamped{false};  ///< the raw error reached the clamp (the envelope was left)
 };
 /// Clamp: when eta >= f b_u or eta <= -f b_l (f = eta_clamp_fraction), eta is set to that bound,
 /// e = eta delta, e_dot = e delta_dot/delta, w = 0 and clamped = true. A NaN or infinite e is

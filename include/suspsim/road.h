@@ -26,11 +26,11 @@ struct SineRoad {
 /// z = (A/2)(1 - cos(2 pi V (t - t0) / L)) for 0 <= t - t0 <= L/V, else 0, at the front wheel;
 /// the rear wheel sees the same bump delayed by wheelbase / V.
 struct BumpRoad {
-  double height_m{0.1};           ///< A
-  double length_m{5.0};           ///< L
-  double speed_m_per_s{12.5};     ///< V (45 km/h)
-  double start_s{0.5};            ///< t0, when the front wheel reaches the bump
-  double wheelbase_m{2.7};        ///< c + d, sets the rear delay
+  double height_m{0.1};        ///< A
+  double length_m{5.0};        ///< L
+  double speed_m_per_s{12.5};  ///< V (45 km/h)
+  double start_s{0.5};         ///< t0, when the front wheel reaches the bump
+  double wheelbase_m{2.7};     ///< c + d, sets the rear delay
   bool operator==(const BumpRoad&) const = default;
 };
 
@@ -45,11 +45,11 @@ struct BumpRoad {
 /// RoadBreakpoints); at the jumps the slope is right-continuous (the spline's at x = start_m,
 /// zero at x = end), matching forward integration. Velocity is V dh/dx of the spline, exactly.
 struct SampledRoad {
-  double start_m{0.0};            ///< distance of the first sample
-  double spacing_m{0.05};         ///< grid spacing
-  double speed_m_per_s{20.0};     ///< V
-  double wheelbase_m{2.7};        ///< c + d
-  std::vector<double> height_m;   ///< samples, at least 2
+  double start_m{0.0};                          ///< distance of the first sample
+  double spacing_m{0.05};                       ///< grid spacing
+  double speed_m_per_s{20.0};                   ///< V
+  double wheelbase_m{2.7};                      ///< c + d
+  std::vector<double> height_m;                 ///< samples, at least 2
   std::vector<double> second_derivative_per_m;  ///< spline moments h'' (1/m), by PrepareSpline
   bool operator==(const SampledRoad&) const = default;
 };
@@ -97,13 +97,13 @@ double Iso8608ClassCentre_m3(char road_class);
 struct Iso8608Spec {
   char road_class{'C'};
   double speed_m_per_s{20.0};
-  double length_m{400.0};           ///< profile length to synthesise (>= V * duration + wheelbase)
+  double length_m{400.0};  ///< profile length to synthesise (>= V * duration + wheelbase)
   double wheelbase_m{2.7};
   std::uint64_t seed{1};
   double n_min_cycle_per_m{0.011};
   double n_max_cycle_per_m{2.83};
   int num_components{2000};
-  double spacing_m{0.05};           ///< grid on which the sum is sampled before splining
+  double spacing_m{0.05};  ///< grid on which the sum is sampled before splining
   bool operator==(const Iso8608Spec&) const = default;
 };
 

@@ -41,7 +41,7 @@ struct Scenario {
   HalfCarParams truth;    ///< what the plant integrates
   MomentArms arms{MomentArms::kConstant};
   RoadConfig road;
-  FaultSchedule faults;   ///< applied to every actuated controller
+  FaultSchedule faults;      ///< applied to every actuated controller
   ActuatorConfig actuators;  ///< ideal by default
   SensorConfig sensors;      ///< perfect by default
   ControllerConfig controller;

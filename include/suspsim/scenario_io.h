@@ -23,7 +23,7 @@ class ScenarioError : public std::runtime_error {
   /// `problem` is "what is wrong, what is allowed"; line 0 and an empty key are left out.
   ScenarioError(std::string file, long line, std::string key, std::string_view problem);
   const std::string& file() const noexcept { return file_; }
-  long line() const noexcept { return line_; }       ///< 1-based; 0 when there is none
+  long line() const noexcept { return line_; }              ///< 1-based; 0 when there is none
   const std::string& key() const noexcept { return key_; }  ///< dotted, e.g. road.type
 
  private:

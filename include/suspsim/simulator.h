@@ -25,13 +25,13 @@ enum class IntegratorKind {
 struct SimulationConfig {
   double duration_s{15.0};
   IntegratorKind integrator{IntegratorKind::kDormandPrince45};
-  double fixed_step_s{1e-4};          ///< RK4 step (shortened to land on events)
-  double relative_tolerance{1e-9};    ///< Dormand-Prince
-  double absolute_tolerance{1e-12};   ///< Dormand-Prince
-  double max_step_s{1e-3};            ///< Dormand-Prince
-  double min_step_s{1e-12};           ///< an accepted step below this is a step-size collapse
-  double log_period_s{1e-3};          ///< output sample period
-  double wall_time_budget_s{0.0};     ///< 0: none; otherwise stop with kWallTimeBudget
+  double fixed_step_s{1e-4};         ///< RK4 step (shortened to land on events)
+  double relative_tolerance{1e-9};   ///< Dormand-Prince
+  double absolute_tolerance{1e-12};  ///< Dormand-Prince
+  double max_step_s{1e-3};           ///< Dormand-Prince
+  double min_step_s{1e-12};          ///< an accepted step below this is a step-size collapse
+  double log_period_s{1e-3};         ///< output sample period
+  double wall_time_budget_s{0.0};    ///< 0: none; otherwise stop with kWallTimeBudget
   /// 0: continuous-time control. > 0: sampled-data control with a zero-order hold: the
   /// controller runs at t = k * control_period_s and its command and its state derivative are
   /// held until the next instant (its state is then integrated by forward Euler per period).
@@ -62,9 +62,9 @@ std::string_view TerminationName(Termination t) noexcept;
 
 struct SimulationStatus {
   Termination reason{Termination::kReachedEnd};
-  double t_s{0.0};          ///< where the run ended
-  std::string message;      ///< human-readable cause
-  long long steps{0};       ///< accepted integrator steps
+  double t_s{0.0};      ///< where the run ended
+  std::string message;  ///< human-readable cause
+  long long steps{0};   ///< accepted integrator steps
   long long rhs_evaluations{0};
   bool ok() const noexcept { return reason == Termination::kReachedEnd; }
 };

@@ -16,11 +16,9 @@ constexpr std::array<std::string_view, 10> kSignalNames{
     "z1",   "z2",           "h1_per_s",       "h2_per_s", "eta1",
     "eta2", "theta_v_norm", "theta_psi_norm", "fuzzy_v",  "fuzzy_psi"};
 
-constexpr std::array<std::string_view, AdaptiveFuzzyPpf::kRules * 2> kStateNames{
+constexpr std::array<std::string_view, std::size_t{2} * AdaptiveFuzzyPpf::kRules> kStateNames{
     "theta_v_1",   "theta_v_2",   "theta_v_3",   "theta_v_4",   "theta_v_5",
     "theta_psi_1", "theta_psi_2", "theta_psi_3", "theta_psi_4", "theta_psi_5"};
-
-
 
 using Basis = std::array<double, AdaptiveFuzzyPpf::kRules>;
 
@@ -114,10 +112,9 @@ ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
   // fuzzy inputs X_v = [x1, x2], X_psi = [x3, x4] (unscaled, as in the paper)
   const std::array<double, 2> x_v{y.x[kZs], y.x[kZsDot]};
   const std::array<double, 2> x_psi{y.x[kPitch], y.x[kPitchDot]};
-  const ChannelLaw law1 =
-      AfppfChannel(law_, heave, rules_, diagonal_, x_v.data(), s.data(), s_dot.data(),
-                   loads.heave_N, nominal_.sprung_mass_kg, gains_.k1, gains_.kappa1_per_s,
-                   gains_.zeta_v, gains_.rho_v);
+  const ChannelLaw law1 = AfppfChannel(law_, heave, rules_, diagonal_, x_v.data(), s.data(),
+                                       s_dot.data(), loads.heave_N, nominal_.sprung_mass_kg,
+                                       gains_.k1, gains_.kappa1_per_s, gains_.zeta_v, gains_.rho_v);
   const ChannelLaw law2 =
       AfppfChannel(law_, pitch, rules_, diagonal_, x_psi.data(), s.data() + kRules,
                    s_dot.data() + kRules, -loads.pitch_Nm, nominal_.pitch_inertia_kg_m2, gains_.k2,

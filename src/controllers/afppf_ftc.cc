@@ -13,27 +13,31 @@ namespace {
 using detail::RequireNonNegative;
 using detail::RequirePositive;
 
-constexpr std::array<std::string_view, 10> kSignalNames{
-    "z1",      "z2",      "s1_m_per_s",      "s2_rad_per_s",      "d_hat1_m_per_s2",
-    "d_hat2_rad_per_s2", "mu_hat1", "mu_hat2", "fuzzy1_m_per_s2", "fuzzy2_rad_per_s2"};
+constexpr std::array<std::string_view, 10> kSignalNames{"z1",
+                                                        "z2",
+                                                        "s1_m_per_s",
+                                                        "s2_rad_per_s",
+                                                        "d_hat1_m_per_s2",
+                                                        "d_hat2_rad_per_s2",
+                                                        "mu_hat1",
+                                                        "mu_hat2",
+                                                        "fuzzy1_m_per_s2",
+                                                        "fuzzy2_rad_per_s2"};
 
-constexpr std::array<std::string_view, 2 * AfppfFtc::kChannelStates> kStateNames{
-    "p1", "mu_dev1", "phi_hat1", "theta1_01", "theta1_02", "theta1_03",
-    "theta1_04", "theta1_05", "theta1_06", "theta1_07", "theta1_08", "theta1_09",
-    "theta1_10", "theta1_11", "theta1_12", "theta1_13", "theta1_14", "theta1_15",
-    "theta1_16", "theta1_17", "theta1_18", "theta1_19", "theta1_20", "theta1_21",
-    "theta1_22", "theta1_23", "theta1_24", "theta1_25", "p2", "mu_dev2",
-    "phi_hat2", "theta2_01", "theta2_02", "theta2_03", "theta2_04", "theta2_05",
-    "theta2_06", "theta2_07", "theta2_08", "theta2_09", "theta2_10", "theta2_11",
-    "theta2_12", "theta2_13", "theta2_14", "theta2_15", "theta2_16", "theta2_17",
-    "theta2_18", "theta2_19", "theta2_20", "theta2_21", "theta2_22", "theta2_23",
-    "theta2_24", "theta2_25"};
-
-
+constexpr std::array<std::string_view, std::size_t{2} * AfppfFtc::kChannelStates> kStateNames{
+    "p1",        "mu_dev1",   "phi_hat1",  "theta1_01", "theta1_02", "theta1_03", "theta1_04",
+    "theta1_05", "theta1_06", "theta1_07", "theta1_08", "theta1_09", "theta1_10", "theta1_11",
+    "theta1_12", "theta1_13", "theta1_14", "theta1_15", "theta1_16", "theta1_17", "theta1_18",
+    "theta1_19", "theta1_20", "theta1_21", "theta1_22", "theta1_23", "theta1_24", "theta1_25",
+    "p2",        "mu_dev2",   "phi_hat2",  "theta2_01", "theta2_02", "theta2_03", "theta2_04",
+    "theta2_05", "theta2_06", "theta2_07", "theta2_08", "theta2_09", "theta2_10", "theta2_11",
+    "theta2_12", "theta2_13", "theta2_14", "theta2_15", "theta2_16", "theta2_17", "theta2_18",
+    "theta2_19", "theta2_20", "theta2_21", "theta2_22", "theta2_23", "theta2_24", "theta2_25"};
 
 /// Gains of one channel.
 struct ChannelGains {
-  double k1, k2, barrier_weight, omega_o, fuzzy_rate, fuzzy_leakage, rate_scale, mu_rate, bias_rate, mu_min;
+  double k1, k2, barrier_weight, omega_o, fuzzy_rate, fuzzy_leakage, rate_scale, mu_rate, bias_rate,
+      mu_min;
 };
 
 struct ChannelLaw {
@@ -54,8 +58,8 @@ static_assert(kAxisSets * kAxisSets == AfppfFtc::kRules);
 /// measured (unclamped) error rate. x points at the channel's kChannelStates values.
 ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env,
                       const FuzzyRuleBase& rules, const std::optional<DiagonalRuleBase>& axis,
-                      const ChannelGains& g, double v, double load, double inertia,
-                      const double* x, double* x_dot) noexcept {
+                      const ChannelGains& g, double v, double load, double inertia, const double* x,
+                      double* x_dot) noexcept {
   // 1. PPF backstepping core (Back-PPF, errata C)
   const double rate = te.delta.delta_dot / te.delta.delta;
   const double alpha = te.e * rate - g.k1 * te.z / te.zeta;
@@ -152,8 +156,7 @@ void Validate(const AfppfFtcGains& gains) {
   RequireNonNegative(gains.bias_rate_heave, "bias_rate_heave");
   RequireNonNegative(gains.bias_rate_pitch, "bias_rate_pitch");
   if (!(gains.mu_min > 0.0 && gains.mu_min <= 1.0)) {
-    throw std::invalid_argument(
-        fmt::format("mu_min = {}: must be in (0, 1]", gains.mu_min));
+    throw std::invalid_argument(fmt::format("mu_min = {}: must be in (0, 1]", gains.mu_min));
   }
   Validate(gains.heave, "heave");
   Validate(gains.pitch, "pitch");
@@ -169,12 +172,9 @@ AfppfFtc::AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal)
   Validate(nominal_);
 }
 
-AfppfFtc::State AfppfFtc::InitialState() const noexcept {
-  return {};
-}
+AfppfFtc::State AfppfFtc::InitialState() const noexcept { return {}; }
 
-ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s,
-                                State& s_dot) const noexcept {
+ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s, State& s_dot) const noexcept {
   // both envelopes at once: one exponential when they decay at the same rate
   const PerformanceValuePair deltas = Evaluate(gains_.heave.delta, gains_.pitch.delta, y.t_s);
   const TransformedError heave = TransformError(gains_.heave, deltas.first, y.x[kZs], y.x[kZsDot]);
@@ -182,28 +182,37 @@ ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s,
       TransformError(gains_.pitch, deltas.second, y.x[kPitch], y.x[kPitchDot]);
   const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
 
-  const ChannelGains g1{gains_.k1_per_s,        gains_.k2_per_s, BarrierWeight(gains_.heave, gains_.barrier_rate_heave_per_s),
-                        gains_.observer_bandwidth_per_s, gains_.fuzzy_rate_heave_per_s2,
-                        gains_.fuzzy_leakage_per_s,      gains_.fuzzy_rate_scale_per_s,
-                        gains_.mu_rate_heave,            gains_.bias_rate_heave,
+  const ChannelGains g1{gains_.k1_per_s,
+                        gains_.k2_per_s,
+                        BarrierWeight(gains_.heave, gains_.barrier_rate_heave_per_s),
+                        gains_.observer_bandwidth_per_s,
+                        gains_.fuzzy_rate_heave_per_s2,
+                        gains_.fuzzy_leakage_per_s,
+                        gains_.fuzzy_rate_scale_per_s,
+                        gains_.mu_rate_heave,
+                        gains_.bias_rate_heave,
                         gains_.mu_min};
-  const ChannelGains g2{gains_.k1_per_s,        gains_.k2_per_s, BarrierWeight(gains_.pitch, gains_.barrier_rate_pitch_per_s),
-                        gains_.observer_bandwidth_per_s, gains_.fuzzy_rate_pitch_per_s2,
-                        gains_.fuzzy_leakage_per_s,      gains_.fuzzy_rate_scale_per_s,
-                        gains_.mu_rate_pitch,            gains_.bias_rate_pitch,
+  const ChannelGains g2{gains_.k1_per_s,
+                        gains_.k2_per_s,
+                        BarrierWeight(gains_.pitch, gains_.barrier_rate_pitch_per_s),
+                        gains_.observer_bandwidth_per_s,
+                        gains_.fuzzy_rate_pitch_per_s2,
+                        gains_.fuzzy_leakage_per_s,
+                        gains_.fuzzy_rate_scale_per_s,
+                        gains_.mu_rate_pitch,
+                        gains_.bias_rate_pitch,
                         gains_.mu_min};
-  const ChannelLaw law1 = FtcChannel(heave, gains_.heave, rules_, axis_, g1, y.x[kZsDot],
-                                     loads.heave_N, nominal_.sprung_mass_kg, s.data(),
-                                     s_dot.data());
-  const ChannelLaw law2 =
-      FtcChannel(pitch, gains_.pitch, rules_, axis_, g2, y.x[kPitchDot], -loads.pitch_Nm,
-                 nominal_.pitch_inertia_kg_m2, s.data() + kChannelStates,
-                 s_dot.data() + kChannelStates);
+  const ChannelLaw law1 =
+      FtcChannel(heave, gains_.heave, rules_, axis_, g1, y.x[kZsDot], loads.heave_N,
+                 nominal_.sprung_mass_kg, s.data(), s_dot.data());
+  const ChannelLaw law2 = FtcChannel(pitch, gains_.pitch, rules_, axis_, g2, y.x[kPitchDot],
+                                     -loads.pitch_Nm, nominal_.pitch_inertia_kg_m2,
+                                     s.data() + kChannelStates, s_dot.data() + kChannelStates);
 
   ControlOutput out;
   out.command.heave_N = law1.command;
   out.command.pitch_Nm = law2.command;
-  out.signals = {heave.z,    pitch.z,    law1.s,     law2.s,     law1.d_hat,
+  out.signals = {heave.z,    pitch.z,     law1.s,      law2.s,     law1.d_hat,
                  law2.d_hat, law1.mu_hat, law2.mu_hat, law1.fuzzy, law2.fuzzy};
   out.clamped_heave = heave.clamped;
   out.clamped_pitch = pitch.clamped;

@@ -9,11 +9,9 @@
 namespace suspsim {
 namespace {
 
-using detail::RequireNonNegative;
 using detail::RequirePositive;
 
 constexpr std::array<std::string_view, 4> kSignalNames{"s1_m_per_s", "s2_rad_per_s", "v1", "v2"};
-
 
 }  // namespace
 

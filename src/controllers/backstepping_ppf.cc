@@ -9,13 +9,11 @@
 namespace suspsim {
 namespace {
 
-using detail::RequireNonNegative;
 using detail::RequirePositive;
 
 constexpr std::array<std::string_view, 10> kSignalNames{
     "z1", "z2",   "s1_m_per_s", "s2_rad_per_s", "v1",
     "v2", "eta1", "eta2",       "zeta1_per_m",  "zeta2_per_rad"};
-
 
 /// One channel of Back-PPF: the error acceleration and the logged signals.
 struct ChannelLaw {

@@ -50,17 +50,15 @@ std::uint64_t HashText(std::string_view text) noexcept {
 }
 
 CounterStream::CounterStream(std::uint64_t seed, long draw, std::string_view key) noexcept
-    : key_(Mix64(Mix64(Mix64(seed + kGolden) ^ static_cast<std::uint64_t>(draw)) ^
-                 HashText(key))) {}
+    : key_(Mix64(Mix64(Mix64(seed + kGolden) ^ static_cast<std::uint64_t>(draw)) ^ HashText(key))) {
+}
 
 std::uint64_t CounterStream::Next() noexcept {
   ++counter_;
   return Mix64(key_ + counter_ * kGolden);
 }
 
-double CounterStream::Uniform01() noexcept {
-  return static_cast<double>(Next() >> 11) * 0x1.0p-53;
-}
+double CounterStream::Uniform01() noexcept { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
 
 double CounterStream::StandardNormal() noexcept {
   const double u1 = 1.0 - Uniform01();  // (0, 1]: the logarithm is finite
@@ -76,11 +74,14 @@ long long CounterStream::UniformInteger(long long lo, long long hi) noexcept {
   const std::uint64_t threshold = (0ULL - range) % range;
   std::uint64_t x = Next();
   while (x < threshold) x = Next();
-  return static_cast<long long>(static_cast<std::uint64_t>(lo) + x % range);
+  // Wrap-around unsigned sum, then back to signed: lo + (x mod range) without signed overflow.
+  return static_cast<long long>(  // NOLINT(bugprone-misplaced-widening-cast): modular on purpose
+      static_cast<std::uint64_t>(lo) + x % range);
 }
 
 ScenarioValue DrawValue(const Variable& v, std::uint64_t seed, long draw, long grid_index) {
-  if (v.distribution == Distribution::kGrid) return v.values.at(static_cast<std::size_t>(grid_index));
+  if (v.distribution == Distribution::kGrid)
+    return v.values.at(static_cast<std::size_t>(grid_index));
   CounterStream stream(seed, draw, v.keys.front());
   switch (v.distribution) {
     case Distribution::kUniform: return v.min + (v.max - v.min) * stream.Uniform01();
@@ -90,11 +91,11 @@ ScenarioValue DrawValue(const Variable& v, std::uint64_t seed, long draw, long g
         const double x = v.mean + v.std_dev * stream.StandardNormal();
         if (x >= v.min && x <= v.max) return x;
       }
-      throw std::runtime_error(fmt::format("{}: truncated normal: no value in [{}, {}] after {} draws",
-                                           v.keys.front(), v.min, v.max, kMaxRejections));
+      throw std::runtime_error(
+          fmt::format("{}: truncated normal: no value in [{}, {}] after {} draws", v.keys.front(),
+                      v.min, v.max, kMaxRejections));
     case Distribution::kUniformInteger:
-      return static_cast<double>(
-          stream.UniformInteger(std::llround(v.min), std::llround(v.max)));
+      return static_cast<double>(stream.UniformInteger(std::llround(v.min), std::llround(v.max)));
     case Distribution::kChoice: {
       const auto n = static_cast<long long>(v.values.size());
       return v.values[static_cast<std::size_t>(stream.UniformInteger(0, n - 1))];
@@ -106,8 +107,8 @@ ScenarioValue DrawValue(const Variable& v, std::uint64_t seed, long draw, long g
 
 RunPoint DrawRun(const Study& study, long run) {
   if (run < 0 || run >= study.NumRuns()) {
-    throw std::out_of_range(
-        fmt::format("run {} of study \"{}\": allowed: 0 to {}", run, study.name, study.NumRuns() - 1));
+    throw std::out_of_range(fmt::format("run {} of study \"{}\": allowed: 0 to {}", run, study.name,
+                                        study.NumRuns() - 1));
   }
   RunPoint point;
   point.run = run;
@@ -148,8 +149,8 @@ Scenario BuildRunScenario(const Study& study, const RunPoint& point) {
     for (const auto& [key, value] : point.values) {
       const std::string_view leaf = Leaf(key);
       if (message.find(leaf) != std::string_view::npos) {
-        throw std::invalid_argument(fmt::format("{}: {} = {}: rejected: {}", source, key,
-                                                Format(value), message));
+        throw std::invalid_argument(
+            fmt::format("{}: {} = {}: rejected: {}", source, key, Format(value), message));
       }
     }
     throw std::invalid_argument(fmt::format("{}: values rejected: {}", source, message));

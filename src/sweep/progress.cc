@@ -56,7 +56,8 @@ void ProgressMeter::Draw(bool final) {
     const double fraction =
         total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
     const int filled = static_cast<int>(fraction * kBarWidth);
-    fmt::print(out_, "\r[{}{}] {:3.0f}% {}\x1b[K{}", std::string(static_cast<std::size_t>(filled), '#'),
+    fmt::print(out_, "\r[{}{}] {:3.0f}% {}\x1b[K{}",
+               std::string(static_cast<std::size_t>(filled), '#'),
                std::string(static_cast<std::size_t>(kBarWidth - filled), '.'), 100.0 * fraction,
                Line(), final ? "\n" : "");
   } else {

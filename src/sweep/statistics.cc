@@ -11,7 +11,8 @@ namespace suspsim::sweep {
 
 double Percentile(std::span<const double> sorted, double p) {
   if (sorted.empty()) throw std::invalid_argument("Percentile: no values");
-  const double position = static_cast<double>(sorted.size() - 1) * std::clamp(p, 0.0, 100.0) / 100.0;
+  const double position =
+      static_cast<double>(sorted.size() - 1) * std::clamp(p, 0.0, 100.0) / 100.0;
   const auto below = static_cast<std::size_t>(std::floor(position));
   const std::size_t above = std::min(below + 1, sorted.size() - 1);
   const double fraction = position - static_cast<double>(below);

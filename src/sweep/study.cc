@@ -108,15 +108,20 @@ std::string_view TypeName(const toml::node& n) {
   }
 }
 
-constexpr std::string_view kTopKeys[] = {"name",  "description", "scenario", "controllers",
-                                         "faults", "draws",      "seed",     "set",
-                                         "vary"};
-constexpr std::string_view kVaryKeys[] = {"key",    "keys",    "apply",   "values",
-                                          "range",  "uniform", "normal",  "truncated_normal",
-                                          "uniform_integer", "choice"};
-constexpr std::string_view kDistributionKeys[] = {"values", "range", "uniform", "normal",
-                                                  "truncated_normal", "uniform_integer",
-                                                  "choice"};
+constexpr std::string_view kTopKeys[] = {
+    "name", "description", "scenario", "controllers", "faults", "draws", "seed", "set", "vary"};
+constexpr std::string_view kVaryKeys[] = {"key",
+                                          "keys",
+                                          "apply",
+                                          "values",
+                                          "range",
+                                          "uniform",
+                                          "normal",
+                                          "truncated_normal",
+                                          "uniform_integer",
+                                          "choice"};
+constexpr std::string_view kDistributionKeys[] = {
+    "values", "range", "uniform", "normal", "truncated_normal", "uniform_integer", "choice"};
 constexpr long kMaxGridSize = 1'000'000;
 constexpr long kMaxRuns = 100'000'000;
 /// A truncated normal must keep at least this much of the normal's mass (rejection sampling).
@@ -128,7 +133,8 @@ std::string Allowed(std::span<const std::string_view> names) {
 
 class StudyLoader {
  public:
-  StudyLoader(std::string file, fs::path base_dir) : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
+  StudyLoader(std::string file, fs::path base_dir)
+      : file_(std::move(file)), base_dir_(std::move(base_dir)) {}
 
   [[noreturn]] void Fail(long line, std::string_view key, std::string_view problem) const {
     throw ScenarioError(file_, line, std::string(key), problem);
@@ -152,8 +158,8 @@ class StudyLoader {
       bool known = false;
       for (std::string_view a : allowed) known = known || a == k.str();
       if (!known) {
-        const long line = k.source().begin.line > 0 ? static_cast<long>(k.source().begin.line)
-                                                    : LineOf(node);
+        const long line =
+            k.source().begin.line > 0 ? static_cast<long>(k.source().begin.line) : LineOf(node);
         Fail(line, Dotted(path, k.str()),
              fmt::format("unknown key; allowed: {}", Allowed(allowed)));
       }
@@ -163,12 +169,14 @@ class StudyLoader {
   std::string String(const toml::node& n, std::string_view key, std::string_view allowed) const {
     const auto* s = n.as_string();
     if (s == nullptr) {
-      Fail(LineOf(n), key, fmt::format("expected a string, found {}; allowed: {}", TypeName(n), allowed));
+      Fail(LineOf(n), key,
+           fmt::format("expected a string, found {}; allowed: {}", TypeName(n), allowed));
     }
     return s->get();
   }
 
-  double Number(const toml::node& n, std::string_view key, std::string_view allowed = "a number") const {
+  double Number(const toml::node& n, std::string_view key,
+                std::string_view allowed = "a number") const {
     if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
     if (const auto* f = n.as_floating_point()) {
       if (!std::isfinite(f->get())) {
@@ -176,7 +184,8 @@ class StudyLoader {
       }
       return f->get();
     }
-    Fail(LineOf(n), key, fmt::format("expected a number, found {}; allowed: {}", TypeName(n), allowed));
+    Fail(LineOf(n), key,
+         fmt::format("expected a number, found {}; allowed: {}", TypeName(n), allowed));
   }
 
   ScenarioValue Value(const toml::node& n, std::string_view key) const {
@@ -193,8 +202,9 @@ class StudyLoader {
       root = toml::parse(text, file_);
     } catch (const toml::parse_error& e) {
       const auto line = e.source().begin.line;
-      Fail(line > 0 ? static_cast<long>(line) : 1, "toml",
-           fmt::format("syntax error: {}; allowed: TOML v1.0.0 (https://toml.io)", e.description()));
+      Fail(
+          line > 0 ? static_cast<long>(line) : 1, "toml",
+          fmt::format("syntax error: {}; allowed: TOML v1.0.0 (https://toml.io)", e.description()));
     }
     CheckKeys(root, kTopKeys, "");
 
@@ -220,9 +230,9 @@ class StudyLoader {
 
  private:
   void LoadBase(const toml::table& root, Study& study) {
-    const std::string allowed = fmt::format(
-        "a built-in scenario ({}) or a .toml file relative to the study file",
-        fmt::join(BuiltinScenarioNames(), ", "));
+    const std::string allowed =
+        fmt::format("a built-in scenario ({}) or a .toml file relative to the study file",
+                    fmt::join(BuiltinScenarioNames(), ", "));
     const toml::node* node = root.get("scenario");
     if (node == nullptr) Fail(1, "scenario", fmt::format("missing; allowed: {}", allowed));
     study.scenario_ref = String(*node, "scenario", allowed);
@@ -297,7 +307,7 @@ class StudyLoader {
     }
   }
 
-  void LoadCases(const toml::table& root, Study& study) {
+  void LoadCases(const toml::table& root, Study& study) const {
     std::vector<std::string_view> names;
     for (const ControllerInfo& info : ControllerCatalogue()) names.push_back(info.name);
     const std::string allowed = fmt::format("\"all\" or a list of {}", fmt::join(names, ", "));
@@ -385,7 +395,8 @@ class StudyLoader {
       const toml::table* table = element.as_table();
       if (table == nullptr) {
         Fail(LineOf(element), path,
-             fmt::format("expected a table, found {}; allowed: a [[vary]] table", TypeName(element)));
+             fmt::format("expected a table, found {}; allowed: a [[vary]] table",
+                         TypeName(element)));
       }
       CheckKeys(*table, kVaryKeys, path);
       study.variables.push_back(
@@ -402,8 +413,9 @@ class StudyLoader {
     constexpr std::string_view kKeyAllowed =
         "key = \"dotted.scenario.key\" or keys = [\"...\", ...] (docs/scenario_format.md)";
     if ((key == nullptr) == (keys == nullptr)) {
-      Fail(line, path, fmt::format("{}; allowed: {}",
-                                   key == nullptr ? "no key" : "both key and keys", kKeyAllowed));
+      Fail(line, path,
+           fmt::format("{}; allowed: {}", key == nullptr ? "no key" : "both key and keys",
+                       kKeyAllowed));
     }
     std::vector<std::pair<std::string, long>> named;
     if (key != nullptr) {
@@ -481,8 +493,9 @@ class StudyLoader {
       }
     }
     if (dist == nullptr) {
-      Fail(line, path, fmt::format("no values or distribution; allowed: one of {}",
-                                   Allowed(kDistributionKeys)));
+      Fail(
+          line, path,
+          fmt::format("no values or distribution; allowed: one of {}", Allowed(kDistributionKeys)));
     }
     const std::string dkey = Dotted(path, dist_name);
     const long dline = LineOf(*dist);
@@ -490,8 +503,9 @@ class StudyLoader {
     auto sub_table = [&](std::span<const std::string_view> fields) -> const toml::table& {
       const toml::table* t = dist->as_table();
       if (t == nullptr) {
-        Fail(dline, dkey, fmt::format("expected a table, found {}; allowed: {{ {} }}",
-                                      TypeName(*dist), Allowed(fields)));
+        Fail(dline, dkey,
+             fmt::format("expected a table, found {}; allowed: {{ {} }}", TypeName(*dist),
+                         Allowed(fields)));
       }
       CheckKeys(*t, fields, dkey);
       for (std::string_view f : fields) {
@@ -596,9 +610,9 @@ class StudyLoader {
       v.mean = field(t, "mean");
       v.std_dev = field(t, "std");
       if (!(v.std_dev > 0.0)) {
-        Fail(LineOf(*t.get("std")), Dotted(dkey, "std"),
-             fmt::format("value {} must be > 0; allowed: a positive standard deviation",
-                         v.std_dev));
+        Fail(
+            LineOf(*t.get("std")), Dotted(dkey, "std"),
+            fmt::format("value {} must be > 0; allowed: a positive standard deviation", v.std_dev));
       }
       if (truncated) {
         v.min = field(t, "min");
@@ -660,14 +674,16 @@ class StudyLoader {
              fmt::format("value {} ({} {}) is rejected by the scenario: {}; allowed: values the "
                          "scenario accepts",
                          FormatValue(probe), dist_name,
-                         v.apply == Apply::kSet ? "set" : v.apply == Apply::kAdd ? "added" : "scaling",
+                         v.apply == Apply::kSet   ? "set"
+                         : v.apply == Apply::kAdd ? "added"
+                                                  : "scaling",
                          e.what()));
       }
     }
     return v;
   }
 
-  void LoadCounts(const toml::table& root, Study& study) {
+  void LoadCounts(const toml::table& root, Study& study) const {
     const bool random = study.HasRandomVariables();
     if (const toml::node* d = root.get("draws")) {
       const auto* i = d->as_integer();
@@ -697,8 +713,9 @@ class StudyLoader {
     }
     if (static_cast<double>(study.GridSize()) * static_cast<double>(study.draws) >
         static_cast<double>(kMaxRuns)) {
-      Fail(1, "draws", fmt::format("{} grid points x {} draws; allowed: at most {} runs",
-                                   study.GridSize(), study.draws, kMaxRuns));
+      Fail(1, "draws",
+           fmt::format("{} grid points x {} draws; allowed: at most {} runs", study.GridSize(),
+                       study.draws, kMaxRuns));
     }
   }
 
@@ -730,7 +747,8 @@ std::vector<std::string> Study::VariedKeys() const {
 }
 
 bool Study::HasRandomVariables() const {
-  return std::any_of(variables.begin(), variables.end(), [](const Variable& v) { return v.random(); });
+  return std::any_of(variables.begin(), variables.end(),
+                     [](const Variable& v) { return v.random(); });
 }
 
 Study LoadStudyString(std::string_view toml, std::string_view source_name) {

@@ -57,7 +57,9 @@ std::string VariableText(const Variable& v) {
       what = fmt::format("normal({}, {}) truncated to [{}, {}]", v.mean, v.std_dev, v.min, v.max);
       break;
   }
-  const char* apply = v.apply == Apply::kSet ? "" : v.apply == Apply::kAdd ? ", added to the base value" : ", times the base value";
+  const char* apply = v.apply == Apply::kSet   ? ""
+                      : v.apply == Apply::kAdd ? ", added to the base value"
+                                               : ", times the base value";
   return fmt::format("{}{}", what, apply);
 }
 
@@ -133,6 +135,7 @@ std::vector<CaseSummary> SummarizeRuns(const RunsTable& table) {
       if (exceeds(rtf_cols)) ++s.rtf_exceeded;
     }
     std::vector<long> runs;
+    runs.reserve(ok_rows.size());
     for (const auto* row : ok_rows) runs.push_back(std::atol((*row)[run_col].c_str()));
     for (std::size_t c : metric_cols) {
       std::vector<double> values;
@@ -181,9 +184,9 @@ std::string SweepSummaryJson(const Study& study, const std::vector<CaseSummary>&
     auto& metrics = cj["metrics"];
     metrics = nlohmann::ordered_json::object();
     for (const auto& [name, s] : c.metrics) {
-      metrics[name] = {{"count", s.count},       {"mean", number(s.mean)},
+      metrics[name] = {{"count", s.count},         {"mean", number(s.mean)},
                        {"std", number(s.std_dev)}, {"p5", number(s.p5)},
-                       {"p50", number(s.p50)},   {"p95", number(s.p95)},
+                       {"p50", number(s.p50)},     {"p95", number(s.p95)},
                        {"worst", number(s.worst)}, {"worst_run", s.worst_run}};
     }
     out.push_back(std::move(cj));
@@ -225,7 +228,9 @@ std::string SweepSummaryMarkdown(const Study& study, const std::vector<CaseSumma
                  "relative tire force above 1 (the wheel would lift off, errata E7); failed: the "
                  "simulation stopped early (its cause is in runs.csv); invalid: the scenario "
                  "rejected the run's values.\n\n");
-  fmt::format_to(out, "| controller | fault | runs | left envelope | RSD > 1 | RTF > 1 | failed | invalid |\n");
+  fmt::format_to(
+      out,
+      "| controller | fault | runs | left envelope | RSD > 1 | RTF > 1 | failed | invalid |\n");
   fmt::format_to(out, "|---|---|---:|---:|---:|---:|---:|---:|\n");
   for (const CaseSummary& c : cases) {
     fmt::format_to(out, "| {} | {} | {} | {} | {} | {} | {} | {} |\n", c.controller, c.fault,

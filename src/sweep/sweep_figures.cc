@@ -34,9 +34,9 @@ namespace fs = std::filesystem;
 
 constexpr std::size_t kTargetPointsPerCurve = 1500;
 // Okabe-Ito, then more; one colour per case, in case order.
-constexpr std::string_view kColours[] = {"#000000", "#E69F00", "#0072B2", "#009E73", "#D55E00",
-                                         "#CC79A7", "#56B4E9", "#882255", "#999933", "#F0E442",
-                                         "#44AA99", "#AA4499"};
+constexpr std::string_view kColours[] = {"#000000", "#E69F00", "#0072B2", "#009E73",
+                                         "#D55E00", "#CC79A7", "#56B4E9", "#882255",
+                                         "#999933", "#F0E442", "#44AA99", "#AA4499"};
 
 double Parse(const std::string& field) {
   if (field.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -123,7 +123,8 @@ std::vector<CaseRows> OkRowsByCase(const RunsTable& table) {
   std::vector<CaseRows> cases;
   for (const auto& row : table.rows) {
     const std::string name = row[controller] + "/" + row[fault];
-    auto it = std::find_if(cases.begin(), cases.end(), [&](const CaseRows& c) { return c.name == name; });
+    auto it =
+        std::find_if(cases.begin(), cases.end(), [&](const CaseRows& c) { return c.name == name; });
     if (it == cases.end()) {
       cases.push_back({name, {}});
       it = cases.end() - 1;
@@ -141,7 +142,8 @@ fs::path Boxplots(const fs::path& dir, const RunsTable& table, const std::vector
   const std::size_t rsd_r = table.Column("peak_abs_rsd_rear@" + window);
   const std::size_t rtf_f = table.Column("peak_abs_rtf_front@" + window);
   const std::size_t rtf_r = table.Column("peak_abs_rtf_rear@" + window);
-  std::string data = "# case\trms_zs_ddot_m_per_s2\trms_pitch_ddot_rad_per_s2\tpeak_abs_rsd\tpeak_abs_rtf_wheel\n";
+  std::string data =
+      "# case\trms_zs_ddot_m_per_s2\trms_pitch_ddot_rad_per_s2\tpeak_abs_rsd\tpeak_abs_rtf_wheel\n";
   for (const CaseRows& c : cases) {
     for (const auto* row : c.ok_rows) {
       const auto& r = *row;
@@ -177,18 +179,19 @@ fs::path Boxplots(const fs::path& dir, const RunsTable& table, const std::vector
   for (const Panel& p : kPanels) {
     body += fmt::format("set title '{}'\n{}", p.label,
                         p.log ? "set logscale y\n" : "unset logscale y\n");
-    body += fmt::format("plot 'boxplots.dat' using (1.0):{}:(0.5):1 with boxplot lc rgb '#0072B2' notitle{}\n",
-                        p.column, p.limit ? ", 1 with lines lc rgb '#555555' dt 2 notitle" : "");
+    body += fmt::format(
+        "plot 'boxplots.dat' using (1.0):{}:(0.5):1 with boxplot lc rgb '#0072B2' notitle{}\n",
+        p.column, p.limit ? ", 1 with lines lc rgb '#555555' dt 2 notitle" : "");
   }
   body += "unset multiplot\n";
-  const fs::path script = dir / "boxplots.gp";
+  fs::path script = dir / "boxplots.gp";
   WriteText(script, Script(dir, "boxplots", 1600, 1100, body));
   RunGnuplot(script);
   return script;
 }
 
-fs::path Histograms(const fs::path& dir, const RunsTable& table,
-                    const std::vector<CaseRows>& cases, const std::string& window) {
+fs::path Histograms(const fs::path& dir, const RunsTable& table, const std::vector<CaseRows>& cases,
+                    const std::string& window) {
   const std::string column = "rms_zs_ddot_m_per_s2@" + window;
   const std::size_t acc = table.Column(column);
   std::string data;
@@ -200,8 +203,8 @@ fs::path Histograms(const fs::path& dir, const RunsTable& table,
   const int n = static_cast<int>(cases.size());
   const int cols = std::min(n, 3);
   const int rows = (n + cols - 1) / cols;
-  body += fmt::format("set multiplot layout {},{} title 'Distribution of {} over the runs'\n",
-                      rows, cols, column);
+  body += fmt::format("set multiplot layout {},{} title 'Distribution of {} over the runs'\n", rows,
+                      cols, column);
   int block = 0;
   for (std::size_t c = 0; c < cases.size(); ++c) {
     std::vector<double> values;
@@ -216,8 +219,8 @@ fs::path Histograms(const fs::path& dir, const RunsTable& table,
       lo -= 0.5 * std::max(std::abs(lo), 1e-12);
       hi += 0.5 * std::max(std::abs(hi), 1e-12);
     }
-    const int bins =
-        std::clamp(static_cast<int>(std::ceil(std::sqrt(static_cast<double>(values.size())))), 5, 40);
+    const int bins = std::clamp(
+        static_cast<int>(std::ceil(std::sqrt(static_cast<double>(values.size())))), 5, 40);
     const double width = (hi - lo) / bins;
     std::vector<long> counts(static_cast<std::size_t>(bins), 0);
     for (double x : values) {
@@ -237,7 +240,7 @@ fs::path Histograms(const fs::path& dir, const RunsTable& table,
   }
   body += "unset multiplot\n";
   WriteText(dir / "histograms.dat", data);
-  const fs::path script = dir / "histograms.gp";
+  fs::path script = dir / "histograms.gp";
   WriteText(script, Script(dir, "histograms", 1600, 360 * rows + 100, body));
   RunGnuplot(script);
   return script;
@@ -267,7 +270,8 @@ fs::path WorstRuns(const fs::path& dir, const Study& study, const RunsTable& tab
     const SimulationResult result = SimulateCase(study, run, *study_case);
     const auto& samples = result.trajectory.samples;
     const std::size_t every = std::max<std::size_t>(1, samples.size() / kTargetPointsPerCurve);
-    data += fmt::format("# {} run {}: t_s z_s_m psi_rad z_s_ddot_m_per_s2 Fv_N\n", cases[c].name, run);
+    data +=
+        fmt::format("# {} run {}: t_s z_s_m psi_rad z_s_ddot_m_per_s2 Fv_N\n", cases[c].name, run);
     for (std::size_t i = 0; i < samples.size(); i += every) {
       const Sample& s = samples[i];
       data += fmt::format("{}\t{}\t{}\t{}\t{}\n", s.t_s, s.x[kZs], s.x[kPitch], s.zs_ddot_m_per_s2,
@@ -288,18 +292,21 @@ fs::path WorstRuns(const fs::path& dir, const Study& study, const RunsTable& tab
   std::string body =
       "set grid\nset key outside right top vertical\n"
       "set multiplot layout 4,1 title 'Worst run of each case (largest RMS heave acceleration in "
-      "window " + window + ")'\n";
+      "window " +
+      window + ")'\n";
   for (const Row& r : kRows) {
-    body += fmt::format("set ylabel '{}'\n{}plot ", r.label, r.column == 5 ? "set xlabel 't (s)'\n" : "");
+    body += fmt::format("set ylabel '{}'\n{}plot ", r.label,
+                        r.column == 5 ? "set xlabel 't (s)'\n" : "");
     for (std::size_t k = 0; k < curves.size(); ++k) {
-      body += fmt::format("{}'worst_runs.dat' index {} using 1:{} with lines lw 1.5 lc rgb '{}' title '{}'",
-                          k == 0 ? "" : ", \\\n     ", k, r.column,
-                          kColours[curves[k].second % std::size(kColours)], curves[k].first);
+      body += fmt::format(
+          "{}'worst_runs.dat' index {} using 1:{} with lines lw 1.5 lc rgb '{}' title '{}'",
+          k == 0 ? "" : ", \\\n     ", k, r.column,
+          kColours[curves[k].second % std::size(kColours)], curves[k].first);
     }
     body += "\n";
   }
   body += "unset multiplot\n";
-  const fs::path script = dir / "worst_runs.gp";
+  fs::path script = dir / "worst_runs.gp";
   WriteText(script, Script(dir, "worst_runs", 1600, 1400, body));
   RunGnuplot(script);
   return script;
@@ -318,9 +325,9 @@ std::vector<fs::path> WriteSweepFigures(const fs::path& out_dir, const Study& st
   for (const CaseRows& c : cases) any_ok = any_ok || !c.ok_rows.empty();
   if (!any_ok) return {};
   std::vector<fs::path> images;
-  for (const fs::path& script : {Boxplots(dir, table, cases, window),
-                                 Histograms(dir, table, cases, window),
-                                 WorstRuns(dir, study, table, cases, window)}) {
+  for (const fs::path& script :
+       {Boxplots(dir, table, cases, window), Histograms(dir, table, cases, window),
+        WorstRuns(dir, study, table, cases, window)}) {
     images.push_back(fs::path(script).replace_extension(".png"));
     images.push_back(fs::path(script).replace_extension(".svg"));
   }

@@ -26,7 +26,9 @@ namespace fs = std::filesystem;
 
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot read {}: {}", path.string(), std::strerror(errno)));
+  if (!in)
+    throw std::runtime_error(
+        fmt::format("cannot read {}: {}", path.string(), std::strerror(errno)));
   std::ostringstream text;
   text << in.rdbuf();
   return std::move(text).str();
@@ -46,7 +48,8 @@ SweepOutput::SweepOutput(fs::path dir, const Study& study, bool resume)
   try {
     fs::create_directories(dir_);
   } catch (const fs::filesystem_error& e) {
-    throw std::runtime_error(fmt::format("cannot create {}: {}", dir_.string(), e.code().message()));
+    throw std::runtime_error(
+        fmt::format("cannot create {}: {}", dir_.string(), e.code().message()));
   }
   const std::string scenario_toml = SaveScenarioToString(study_.base);
   std::set<long> done;
@@ -92,8 +95,8 @@ SweepOutput::~SweepOutput() {
 void SweepOutput::Append(std::string_view rows) {
   if (runs_ == nullptr) throw std::logic_error("SweepOutput::Append after Finish");
   if (std::fwrite(rows.data(), 1, rows.size(), runs_) != rows.size() || std::fflush(runs_) != 0) {
-    throw std::runtime_error(fmt::format("cannot append to {}: {}", (dir_ / "runs.csv").string(),
-                                         std::strerror(errno)));
+    throw std::runtime_error(
+        fmt::format("cannot append to {}: {}", (dir_ / "runs.csv").string(), std::strerror(errno)));
   }
 }
 
@@ -102,7 +105,8 @@ std::vector<std::string> SweepOutput::Finish(bool figures) {
   if (runs_ != nullptr) {
     const bool closed = std::fclose(runs_) == 0;
     runs_ = nullptr;
-    if (!closed) throw std::runtime_error(fmt::format("cannot write {}", (dir_ / "runs.csv").string()));
+    if (!closed)
+      throw std::runtime_error(fmt::format("cannot write {}", (dir_ / "runs.csv").string()));
   }
   const fs::path runs = dir_ / "runs.csv";
   const std::string sorted = SortRunsCsv(ReadFile(runs));
@@ -113,7 +117,8 @@ std::vector<std::string> SweepOutput::Finish(bool figures) {
   WriteFileAtomically(dir_ / "summary.md", SweepSummaryMarkdown(study_, cases));
   if (figures) {
     if (!GnuplotAvailable()) {
-      notices.push_back("figures skipped: no gnuplot with the pngcairo and svg terminals on PATH");
+      notices.emplace_back(
+          "figures skipped: no gnuplot with the pngcairo and svg terminals on PATH");
     } else {
       try {
         WriteSweepFigures(dir_, study_, table);

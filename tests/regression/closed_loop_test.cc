@@ -3,8 +3,8 @@
 // on the paper scenario.
 #include <cmath>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "suspsim/controller_config.h"
 #include "suspsim/metrics.h"
@@ -71,8 +71,8 @@ TEST(ClosedLoop, BackPpfLyapunovIdentityHoldsAlongARun) {
   Scenario s = NominalScenario(ControllerKind::kBacksteppingPpf);
   s.simulation.duration_s = 2.0;
   s.simulation.relative_tolerance = 1e-11;
-  s.initial_state[kZs] = 0.03;      // inside 0.98 * 0.058 m
-  s.initial_state[kPitch] = 0.15;   // inside 0.98 * pi/10 rad
+  s.initial_state[kZs] = 0.03;     // inside 0.98 * 0.058 m
+  s.initial_state[kPitch] = 0.15;  // inside 0.98 * pi/10 rad
   s.initial_state[kZsDot] = 0.1;
   const SimulationResult r = Simulate(s);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
@@ -95,8 +95,7 @@ TEST(ClosedLoop, BackPpfLyapunovIdentityHoldsAlongARun) {
       // relative error is about (120 dt)^4 / 30 = 7e-6 at dt = 1 ms.
       const double v_dot = (-cp[v] + 8.0 * c[v] - 8.0 * a[v] + am[v]) / (12.0 * dt);
       const double expected = -k1 * b[z] * b[z] - k2 * b[sv] * b[sv];
-      EXPECT_NEAR(v_dot, expected, 1e-4 * std::abs(expected) + 1e-9)
-          << "t = " << tr.samples[i].t_s;
+      EXPECT_NEAR(v_dot, expected, 1e-4 * std::abs(expected) + 1e-9) << "t = " << tr.samples[i].t_s;
       ++checked;
     }
   }
@@ -155,12 +154,12 @@ TEST_P(PaperEnvelope, StaysInsideForStableLawsAndIsReportedOtherwise) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Controllers, PaperEnvelope,
-    ::testing::Combine(::testing::Values(ControllerKind::kBackstepping,
-                                         ControllerKind::kBacksteppingPpf,
-                                         ControllerKind::kAfppfPrinted, ControllerKind::kAfppf),
-                       ::testing::Bool()));
+INSTANTIATE_TEST_SUITE_P(Controllers, PaperEnvelope,
+                         ::testing::Combine(::testing::Values(ControllerKind::kBackstepping,
+                                                              ControllerKind::kBacksteppingPpf,
+                                                              ControllerKind::kAfppfPrinted,
+                                                              ControllerKind::kAfppf),
+                                            ::testing::Bool()));
 
 }  // namespace
 }  // namespace suspsim

@@ -77,8 +77,7 @@ void ExpectMatchesGolden(const std::vector<PaperCase>& cases, const char* label)
         const double expected = it->second[i];
         // Durations (lift-off, saturation) count samples: allow two samples of 1 ms.
         const bool duration = fields[i].first.find("_time_") != std::string_view::npos;
-        EXPECT_NEAR(fields[i].second, expected,
-                    duration ? 2e-3 : 1e-4 * std::abs(expected) + 1e-9)
+        EXPECT_NEAR(fields[i].second, expected, duration ? 2e-3 : 1e-4 * std::abs(expected) + 1e-9)
             << label << ": " << Key(c, m) << " " << fields[i].first;
       }
     }

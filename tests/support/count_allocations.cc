@@ -52,9 +52,7 @@ void* NoThrow(F&& allocate) noexcept {
 
 CountAllocations::CountAllocations() noexcept : start_(t_num_allocations) {}
 
-long long CountAllocations::num_allocations() const noexcept {
-  return t_num_allocations - start_;
-}
+long long CountAllocations::num_allocations() const noexcept { return t_num_allocations - start_; }
 
 long long ThreadAllocationCount() noexcept { return t_num_allocations; }
 
@@ -96,6 +94,4 @@ void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }

@@ -45,7 +45,8 @@ TEST(ActuatorLag, StepResponseHasTheTimeConstantOfItsBandwidth) {
   }
   EXPECT_EQ(checked, 1001);
   // One time constant after the step the force is at 1 - 1/e of its final value.
-  const Sample& at_tau = r.trajectory.samples[static_cast<std::size_t>(std::lround((0.5 + tau) * 1e3))];
+  const Sample& at_tau =
+      r.trajectory.samples[static_cast<std::size_t>(std::lround((0.5 + tau) * 1e3))];
   EXPECT_NEAR(at_tau.wheels.front_N / front_final, 1.0 - std::exp(-(at_tau.t_s - 0.5) / tau), 1e-6);
 }
 
@@ -125,7 +126,7 @@ TEST(SensorNoise, DrawsHaveTheRequestedStandardDeviation) {
   }
   const double mean = sum / n;
   const double sd = std::sqrt(sum_sq / n - mean * mean);
-  EXPECT_NEAR(mean, 0.0, 5.0 * 0.5 / std::sqrt(n));    // 5 sigma of the sample mean
+  EXPECT_NEAR(mean, 0.0, 5.0 * 0.5 / std::sqrt(n));      // 5 sigma of the sample mean
   EXPECT_NEAR(sd, 0.5, 5.0 * 0.5 / std::sqrt(2.0 * n));  // 5 sigma of the sample sd
 }
 
@@ -160,7 +161,8 @@ TEST(SensorDelay, ControllerSeesTheStateOfTwoPeriodsAgo) {
   const auto& smp = r.trajectory.samples;
   for (std::size_t k = 2; k < smp.size(); k += 17) {
     Backstepping::State cs{}, ds{};
-    const ControlOutput expected = controller.Compute(Measurement{smp[k].t_s, smp[k - 2].x}, cs, ds);
+    const ControlOutput expected =
+        controller.Compute(Measurement{smp[k].t_s, smp[k - 2].x}, cs, ds);
     EXPECT_NEAR(smp[k].commanded.heave_N, expected.command.heave_N,
                 1e-9 * std::abs(expected.command.heave_N) + 1e-9);
   }

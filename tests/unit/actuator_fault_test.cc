@@ -66,8 +66,8 @@ TEST(ActuatorFaultTest, RejectsEffectivenessOutsideUnitInterval) {
   for (const double mu : {-0.1, 1.0000001, 2.0, nan}) {
     FaultSchedule f;
     f.front = {{1.0, 2.0, 0.5, 0.0}, {3.0, 4.0, mu, 0.0}};
-    EXPECT_THAT(ValidationError(f), AllOf(HasSubstr("faults.front[1]"),
-                                          HasSubstr("effectiveness"), HasSubstr("[0, 1]")))
+    EXPECT_THAT(ValidationError(f), AllOf(HasSubstr("faults.front[1]"), HasSubstr("effectiveness"),
+                                          HasSubstr("[0, 1]")))
         << mu;
   }
   for (const double mu : {0.0, 1.0}) {  // the ends are allowed: lock-in-place and healthy
@@ -135,8 +135,8 @@ TEST(ActuatorFaultTest, VirtualAndPhysicalChannelsAreIndependent) {
 TEST(ActuatorFaultTest, BreakpointsAreSortedUniqueAndInsideTheHorizon) {
   FaultSchedule f;
   f.heave = {{5.0, 10.0, 0.6, 300.0}};
-  f.pitch = {{5.0, 10.0, 0.6, 100.0}};    // duplicates of the heave edges
-  f.front = {{0.0, 2.5, 0.5, 0.0}};       // 0 is not inside (0, t_end)
+  f.pitch = {{5.0, 10.0, 0.6, 100.0}};                       // duplicates of the heave edges
+  f.front = {{0.0, 2.5, 0.5, 0.0}};                          // 0 is not inside (0, t_end)
   f.rear = {{12.0, 20.0, 0.5, 0.0}, {7.25, 8.0, 1.0, 1.0}};  // 20 is beyond, 15 is the end
   EXPECT_THAT(FaultBreakpoints(f, 15.0), ElementsAre(2.5, 5.0, 7.25, 8.0, 10.0, 12.0));
   // An edge exactly at t_end is not a breakpoint (the run ends there anyway).

@@ -28,7 +28,8 @@ TEST(AfppfFtcTest, ZeroForceAtRestOnTheNominalPlant) {
   for (const double t : {0.0, 1.0, 7.5}) {
     AfppfFtc::State s_dot{};
     s_dot.fill(42.0);
-    const ControlOutput out = law.Compute(Measurement{t, HalfCarState{}}, law.InitialState(), s_dot);
+    const ControlOutput out =
+        law.Compute(Measurement{t, HalfCarState{}}, law.InitialState(), s_dot);
     EXPECT_EQ(out.command.heave_N, 0.0);
     EXPECT_EQ(out.command.pitch_Nm, 0.0);
     for (const double v : s_dot) EXPECT_EQ(v, 0.0);
@@ -118,15 +119,16 @@ TEST(AfppfFtcTest, ObserverAndAdaptationDerivativesMatchTheirFormulas) {
                 1e-12 * std::abs(c.gamma_phi * c.s / c.inertia) + 1e-300);
     // theta_dot = gamma_f s S(X) - sigma_f theta, X = [eta/beta, eta_dot/omega_x]
     const TransformedError te = TransformError(*c.env, p.y.t_s, c.e, c.v);
-    const std::array<double, 2> x{te.eta / 0.98, te.w / te.delta.delta / p.gains.fuzzy_rate_scale_per_s};
+    const std::array<double, 2> x{te.eta / 0.98,
+                                  te.w / te.delta.delta / p.gains.fuzzy_rate_scale_per_s};
     FuzzyVector basis{};
     EvaluateBasis(rules, x.data(), basis.data());
     double fuzzy = 0.0;
     for (int j = 0; j < AfppfFtc::kRules; ++j) {
       const double theta = at(AfppfFtc::kTheta + j);
       fuzzy += theta * basis[static_cast<std::size_t>(j)];
-      const double expected =
-          c.gamma_f * c.s * basis[static_cast<std::size_t>(j)] - p.gains.fuzzy_leakage_per_s * theta;
+      const double expected = c.gamma_f * c.s * basis[static_cast<std::size_t>(j)] -
+                              p.gains.fuzzy_leakage_per_s * theta;
       EXPECT_NEAR(dot(AfppfFtc::kTheta + j), expected, 1e-12 * (1.0 + std::abs(expected)));
     }
     EXPECT_NEAR(c.fuzzy, fuzzy, 1e-12);
@@ -183,10 +185,9 @@ RunReport Run(ControllerKind kind, bool fault) {
 }
 
 const PaperRuns& Runs() {
-  static const PaperRuns runs{Run(ControllerKind::kAfppfFtc, true),
-                              Run(ControllerKind::kAfppfFtc, false),
-                              Run(ControllerKind::kBacksteppingPpf, true),
-                              Run(ControllerKind::kBacksteppingPpf, false)};
+  static const PaperRuns runs{
+      Run(ControllerKind::kAfppfFtc, true), Run(ControllerKind::kAfppfFtc, false),
+      Run(ControllerKind::kBacksteppingPpf, true), Run(ControllerKind::kBacksteppingPpf, false)};
   return runs;
 }
 
@@ -202,8 +203,9 @@ const WindowMetrics& Window(const RunReport& r, const std::string& name) {
 void ExpectRatio(double value, double reference, double limit, const std::string& what,
                  bool strict = false) {
   const double ratio = value / reference;
-  const std::string msg = fmt::format("{}: afppf-ftc {:.5g}, back-ppf {:.5g}, ratio {:.4f}, limit {}",
-                                      what, value, reference, ratio, limit);
+  const std::string msg =
+      fmt::format("{}: afppf-ftc {:.5g}, back-ppf {:.5g}, ratio {:.4f}, limit {}", what, value,
+                  reference, ratio, limit);
   if (strict) {
     EXPECT_LT(ratio, limit) << msg;
   } else {
@@ -218,8 +220,8 @@ TEST(AfppfFtcPaperTargets, FaultCompensationOver5p5To10s) {
   const WindowMetrics& b = Window(r.bp_on, "5.5-10s");
   // the paper's 68.1 % reduction: at most 31.9 % of back-ppf's RMS heave acceleration
   ExpectRatio(x.rms_zs_ddot_m_per_s2, b.rms_zs_ddot_m_per_s2, 0.319, "RMS z_s'' 5.5-10 s");
-  ExpectRatio(x.rms_pitch_ddot_rad_per_s2, b.rms_pitch_ddot_rad_per_s2, 1.0,
-              "RMS psi'' 5.5-10 s", /*strict=*/true);
+  ExpectRatio(x.rms_pitch_ddot_rad_per_s2, b.rms_pitch_ddot_rad_per_s2, 1.0, "RMS psi'' 5.5-10 s",
+              /*strict=*/true);
 }
 
 TEST(AfppfFtcPaperTargets, WholeRunAndFaultWindowAccelerations) {
@@ -227,7 +229,8 @@ TEST(AfppfFtcPaperTargets, WholeRunAndFaultWindowAccelerations) {
   for (const char* w : {"0-15s", "5-10s"}) {
     const WindowMetrics& x = Window(r.ftc_on, w);
     const WindowMetrics& b = Window(r.bp_on, w);
-    ExpectRatio(x.rms_zs_ddot_m_per_s2, b.rms_zs_ddot_m_per_s2, 1.1, fmt::format("RMS z_s'' {}", w));
+    ExpectRatio(x.rms_zs_ddot_m_per_s2, b.rms_zs_ddot_m_per_s2, 1.1,
+                fmt::format("RMS z_s'' {}", w));
     ExpectRatio(x.rms_pitch_ddot_rad_per_s2, b.rms_pitch_ddot_rad_per_s2, 1.1,
                 fmt::format("RMS psi'' {}", w));
   }
@@ -313,8 +316,8 @@ TEST_P(AfppfFtcFaultSweep, EstimatesStayBoundedAndControlFinite) {
     for (const double v : smp.signals) ASSERT_TRUE(std::isfinite(v)) << "t = " << smp.t_s;
     ASSERT_TRUE(std::isfinite(smp.commanded.heave_N) && std::isfinite(smp.commanded.pitch_Nm));
     max_d_hat = std::max({max_d_hat, std::abs(smp.signals[4]), std::abs(smp.signals[5])});
-    max_force = std::max({max_force, std::abs(smp.commanded.heave_N),
-                          std::abs(smp.commanded.pitch_Nm)});
+    max_force =
+        std::max({max_force, std::abs(smp.commanded.heave_N), std::abs(smp.commanded.pitch_Nm)});
   }
   // bounded by what the physics needs (a 2 kN bias over 1200 kg is 1.7 m/s^2; the lost
   // effectiveness of a ~1e4 N m pitch command over 600 kg m^2 is ~70 rad/s^2), not by luck

@@ -11,8 +11,8 @@
 #include <variant>
 #include <vector>
 
-#include <boost/numeric/odeint.hpp>
 #include <gtest/gtest.h>
+#include <boost/numeric/odeint.hpp>
 
 #include "support/count_allocations.h"
 #include "suspsim/actuator_fault.h"
@@ -70,9 +70,7 @@ TEST(AllocationTest, CounterSeesAllocations) {
 }
 
 /// A state in the middle of the paper scenario's range, inside every envelope.
-HalfCarState TypicalState() {
-  return {0.004, -0.05, 0.01, 0.08, 0.02, 0.6, -0.015, -0.4};
-}
+HalfCarState TypicalState() { return {0.004, -0.05, 0.01, 0.08, 0.02, 0.6, -0.015, -0.4}; }
 
 template <class C>
 typename C::State TypicalControllerState(const C& controller) {
@@ -191,8 +189,8 @@ TEST(AllocationTest, ClosedLoopStepDoesNotAllocate) {
           State x_out{};
           odeint::runge_kutta4<State> rk4;
           odeint::runge_kutta_dopri5<State> dopri;
-          auto dense = odeint::make_dense_output(1e-12, 1e-9, 1e-3,
-                                                 odeint::runge_kutta_dopri5<State>());
+          auto dense =
+              odeint::make_dense_output(1e-12, 1e-9, 1e-3, odeint::runge_kutta_dopri5<State>());
           dense.initialize(x_dense, t, dt);
           long long n_rhs = -1;
           long long n_rk4 = -1;

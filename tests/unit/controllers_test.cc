@@ -554,7 +554,8 @@ TEST(ControllersTest, CatalogueNamesAndParsing) {
                                  "afppf-ftc"));
   const std::string message = ThrowMessage([] { ParseControllerKind("lqr"); });
   EXPECT_THAT(message, HasSubstr("'lqr'"));
-  EXPECT_THAT(message, HasSubstr("passive, backstepping, back-ppf, afppf-printed, afppf, afppf-ftc"));
+  EXPECT_THAT(message,
+              HasSubstr("passive, backstepping, back-ppf, afppf-printed, afppf, afppf-ftc"));
 
   ControllerConfig config;
   config.kind = ControllerKind::kAfppfPrinted;

@@ -83,8 +83,8 @@ HalfCarState PrintedDerivatives(const HalfCarParams& p, const HalfCarState& x) {
   dx[kZs] = x[kZsDot];
   dx[kZsDot] = (-front - rear) / p.sprung_mass_kg;
   dx[kPitch] = x[kPitchDot];
-  dx[kPitchDot] = (p.cg_to_front_axle_m * front - p.cg_to_rear_axle_m * rear) /
-                  p.pitch_inertia_kg_m2;
+  dx[kPitchDot] =
+      (p.cg_to_front_axle_m * front - p.cg_to_rear_axle_m * rear) / p.pitch_inertia_kg_m2;
   dx[kZuf] = x[kZufDot];
   dx[kZufDot] = (-p.tire_stiffness_front_N_per_m * x[kZuf] -
                  p.tire_damping_front_Ns_per_m * x[kZufDot] + front) /
@@ -328,7 +328,7 @@ TEST(ErrataE2, PrintedDamperRateGivesForceAtRest) {
   EXPECT_DOUBLE_EQ(printed.damper_front, -1500.0 * 1.5);  // -2250 N
   EXPECT_DOUBLE_EQ(printed.damper_rear, 1500.0 * 1.2);    // +1800 N
   const HalfCarState printed_dx = PrintedDerivatives(kNominal, rest);
-  EXPECT_NEAR(printed_dx[kZsDot], 450.0 / 1200.0, 1e-12);             // +0.375 m/s^2
+  EXPECT_NEAR(printed_dx[kZsDot], 450.0 / 1200.0, 1e-12);  // +0.375 m/s^2
   EXPECT_NEAR(printed_dx[kPitchDot], (1.2 * -2250.0 - 1.5 * 1800.0) / 600.0, 1e-12);  // -9
   EXPECT_NEAR(printed_dx[kPitchDot], -9.0, 1e-12);
 
@@ -374,9 +374,9 @@ TEST(ErrataE2, DamperRateIsTimeDerivativeOfDeflection) {
   const Matrix4 ours = LinearMatrix(
       [&](const HalfCarState& x) { return OurDerivatives(kNominal, x); }, kNominal, kVelocities);
   EXPECT_LE(MaxAsymmetry(ours), 1e-9 * MaxAbs(ours));
-  const Matrix4 printed = LinearMatrix(
-      [&](const HalfCarState& x) { return PrintedDerivatives(kNominal, x); }, kNominal,
-      kVelocities);
+  const Matrix4 printed =
+      LinearMatrix([&](const HalfCarState& x) { return PrintedDerivatives(kNominal, x); }, kNominal,
+                   kVelocities);
   EXPECT_NEAR(printed[0][1], 0.0, 1e-6);  // no psi_dot in the printed damper rates
   EXPECT_GT(std::abs(printed[1][0]), 100.0);
 }
@@ -397,15 +397,14 @@ TEST(ErrataE2, ExactArmsConserveEnergyConstantArmsToFirstOrder) {
     const double c = p.cg_to_front_axle_m, d = p.cg_to_rear_axle_m;
     const double rate_f = x[kZsDot] - c * std::cos(x[kPitch]) * x[kPitchDot] - x[kZufDot];
     const double rate_r = x[kZsDot] + d * std::cos(x[kPitch]) * x[kPitchDot] - x[kZurDot];
-    const std::array<double, 8> terms{
-        p.sprung_mass_kg * x[kZsDot] * f[kZsDot],
-        p.pitch_inertia_kg_m2 * x[kPitchDot] * f[kPitchDot],
-        p.unsprung_mass_front_kg * x[kZufDot] * f[kZufDot],
-        p.unsprung_mass_rear_kg * x[kZurDot] * f[kZurDot],
-        p.spring_front_N_per_m * s.deflection_front_m * rate_f,
-        p.spring_rear_N_per_m * s.deflection_rear_m * rate_r,
-        p.tire_stiffness_front_N_per_m * x[kZuf] * x[kZufDot],
-        p.tire_stiffness_rear_N_per_m * x[kZur] * x[kZurDot]};
+    const std::array<double, 8> terms{p.sprung_mass_kg * x[kZsDot] * f[kZsDot],
+                                      p.pitch_inertia_kg_m2 * x[kPitchDot] * f[kPitchDot],
+                                      p.unsprung_mass_front_kg * x[kZufDot] * f[kZufDot],
+                                      p.unsprung_mass_rear_kg * x[kZurDot] * f[kZurDot],
+                                      p.spring_front_N_per_m * s.deflection_front_m * rate_f,
+                                      p.spring_rear_N_per_m * s.deflection_rear_m * rate_r,
+                                      p.tire_stiffness_front_N_per_m * x[kZuf] * x[kZufDot],
+                                      p.tire_stiffness_rear_N_per_m * x[kZur] * x[kZurDot]};
     double sum = 0.0, scale = 0.0;
     for (double t : terms) {
       sum += t;
@@ -475,8 +474,8 @@ TEST(ErrataE3, PrintedZDotDisagreesWithFiniteDifference) {
       // printed (24): zeta (x2 - x1 delta_dot/delta^2)
       const double printed =
           te.zeta * (e[1] - e[0] * te.delta.delta_dot / (te.delta.delta * te.delta.delta));
-      worst_printed = std::max(worst_printed, std::abs(printed - z_dot_fd) /
-                                                  (1.0 + std::abs(z_dot_fd)));
+      worst_printed =
+          std::max(worst_printed, std::abs(printed - z_dot_fd) / (1.0 + std::abs(z_dot_fd)));
     }
     EXPECT_GT(worst_printed, 0.5);  // the printed form is off by O(1) (relative)
     Record("worst_relative_error_printed_eq24", worst_printed);
@@ -570,10 +569,10 @@ TEST(ErrataE5, InverseZetaIsAtMostBetaDelta) {
       EXPECT_NEAR(1.0 / TransformError(env, t, 0.0, 0.0).zeta, bound, 1e-15);
     }
   }
-  EXPECT_NEAR(kBeta * 0.058, 0.05684, 1e-12);               // notes: 0.057 m
-  EXPECT_NEAR(kBeta * 0.006, 0.00588, 1e-12);               // notes: 0.0059 m
-  EXPECT_NEAR(kBeta * kPi / 10.0, 0.307876, 1e-6);          // notes: 0.31 rad
-  EXPECT_NEAR(kBeta * kPi / 100.0, 0.0307876, 1e-7);        // notes: 0.031 rad
+  EXPECT_NEAR(kBeta * 0.058, 0.05684, 1e-12);         // notes: 0.057 m
+  EXPECT_NEAR(kBeta * 0.006, 0.00588, 1e-12);         // notes: 0.0059 m
+  EXPECT_NEAR(kBeta * kPi / 10.0, 0.307876, 1e-6);    // notes: 0.31 rad
+  EXPECT_NEAR(kBeta * kPi / 100.0, 0.0307876, 1e-7);  // notes: 0.031 rad
 }
 
 // The printed law's feedback, linearised about e = 0 at t -> inf (theta = 0): heave
@@ -655,7 +654,7 @@ TEST(ErrataE5, PrintedLawOnPaperRunBehavesLikePassive) {
   });
   Record("rms_Fv_over_rms_SF", fv / sf);
   Record("rms_Fpsi_over_rms_Ms", fpsi / ms);
-  EXPECT_LT(fv / sf, kBeta * 0.006);       // 0.0023 measured
+  EXPECT_LT(fv / sf, kBeta * 0.006);  // 0.0023 measured
   EXPECT_GT(fv / sf, 0.001);
   EXPECT_LT(fpsi / ms, 0.1 * kBeta * kPi / 100.0);  // 0.0026 measured, 12x below the bound
   EXPECT_GT(fpsi / ms, 0.001);
@@ -678,8 +677,8 @@ TEST(ErrataE5, PrintedLawOnPaperRunBehavesLikePassive) {
   const double psi_passive = Rms(passive, 2.0, 15.0, [](const Sample& s) { return s.x[kPitch]; });
   EXPECT_NEAR(zs_printed / zs_passive, 1.0, 0.01);
   EXPECT_NEAR(psi_printed / psi_passive, 1.0, 0.01);
-  const auto exits = FindEnvelopeExits(printed, PaperScenario().heave_envelope,
-                                       PaperScenario().pitch_envelope);
+  const auto exits =
+      FindEnvelopeExits(printed, PaperScenario().heave_envelope, PaperScenario().pitch_envelope);
   EXPECT_GT(exits.size(), 50U);  // 107 exits; passive has 109
 }
 
@@ -728,8 +727,8 @@ TEST(ErrataE5, PaperClosedLoopWithPerfectApproximatorDecaysAtK1OverMs) {
   };
   auto rhs = [&](double t, const HalfCarState& x) {
     const BodyLoads loads = CalcSuspensionBodyLoads(p, x);
-    const double fv = oracle_command(g.heave, g.kappa1_per_s, g.k1, p.sprung_mass_kg,
-                                     loads.heave_N, t, x[kZs], x[kZsDot])[0];
+    const double fv = oracle_command(g.heave, g.kappa1_per_s, g.k1, p.sprung_mass_kg, loads.heave_N,
+                                     t, x[kZs], x[kZsDot])[0];
     const double fpsi = oracle_command(g.pitch, g.kappa2_per_s, g.k2, p.pitch_inertia_kg_m2,
                                        -loads.pitch_Nm, t, x[kPitch], x[kPitchDot])[0];
     return CalcDerivatives(p, MomentArms::kConstant, x, {}, SplitForces({fv, fpsi}, 1.2, 1.5));
@@ -767,8 +766,8 @@ TEST(ErrataE5, PaperClosedLoopWithPerfectApproximatorDecaysAtK1OverMs) {
   const double rate_pitch = -std::log(h1[1] / h0[1]) / t;
   Record("h1_decay_rate_per_s", rate_heave);
   Record("h2_decay_rate_per_s", rate_pitch);
-  EXPECT_NEAR(rate_heave, 40.0 / 1200.0, 1e-6);  // 0.0333 1/s
-  EXPECT_NEAR(rate_pitch, 60.0 / 600.0, 1e-6);   // 0.1 1/s
+  EXPECT_NEAR(rate_heave, 40.0 / 1200.0, 1e-6);            // 0.0333 1/s
+  EXPECT_NEAR(rate_pitch, 60.0 / 600.0, 1e-6);             // 0.1 1/s
   EXPECT_NEAR(2.0 * (40.0 - 0.5) / 1200.0, 0.0658, 1e-4);  // (A12), notes: 0.066
   EXPECT_GT(h1[0] / h0[0], 0.93);  // after 2 s, 93 % of the initial sliding variable is left
 }
@@ -784,8 +783,7 @@ TEST(ErrataE6, PrintedRsdMixesAxles) {
   const Trajectory& tr = PaperRun(ControllerKind::kPassive, false).trajectory;
   const HalfCarParams& p = PaperScenario().truth;
   auto printed = [&](const Sample& s) {
-    return (s.x[kZs] + p.cg_to_rear_axle_m * std::sin(s.x[kPitch]) - s.x[kZuf]) /
-           p.stroke_limit_m;
+    return (s.x[kZs] + p.cg_to_rear_axle_m * std::sin(s.x[kPitch]) - s.x[kZuf]) / p.stroke_limit_m;
   };
   const double peak_printed = Peak(tr, 2.0, 15.0, printed);
   const double peak_front = Peak(tr, 2.0, 15.0, [](const Sample& s) { return s.out.rsd_front; });
@@ -842,7 +840,8 @@ TEST(ErrataE7, SummedRtfHidesWheelLiftOff) {
   EXPECT_NEAR(front, 0.91, 0.02);
   EXPECT_LT(correlation, -0.99);
   const WindowMetrics m = ComputeWindowMetrics(tr, {"2-15s", 2.0, 15.0});
-  EXPECT_NEAR(m.liftoff_time_rear_s, 2.91, 0.05);  // of 13 s: the wheel leaves the ground every period
+  EXPECT_NEAR(m.liftoff_time_rear_s, 2.91,
+              0.05);  // of 13 s: the wheel leaves the ground every period
   EXPECT_EQ(m.liftoff_time_front_s, 0.0);
   // per-wheel normalisation with the true static loads: 8338.5 N front, 6867 N rear
   const WheelForces w = StaticWheelLoads(PaperScenario().truth);
@@ -1069,16 +1068,21 @@ TEST(ErrataE9, Theta1AndTheta2CorrectedCoefficientsMatchThePlant) {
     const double muf = p.unsprung_mass_front_kg, mur = p.unsprung_mass_rear_kg;
 
     // (41): C X + D Y with the road vector Y = (z_rf, z_rf_dot, z_rr, z_rr_dot)
-    const double cx_f = (-p.tire_stiffness_front_N_per_m * x[kZuf] -
-                         p.tire_damping_front_Ns_per_m * x[kZufDot]) / muf;
+    const double cx_f =
+        (-p.tire_stiffness_front_N_per_m * x[kZuf] - p.tire_damping_front_Ns_per_m * x[kZufDot]) /
+        muf;
     const double dy_f = (p.tire_stiffness_front_N_per_m * road.z_front_m +
-                         p.tire_damping_front_Ns_per_m * road.zdot_front_m_per_s) / muf;
-    const double dy_f_printed = (p.tire_stiffness_front_N_per_m * x[kZufDot] +
-                                 p.tire_damping_front_Ns_per_m * x[kZufDot]) / muf;
-    const double cx_r = (-p.tire_stiffness_rear_N_per_m * x[kZur] -
-                         p.tire_damping_rear_Ns_per_m * x[kZurDot]) / mur;
+                         p.tire_damping_front_Ns_per_m * road.zdot_front_m_per_s) /
+                        muf;
+    const double dy_f_printed =
+        (p.tire_stiffness_front_N_per_m * x[kZufDot] + p.tire_damping_front_Ns_per_m * x[kZufDot]) /
+        muf;
+    const double cx_r =
+        (-p.tire_stiffness_rear_N_per_m * x[kZur] - p.tire_damping_rear_Ns_per_m * x[kZurDot]) /
+        mur;
     const double dy_r = (p.tire_stiffness_rear_N_per_m * road.z_rear_m +
-                         p.tire_damping_rear_Ns_per_m * road.zdot_rear_m_per_s) / mur;
+                         p.tire_damping_rear_Ns_per_m * road.zdot_rear_m_per_s) /
+                        mur;
     const double theta1_code = ev.dx[kZufDot] - cx_f - dy_f;
     const double theta2_code = ev.dx[kZurDot] - cx_r - dy_r;
 
@@ -1108,11 +1112,11 @@ TEST(ErrataE9, Theta1AndTheta2CorrectedCoefficientsMatchThePlant) {
     worst_printed = std::max({worst_printed, std::abs(theta1_printed - theta1_code) / s1,
                               std::abs(theta2_printed - theta2_code) / s2});
     // x6_dot - C X - Theta1 is D Y with the road vector, not with (z_uf_dot, z_uf_dot, ..)
-    worst_road = std::max(worst_road, std::abs(ev.dx[kZufDot] - cx_f - theta1 - dy_f) /
-                                          (1.0 + std::abs(dy_f)));
-    smallest_printed_y = std::min(smallest_printed_y,
-                                  std::abs(ev.dx[kZufDot] - cx_f - theta1 - dy_f_printed) /
-                                      (1.0 + std::abs(dy_f)));
+    worst_road = std::max(worst_road,
+                          std::abs(ev.dx[kZufDot] - cx_f - theta1 - dy_f) / (1.0 + std::abs(dy_f)));
+    smallest_printed_y =
+        std::min(smallest_printed_y,
+                 std::abs(ev.dx[kZufDot] - cx_f - theta1 - dy_f_printed) / (1.0 + std::abs(dy_f)));
   }
   Record("worst_relative_error_corrected_theta", worst_corrected);
   Record("worst_relative_error_printed_theta", worst_printed);
@@ -1199,8 +1203,8 @@ TEST(ErrataE9, LyapunovDerivativeNeedsPC) {
       }
     }
     EXPECT_NEAR(quad(correct, x), v_dot, 1e-9 * (1.0 + std::abs(v_dot)));
-    worst_printed = std::max(worst_printed,
-                             std::abs(quad(printed, x) - v_dot) / (1.0 + std::abs(v_dot)));
+    worst_printed =
+        std::max(worst_printed, std::abs(quad(printed, x) - v_dot) / (1.0 + std::abs(v_dot)));
   }
   EXPECT_GT(worst_printed, 0.01);
 }
@@ -1264,7 +1268,8 @@ TEST(ErrataE12, LockInPlaceAppliesPhiAndRuns) {
       ASSERT_NEAR(x.wheels.rear_N, w.rear_N, 1e-9);
       ASSERT_TRUE(std::isfinite(x.commanded.heave_N));
     } else if (x.t_s < 5.0) {
-      ASSERT_NEAR(x.applied.heave_N, x.commanded.heave_N, 1e-9 * (1.0 + std::abs(x.commanded.heave_N)));
+      ASSERT_NEAR(x.applied.heave_N, x.commanded.heave_N,
+                  1e-9 * (1.0 + std::abs(x.commanded.heave_N)));
     }
   }
   EXPECT_EQ(inside, 2000);
@@ -1377,9 +1382,9 @@ TEST(ErrataC, ConsistentLawHasNoRestoringForceAtTheClamp) {
   HalfCarState x{};
   x[kZs] = 1.2 * bd;
   AdaptiveFuzzyPpf::State cs{}, cs_dot{};
-  const double e_ddot =
-      (law.Compute(Measurement{40.0, x}, cs, cs_dot).command.heave_N -
-       CalcSuspensionBodyLoads(kNominal, x).heave_N) / kNominal.sprung_mass_kg;
+  const double e_ddot = (law.Compute(Measurement{40.0, x}, cs, cs_dot).command.heave_N -
+                         CalcSuspensionBodyLoads(kNominal, x).heave_N) /
+                        kNominal.sprung_mass_kg;
   EXPECT_NEAR(e_ddot, -200.0 * 0.0076 * bd, 0.0002);
 
   for (const ControllerKind kind : {ControllerKind::kAfppf, ControllerKind::kBacksteppingPpf}) {

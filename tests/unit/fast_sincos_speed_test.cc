@@ -20,8 +20,8 @@ constexpr double kPi = std::numbers::pi;
 
 /// |a - b| in units of the spacing of doubles at b (1 ulp of b).
 double UlpDistance(double a, double b) {
-  const double ulp = std::nextafter(std::abs(b), std::numeric_limits<double>::infinity()) -
-                     std::abs(b);
+  const double ulp =
+      std::nextafter(std::abs(b), std::numeric_limits<double>::infinity()) - std::abs(b);
   return std::abs(a - b) / ulp;
 }
 

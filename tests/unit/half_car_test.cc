@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "suspsim/controller_config.h"
 #include "suspsim/road.h"
@@ -172,8 +172,7 @@ TEST(HalfCarTest, FreeBounceResponseOscillatesAtBounceFrequency) {
   config.relative_tolerance = 1e-11;
   config.absolute_tolerance = 1e-15;
   const SimulationResult r =
-      Simulate(FlatPlant(p, MomentArms::kConstant), AnyController{Passive{}}, config,
-               x0);
+      Simulate(FlatPlant(p, MomentArms::kConstant), AnyController{Passive{}}, config, x0);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   // Zero crossings of z_s by linear interpolation between samples.
   std::vector<double> crossings;
@@ -191,8 +190,8 @@ TEST(HalfCarTest, FreeBounceResponseOscillatesAtBounceFrequency) {
   const double period = (crossings[2 * periods] - crossings[0]) / static_cast<double>(periods);
   EXPECT_NEAR(period, kTwoPi / omega, 1e-3 * kTwoPi / omega)
       << "measured " << 1.0 / period << " Hz, bounce mode " << omega / kTwoPi << " Hz";
-  std::cout << "[          ] free bounce: " << periods << " periods, measured "
-            << 1.0 / period << " Hz, modal " << omega / kTwoPi << " Hz, relative error "
+  std::cout << "[          ] free bounce: " << periods << " periods, measured " << 1.0 / period
+            << " Hz, modal " << omega / kTwoPi << " Hz, relative error "
             << period * omega / kTwoPi - 1.0 << "\n";
   // A pure mode: z_s(t) = z_s(0) cos(w t); the other mode would beat against it.
   for (std::size_t i = 0; i < s.size(); i += 97) {
@@ -208,8 +207,7 @@ double EnergyDrift(MomentArms arms, const HalfCarState& x0, double duration_s) {
   config.relative_tolerance = 1e-11;
   config.absolute_tolerance = 1e-14;
   config.log_period_s = 1e-2;
-  const SimulationResult r =
-      Simulate(FlatPlant(p, arms), AnyController{Passive{}}, config, x0);
+  const SimulationResult r = Simulate(FlatPlant(p, arms), AnyController{Passive{}}, config, x0);
   EXPECT_TRUE(r.status.ok()) << r.status.message;
   const double e0 = MechanicalEnergy(p, x0);
   double drift = 0.0;
@@ -285,8 +283,8 @@ TEST(HalfCarTest, ZeroRoadAndZeroForceIsAnEquilibrium) {
 //   z_ur'' = (250 + 1240 + F_r) / 100                      = 55.3063156049
 TEST(HalfCarTest, HandComputedDerivative) {
   const HalfCarState x{0.02, -0.3, 0.1, 0.5, 0.01, 0.2, -0.015, -0.4};
-  const RoadInput road{.z_front_m = 0.005, .z_rear_m = -0.01, .zdot_front_m_per_s = 0.1,
-                       .zdot_rear_m_per_s = -0.2};
+  const RoadInput road{
+      .z_front_m = 0.005, .z_rear_m = -0.01, .zdot_front_m_per_s = 0.1, .zdot_rear_m_per_s = -0.2};
   const WheelForces applied{.front_N = 400.0, .rear_N = -250.0};
   const HalfCarParams p;
 
@@ -381,8 +379,8 @@ TEST(HalfCarTest, ValidateNamesFieldValueAndRange) {
        "> 0"},
       {&HalfCarParams::tire_stiffness_rear_N_per_m, "tire_stiffness_rear_N_per_m", -2.0, "-2",
        "> 0"},
-      {&HalfCarParams::tire_damping_front_Ns_per_m, "tire_damping_front_Ns_per_m", -1100.0,
-       "-1100", ">= 0"},
+      {&HalfCarParams::tire_damping_front_Ns_per_m, "tire_damping_front_Ns_per_m", -1100.0, "-1100",
+       ">= 0"},
       {&HalfCarParams::tire_damping_rear_Ns_per_m, "tire_damping_rear_Ns_per_m", inf, "inf",
        ">= 0"},
       {&HalfCarParams::cg_to_front_axle_m, "cg_to_front_axle_m", 0.0, "= 0", "> 0"},
@@ -421,8 +419,7 @@ TEST(HalfCarTest, StaticWheelLoadsSumToTotalWeight) {
                 1e-12 * total);
   }
   // Nominal: the front axle (closer to the CG) carries more: 1200*1.5/2.7 + 100 = 766.67 kg.
-  EXPECT_NEAR(StaticWheelLoads(HalfCarParams{}).front_N, (1200.0 * 1.5 / 2.7 + 100.0) * 9.81,
-              1e-9);
+  EXPECT_NEAR(StaticWheelLoads(HalfCarParams{}).front_N, (1200.0 * 1.5 / 2.7 + 100.0) * 9.81, 1e-9);
 }
 
 }  // namespace

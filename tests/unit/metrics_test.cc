@@ -28,8 +28,8 @@ Trajectory MakeTrajectory(int n, double dt, const std::function<void(Sample&, in
 }
 
 TEST(MetricsTest, RmsAndPeakOfSinusoids) {
-  const double a = 0.03;     // m
-  const double b = 0.01;     // rad
+  const double a = 0.03;  // m
+  const double b = 0.01;  // rad
   const double w = 2.0 * kPi * 5.0;
   const Trajectory tr = MakeTrajectory(10000, 1e-4, [&](Sample& s, int) {
     s.x[kZs] = a * std::sin(w * s.t_s);
@@ -131,8 +131,8 @@ TEST(MetricsTest, FindEnvelopeExitsLocatesSyntheticExcursions) {
   double worst_excess = 0.0;
   for (int k = 1000; k <= 1100; ++k) {
     const double t = k * 1e-3;
-    worst_excess = std::max(worst_excess, heave_bound(t) *
-                                              (0.01 + 0.49 * std::sin(kPi * (k - 1000) / 100.0)));
+    worst_excess =
+        std::max(worst_excess, heave_bound(t) * (0.01 + 0.49 * std::sin(kPi * (k - 1000) / 100.0)));
   }
   EXPECT_NEAR(exits[0].worst_excess, worst_excess, 1e-12);
   // About half the bound at the peak (10.2 mm); slightly earlier, where the bound is larger.

@@ -43,18 +43,16 @@ TEST(SineRoadTest, ValuesAndExactVelocities) {
     // Truncation error dt^2/6 A omega^3 ~ 7e-11 and rounding 1e-16 A / dt ~ 2e-11 m/s.
     const double dt = 1e-6;
     EXPECT_NEAR(in.zdot_front_m_per_s,
-                CentralDifference([&](double s) { return EvaluateRoad(road, s).z_front_m; }, t,
-                                  dt),
+                CentralDifference([&](double s) { return EvaluateRoad(road, s).z_front_m; }, t, dt),
                 1e-8);
     EXPECT_NEAR(in.zdot_rear_m_per_s,
-                CentralDifference([&](double s) { return EvaluateRoad(road, s).z_rear_m; }, t,
-                                  dt),
+                CentralDifference([&](double s) { return EvaluateRoad(road, s).z_rear_m; }, t, dt),
                 1e-8);
   }
 }
 
 TEST(SineRoadTest, DefaultRearIsInAntiphase) {
-  const RoadProfile road = SineRoad{};  // A = 0.2 m, 2 Hz, phase pi
+  const RoadProfile road = SineRoad{};             // A = 0.2 m, 2 Hz, phase pi
   const RoadInput in = EvaluateRoad(road, 0.125);  // quarter period: front at its crest
   EXPECT_NEAR(in.z_front_m, 0.2, 1e-15);
   EXPECT_NEAR(in.z_rear_m, -0.2, 1e-15);
@@ -113,10 +111,10 @@ TEST(BumpRoadTest, VelocityIsExactAndC1AtTheEdges) {
   const double a = bump.height_m;
   for (const double tau : {0.03, 0.1, 0.17, 0.26, 0.39}) {
     const double t = bump.start_s + tau;
-    EXPECT_NEAR(EvaluateRoad(road, t).zdot_front_m_per_s,
-                CentralDifference([&](double s) { return EvaluateRoad(road, s).z_front_m; }, t,
-                                  1e-6),
-                1e-8);
+    EXPECT_NEAR(
+        EvaluateRoad(road, t).zdot_front_m_per_s,
+        CentralDifference([&](double s) { return EvaluateRoad(road, s).z_front_m; }, t, 1e-6),
+        1e-8);
   }
   // Near each edge z ~ A omega^2 eps^2 / 4 and |zdot| ~ A omega^2 eps / 2, both -> 0 like the
   // zero outside: height and velocity are continuous (C1), the acceleration jumps.
@@ -266,8 +264,8 @@ TEST(SplineTest, OutOfRangeHoldsEndsAndRearIsDelayed) {
     const RoadInput now = EvaluateRoad(road, t);
     EXPECT_NEAR(later.z_rear_m, now.z_front_m, 1e-14) << t;
     EXPECT_NEAR(later.zdot_rear_m_per_s, now.zdot_front_m_per_s, 1e-13) << t;
-    EXPECT_NEAR(now.zdot_front_m_per_s,
-                2.0 * EvaluateProfile(sampled, 2.0 * t).slope_m_per_m, 1e-15);
+    EXPECT_NEAR(now.zdot_front_m_per_s, 2.0 * EvaluateProfile(sampled, 2.0 * t).slope_m_per_m,
+                1e-15);
   }
   // Entry and exit of each wheel: 10/2, (10+1)/2, 14/2, (14+1)/2.
   EXPECT_EQ(RoadBreakpoints(road, 100.0), (std::vector<double>{5.0, 5.5, 7.0, 7.5}));
@@ -298,15 +296,13 @@ TEST(SplineTest, VelocityMatchesFiniteDifferencesOnAnIsoRoad) {
     const RoadInput in = EvaluateRoad(road, t);
     // V = 20 m/s, dt = 1e-6 s: truncation dt^2/6 V^3 |h'''| and rounding 1e-16 |z| / dt are
     // both below 1e-8 m/s; |zdot| is ~ 0.3 m/s.
-    EXPECT_NEAR(in.zdot_front_m_per_s,
-                CentralDifference([&](double s) { return EvaluateRoad(road, s).z_front_m; }, t,
-                                  1e-6),
-                1e-7)
+    EXPECT_NEAR(
+        in.zdot_front_m_per_s,
+        CentralDifference([&](double s) { return EvaluateRoad(road, s).z_front_m; }, t, 1e-6), 1e-7)
         << t;
-    EXPECT_NEAR(in.zdot_rear_m_per_s,
-                CentralDifference([&](double s) { return EvaluateRoad(road, s).z_rear_m; }, t,
-                                  1e-6),
-                1e-7)
+    EXPECT_NEAR(
+        in.zdot_rear_m_per_s,
+        CentralDifference([&](double s) { return EvaluateRoad(road, s).z_rear_m; }, t, 1e-6), 1e-7)
         << t;
   }
 }
@@ -347,8 +343,7 @@ TEST(RoadValidateTest, NamesTheField) {
 // ---- ISO 8608 ------------------------------------------------------------------------------
 
 TEST(Iso8608Test, ClassCentres) {
-  const double expected[] = {16e-6,   64e-6,    256e-6,   1024e-6,
-                             4096e-6, 16384e-6, 65536e-6, 262144e-6};
+  const double expected[] = {16e-6, 64e-6, 256e-6, 1024e-6, 4096e-6, 16384e-6, 65536e-6, 262144e-6};
   const char classes[] = "ABCDEFGH";
   for (int k = 0; k < 8; ++k) {
     EXPECT_EQ(Iso8608ClassCentre_m3(classes[k]), expected[k]) << classes[k];
@@ -498,7 +493,8 @@ TEST(Iso8608SpectrumTest, DisplacementPsdMatchesGdAcrossTheBand) {
   const RoadProfile road = spectrum.road;
   const double period_m = spectrum.period_m;
   const double dt = 1.0 / 200.0;  // 0.1 m; Nyquist 100 Hz = 5 cycle/m > n_max
-  const std::size_t seg_samples = static_cast<std::size_t>(kSpectrumSegment_m / kSpectrumSpeed / dt);  // 1000
+  const std::size_t seg_samples =
+      static_cast<std::size_t>(kSpectrumSegment_m / kSpectrumSpeed / dt);  // 1000
   const int num_segments = 28;
   const std::size_t num_samples =
       static_cast<std::size_t>((period_m + kSpectrumSegment_m) / kSpectrumSpeed / dt) + 1;
@@ -509,8 +505,8 @@ TEST(Iso8608SpectrumTest, DisplacementPsdMatchesGdAcrossTheBand) {
   std::vector<double> window(seg_samples);
   double window_power = 0.0;
   for (std::size_t k = 0; k < seg_samples; ++k) {
-    const double s = std::sin(kTwoPi / 2.0 * (static_cast<double>(k) + 0.5) /
-                              static_cast<double>(seg_samples));
+    const double s =
+        std::sin(kTwoPi / 2.0 * (static_cast<double>(k) + 0.5) / static_cast<double>(seg_samples));
     window[k] = s * s;
     window_power += window[k] * window[k];
   }
@@ -521,12 +517,12 @@ TEST(Iso8608SpectrumTest, DisplacementPsdMatchesGdAcrossTheBand) {
   double worst = 0.0;
   for (int j = 0; j < num_frequencies; ++j) {
     const double n = n_lo * std::pow(n_hi / n_lo, j / (num_frequencies - 1.0));  // cycle/m
-    const double f = n * kSpectrumSpeed;                                                  // Hz
+    const double f = n * kSpectrumSpeed;                                         // Hz
     const std::complex<double> rotation = std::polar(1.0, -kTwoPi * f * dt);
     double sum = 0.0;
     for (int m = 0; m < num_segments; ++m) {
-      const auto first = static_cast<std::size_t>(
-          std::lround(m * period_m / num_segments / kSpectrumSpeed / dt));
+      const auto first =
+          static_cast<std::size_t>(std::lround(m * period_m / num_segments / kSpectrumSpeed / dt));
       std::complex<double> x = 0.0;
       std::complex<double> phasor = 1.0;
       for (std::size_t k = 0; k < seg_samples; ++k) {
@@ -587,9 +583,10 @@ void ExpectLoadError(const std::filesystem::path& path, const std::string& where
 }
 
 TEST(MeasuredRoadTest, UniformRowsAreSplinedOnTheirOwnGrid) {
-  const auto path = WriteTempFile("road_test_uniform.csv",
-                                  "# synthetic\r\ndistance_m,height_m\r\n100, 0.0\r\n 100.5 ,0.1\r\n"
-                                  "\r\n# a comment in the middle\r\n101.0,0.3\r\n101.5,+0.2\r\n");
+  const auto path =
+      WriteTempFile("road_test_uniform.csv",
+                    "# synthetic\r\ndistance_m,height_m\r\n100, 0.0\r\n 100.5 ,0.1\r\n"
+                    "\r\n# a comment in the middle\r\n101.0,0.3\r\n101.5,+0.2\r\n");
   const SampledRoad road = LoadMeasuredRoad(path, 15.0, 2.5, 0.05);
   EXPECT_EQ(road.start_m, 100.0);
   EXPECT_EQ(road.spacing_m, 0.5);
@@ -619,35 +616,34 @@ TEST(MeasuredRoadTest, ErrorsNameTheFileAndLine) {
   EXPECT_THAT([&] { LoadMeasuredRoad(missing, 20.0, 2.7); },
               ThrowsMessage<std::runtime_error>(HasSubstr(missing.string() + ": cannot open")));
 
-  ExpectLoadError(WriteTempFile("road_test_bad_height.csv",
-                                "distance_m,height_m\n0,0\n1,abc\n2,0\n"),
-                  ":3:", "height 'abc' is not a number");
-  ExpectLoadError(WriteTempFile("road_test_bad_distance.csv", "# c\n0,0\n1x,0.1\n"), ":3:",
-                  "distance '1x' is not a number");
-  ExpectLoadError(WriteTempFile("road_test_decreasing.csv", "0,0\n1,0\n2,0\n1.5,0\n"), ":4:",
-                  "strictly increasing");
-  ExpectLoadError(WriteTempFile("road_test_repeated.csv", "0,0\n1,0\n1,0\n"), ":3:",
-                  "strictly increasing");
-  ExpectLoadError(WriteTempFile("road_test_single.csv", "distance_m,height_m\n0,0.01\n"), ":2:",
-                  "at least 2 rows");
+  ExpectLoadError(
+      WriteTempFile("road_test_bad_height.csv", "distance_m,height_m\n0,0\n1,abc\n2,0\n"),
+      ":3:", "height 'abc' is not a number");
+  ExpectLoadError(WriteTempFile("road_test_bad_distance.csv", "# c\n0,0\n1x,0.1\n"),
+                  ":3:", "distance '1x' is not a number");
+  ExpectLoadError(WriteTempFile("road_test_decreasing.csv", "0,0\n1,0\n2,0\n1.5,0\n"),
+                  ":4:", "strictly increasing");
+  ExpectLoadError(WriteTempFile("road_test_repeated.csv", "0,0\n1,0\n1,0\n"),
+                  ":3:", "strictly increasing");
+  ExpectLoadError(WriteTempFile("road_test_single.csv", "distance_m,height_m\n0,0.01\n"),
+                  ":2:", "at least 2 rows");
   ExpectLoadError(WriteTempFile("road_test_empty.csv", ""), ":1:", "no data rows");
-  ExpectLoadError(WriteTempFile("road_test_three_fields.csv", "0,0\n1,0,5\n"), ":2:",
-                  "2 comma-separated fields");
-  ExpectLoadError(WriteTempFile("road_test_one_field.csv", "0,0\n1\n"), ":2:",
-                  "2 comma-separated fields");
+  ExpectLoadError(WriteTempFile("road_test_three_fields.csv", "0,0\n1,0,5\n"),
+                  ":2:", "2 comma-separated fields");
+  ExpectLoadError(WriteTempFile("road_test_one_field.csv", "0,0\n1\n"),
+                  ":2:", "2 comma-separated fields");
   ExpectLoadError(WriteTempFile("road_test_nan.csv", "0,0\n1,nan\n"), ":2:", "not finite");
-  ExpectLoadError(WriteTempFile("road_test_short.csv", "0,0\n0.01,0\n0.03,0\n"), ":3:",
-                  "less than spacing_m");
-  EXPECT_THAT(
-      [&] { LoadMeasuredRoad(WriteTempFile("road_test_ok.csv", "0,0\n1,0\n"), -1.0, 2.7); },
-      ThrowsMessage<std::invalid_argument>(HasSubstr("speed_m_per_s = -1")));
+  ExpectLoadError(WriteTempFile("road_test_short.csv", "0,0\n0.01,0\n0.03,0\n"),
+                  ":3:", "less than spacing_m");
+  EXPECT_THAT([&] { LoadMeasuredRoad(WriteTempFile("road_test_ok.csv", "0,0\n1,0\n"), -1.0, 2.7); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("speed_m_per_s = -1")));
 }
 
 #ifdef SUSPSIM_SOURCE_DIR
 TEST(MeasuredRoadTest, ShippedExampleLoads) {
   const SampledRoad road = LoadMeasuredRoad(
-      std::filesystem::path(SUSPSIM_SOURCE_DIR) / "scenarios/roads/example_measured_road.csv",
-      20.0, 2.7);
+      std::filesystem::path(SUSPSIM_SOURCE_DIR) / "scenarios/roads/example_measured_road.csv", 20.0,
+      2.7);
   EXPECT_EQ(road.start_m, 0.0);
   EXPECT_EQ(road.spacing_m, 0.25);
   EXPECT_EQ(road.height_m.size(), 801u);  // 0..200 m

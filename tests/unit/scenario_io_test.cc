@@ -229,15 +229,13 @@ pitch_inertia_kg_m2 = { value = 675, source = "assumed" }
   EXPECT_EQ(s.truth.sprung_mass_kg, 1350.0);
   EXPECT_EQ(s.truth.pitch_inertia_kg_m2, 675.0);
   EXPECT_EQ(s.initial_state[kZs], 0.01);
-  const std::map<std::string, std::string> expected{
-      {"plant.truth.sprung_mass_kg", "measured"},
-      {"plant.truth.pitch_inertia_kg_m2", "assumed"},
-      {"initial_state.z_ur_m", "paper"}};
+  const std::map<std::string, std::string> expected{{"plant.truth.sprung_mass_kg", "measured"},
+                                                    {"plant.truth.pitch_inertia_kg_m2", "assumed"},
+                                                    {"initial_state.z_ur_m", "paper"}};
   EXPECT_EQ(s.provenance, expected);
   EXPECT_EQ(ScenarioProvenance(s), expected);
   const std::string out = SaveScenarioToString(s);
-  EXPECT_THAT(out,
-              HasSubstr("sprung_mass_kg = { value = 1350.0, source = \"measured\" }\n"));
+  EXPECT_THAT(out, HasSubstr("sprung_mass_kg = { value = 1350.0, source = \"measured\" }\n"));
   EXPECT_THAT(out, HasSubstr("z_ur_m = { value = 0.0, source = \"paper\" }\n"));
   EXPECT_THAT(out, HasSubstr("z_s_m = 0.01\n"));
 }

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include <boost/numeric/odeint.hpp>
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <boost/numeric/odeint.hpp>
 
 #include "suspsim/scenario.h"
 
@@ -309,8 +309,8 @@ TEST(SimulatorTest, SampleClockIsExact) {
     double log_period_s;
     std::size_t samples;
   };
-  for (const Case& k : {Case{1.0, 1e-3, 1001}, Case{2.0, 4e-3, 501}, Case{0.5, 1e-4, 5001},
-                        Case{1.5, 0.1, 16}}) {
+  for (const Case& k :
+       {Case{1.0, 1e-3, 1001}, Case{2.0, 4e-3, 501}, Case{0.5, 1e-4, 5001}, Case{1.5, 0.1, 16}}) {
     for (const IntegratorKind integrator :
          {IntegratorKind::kDormandPrince45, IntegratorKind::kRungeKutta4}) {
       Scenario s = Paper(ControllerKind::kBackstepping, k.duration_s);
@@ -374,8 +374,8 @@ TEST(SimulatorTest, ValidateNamesTheField) {
         BadConfig{&SimulationConfig::max_step_s, "max_step_s", nan},
         BadConfig{&SimulationConfig::min_step_s, "min_step_s", 0.0},
         BadConfig{&SimulationConfig::log_period_s, "log_period_s", 0.0},
-        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 20.0},   // > duration
-        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 1e-8},   // > 1e8 samples
+        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 20.0},  // > duration
+        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 1e-8},  // > 1e8 samples
         BadConfig{&SimulationConfig::wall_time_budget_s, "wall_time_budget_s", -1.0},
         BadConfig{&SimulationConfig::wall_time_budget_s, "wall_time_budget_s", nan}}) {
     SimulationConfig c;

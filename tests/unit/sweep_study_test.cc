@@ -61,7 +61,7 @@ range = { start = 0.1, stop = 0.3, step = 0.05 }
 )",
                                   "d.toml");
   EXPECT_EQ(s.cases.size(), ControllerCatalogue().size());  // controllers = "all"
-  EXPECT_TRUE(s.cases.front().fault);                        // the paper has a fault schedule
+  EXPECT_TRUE(s.cases.front().fault);                       // the paper has a fault schedule
   EXPECT_EQ(s.draws, 1);
   EXPECT_EQ(s.seed, 0u);
   ASSERT_EQ(s.variables.size(), 1u);

@@ -7,9 +7,11 @@
 ///      h2 = kappa2 z2 + zeta2 w2,  F_psi* = (-M_s - theta_p^T S_p(x3, x4) - k2 h2) / zeta2
 ///  - kConsistent: the same design re-derived with consistent units:
 ///      F_v* = SF + (m/zeta1) [-(kappa1 zeta1 + zeta1_dot) w1 + zeta1 r1 - k1 h1 - theta_v^T S_v]
-///      F_psi* = -M_s + (I/zeta2) [-(kappa2 zeta2 + zeta2_dot) w2 + zeta2 r2 - k2 h2 - theta_p^T S_p]
+///      F_psi* = -M_s + (I/zeta2) [-(kappa2 zeta2 + zeta2_dot) w2 + zeta2 r2 - k2 h2 - theta_p^T
+///      S_p]
 /// Both use the adaptation laws (31), (40):
-///      theta_v_dot = zeta_v (h1 S_v - rho_v theta_v), theta_p_dot = zeta_psi (h2 S_p - rho_psi theta_p)
+///      theta_v_dot = zeta_v (h1 S_v - rho_v theta_v), theta_p_dot = zeta_psi (h2 S_p - rho_psi
+///      theta_p)
 
 #include <optional>
 
@@ -22,17 +24,17 @@ namespace suspsim {
 enum class AfppfLaw { kPrinted, kConsistent };
 
 struct AdaptiveFuzzyPpfGains {
-  double k1{40.0};        ///< Table 2 (1/s in the consistent law)
+  double k1{40.0};  ///< Table 2 (1/s in the consistent law)
   double k2{60.0};
-  double kappa1_per_s{5.0};   ///< sliding-surface slope, eq. (25)
-  double kappa2_per_s{3.0};   ///< eq. (34)
-  double zeta_v{0.1};     ///< adaptation rate of eq. (31)
-  double rho_v{10.0};     ///< sigma-modification of eq. (31)
-  double zeta_psi{0.2};   ///< eq. (40)
+  double kappa1_per_s{5.0};  ///< sliding-surface slope, eq. (25)
+  double kappa2_per_s{3.0};  ///< eq. (34)
+  double zeta_v{0.1};        ///< adaptation rate of eq. (31)
+  double rho_v{10.0};        ///< sigma-modification of eq. (31)
+  double zeta_psi{0.2};      ///< eq. (40)
   double rho_psi{5.0};
   PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};
-  PerformanceEnvelope pitch{{0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2},
-                            0.98, 0.98, 0.999};
+  PerformanceEnvelope pitch{
+      {0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2}, 0.98, 0.98, 0.999};
   bool operator==(const AdaptiveFuzzyPpfGains&) const = default;
 };
 /// Throws std::invalid_argument naming the field unless k1, k2, kappa1, kappa2 are finite and

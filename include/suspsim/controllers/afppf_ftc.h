@@ -12,7 +12,8 @@
 ///  2. disturbance observer (DOB) of the lumped unknown acceleration
 ///       d = e_ddot - (F_des - l)/J   (mismatch of m, I, k, c, and the fault mu F* + phi - F_des)
 ///     from the MEASURED velocity v = e_dot:
-///       d_hat = p + omega_o v,  p_dot = -omega_o (d_hat + a_cmd)   =>  d_hat_dot = omega_o (d - d_hat)
+///       d_hat = p + omega_o v,  p_dot = -omega_o (d_hat + a_cmd)   =>  d_hat_dot = omega_o (d -
+///       d_hat)
 ///  3. adaptive fuzzy term for the remainder, inputs normalised by the envelope,
 ///       X = [eta/beta, (w/delta)/omega_x],  5 x 5 GridRuleBase,  f_hat = theta^T S(X),
 ///       theta_dot = gamma_f s S(X) - sigma_f theta
@@ -56,8 +57,8 @@ struct AfppfFtcGains {
   double bias_rate_pitch{0.0};
   double mu_min{0.1};  ///< lower projection bound of mu_hat (upper bound 1)
   PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};  ///< metres
-  PerformanceEnvelope pitch{{0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2},
-                            0.98, 0.98, 0.999};  ///< radians
+  PerformanceEnvelope pitch{
+      {0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2}, 0.98, 0.98, 0.999};  ///< radians
   bool operator==(const AfppfFtcGains&) const = default;
 };
 /// Throws std::invalid_argument naming the field unless k1, k2 are finite and > 0, the rates,

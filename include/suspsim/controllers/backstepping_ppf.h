@@ -13,9 +13,9 @@ namespace suspsim {
 struct BacksteppingPpfGains {
   double k1_per_s{40.0};
   double k2_per_s{60.0};
-  PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};             ///< metres
-  PerformanceEnvelope pitch{{0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2},
-                            0.98, 0.98, 0.999};                                  ///< radians
+  PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};  ///< metres
+  PerformanceEnvelope pitch{
+      {0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2}, 0.98, 0.98, 0.999};  ///< radians
   bool operator==(const BacksteppingPpfGains&) const = default;
 };
 /// Throws std::invalid_argument naming the field unless k1, k2 are finite and > 0 and both

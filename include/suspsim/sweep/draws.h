@@ -19,7 +19,7 @@
 namespace suspsim::sweep {
 
 /// splitmix64's finaliser (Steele, Lea, Flood 2014): a bijective 64-bit mix.
-std::uint64_t Mix64(std::uint64_t x) noexcept;
+std::uint64_t Mix64(std::uint64_t z) noexcept;
 
 /// FNV-1a of a string, 64 bits.
 std::uint64_t HashText(std::string_view text) noexcept;

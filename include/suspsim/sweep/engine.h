@@ -22,8 +22,8 @@ inline constexpr std::string_view kStatusInvalid = "invalid";
 /// One case of one run.
 struct CaseResult {
   StudyCase study_case;
-  std::string status;  ///< TerminationName(...) or kStatusInvalid
-  std::string cause;   ///< empty when the run reached its end
+  std::string status;      ///< TerminationName(...) or kStatusInvalid
+  std::string cause;       ///< empty when the run reached its end
   bool has_report{false};  ///< false for an invalid run (no simulation)
   RunReport report;        ///< metrics per window and envelope exits (partial for a failed run)
   double t_end_s{0.0};     ///< where the simulation ended

@@ -12,8 +12,8 @@ struct Statistics {
   double mean{0.0};
   double std_dev{0.0};  ///< sample standard deviation (n - 1); 0 for one value
   double p5{0.0}, p50{0.0}, p95{0.0};
-  double worst{0.0};    ///< the largest value (every metric is "larger is worse")
-  long worst_run{-1};   ///< the run index of `worst` (the first one on a tie)
+  double worst{0.0};   ///< the largest value (every metric is "larger is worse")
+  long worst_run{-1};  ///< the run index of `worst` (the first one on a tie)
 };
 
 /// Percentile p in [0, 100] of sorted values, by linear interpolation between closest ranks

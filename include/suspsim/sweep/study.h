@@ -26,7 +26,8 @@ enum class Distribution {
   kGrid,             ///< `values = [...]` or `range = { start, stop, step }`: every value
   kUniform,          ///< `uniform = { min, max }`: continuous, [min, max)
   kNormal,           ///< `normal = { mean, std }`
-  kTruncatedNormal,  ///< `truncated_normal = { mean, std, min, max }`: normal restricted to [min, max]
+  kTruncatedNormal,  ///< `truncated_normal = { mean, std, min, max }`: normal restricted to [min,
+                     ///< max]
   kUniformInteger,   ///< `uniform_integer = { min, max }`: every integer of [min, max] alike
   kChoice,           ///< `choice = [...]`: one of the values, each alike
 };
@@ -63,14 +64,14 @@ std::string CaseName(const StudyCase& c);
 struct Study {
   std::string name;
   std::string description;
-  std::filesystem::path file;   ///< the study file as given ("" for a string)
-  std::string text;             ///< the study file's content (fingerprint of a resumed study)
-  std::string scenario_ref;     ///< `scenario` as written
-  Scenario base;                ///< resolved base scenario with the `[set]` changes applied
+  std::filesystem::path file;  ///< the study file as given ("" for a string)
+  std::string text;            ///< the study file's content (fingerprint of a resumed study)
+  std::string scenario_ref;    ///< `scenario` as written
+  Scenario base;               ///< resolved base scenario with the `[set]` changes applied
   std::vector<std::pair<std::string, ScenarioValue>> fixed;  ///< `[set]`, in file order
   std::vector<StudyCase> cases;  ///< controllers x faults, controller-major
   std::vector<Variable> variables;
-  long draws{1};                ///< random draws per grid point (1 when nothing is random)
+  long draws{1};  ///< random draws per grid point (1 when nothing is random)
   std::uint64_t seed{0};
 
   /// Number of grid points: the product of the grid variables' sizes (1 with no grid).

@@ -26,7 +26,9 @@ struct CaseSummary {
   long envelope_exit{0}, rsd_exceeded{0}, rtf_exceeded{0};  ///< runs, of all `runs`
   /// Every metric column of runs.csv ("METRIC@WINDOW" and the envelope columns), over the ok runs.
   std::vector<std::pair<std::string, Statistics>> metrics;
-  double Share(long n) const { return runs > 0 ? static_cast<double>(n) / static_cast<double>(runs) : 0.0; }
+  double Share(long n) const {
+    return runs > 0 ? static_cast<double>(n) / static_cast<double>(runs) : 0.0;
+  }
 };
 
 /// One summary per case in the order of first appearance in the table.
