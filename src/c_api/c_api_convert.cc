@@ -1,5 +1,6 @@
 #include "c_api_convert.h"
 
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -63,7 +64,11 @@ suspsim_half_car_params ToC(const HalfCarParams& p) noexcept {
 }
 
 ControllerConfig ToCpp(const suspsim_controller_config& c) {
-  const int kind = static_cast<int>(c.kind);
+  // Read the C enum as its integer: a C caller may pass any int, and loading an out-of-range
+  // value through the C++ enum type would be undefined behaviour (UBSan flags it).
+  int kind = 0;
+  static_assert(sizeof(kind) == sizeof(c.kind));
+  std::memcpy(&kind, &c.kind, sizeof(kind));
   if (kind < 0 || kind > static_cast<int>(ControllerKind::kAfppfFtc)) {
     throw std::invalid_argument("controller kind = " + std::to_string(kind) +
                                 ": unknown; allowed: 0 (passive) .. 5 (afppf-ftc)");

@@ -74,6 +74,13 @@ if(SUSPSIM_MPIRUN AND MPI_CXX_FOUND)
     ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_QUICK_STUDY} ${CLI_WORK_DIR} ${SUSPSIM_MPIRUN})
   set_tests_properties(cli.sweep.mpi_1_equals_2 PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
                        TIMEOUT 120 LABELS "cli;sweep" FIXTURES_REQUIRED sweep_ref)
+  if(SUSPSIM_SANITIZE)
+    # Open MPI's dlopen()ed components leave allocations at exit that LeakSanitizer cannot
+    # even name (<unknown module>), so no suppression file matches them. Leaks stay checked
+    # for our own sweep code by every other sweep test, which runs the same engine.
+    set_tests_properties(cli.sweep.mpi_1_equals_2 PROPERTIES ENVIRONMENT
+      "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:detect_stack_use_after_return=1")
+  endif()
 endif()
 
 # Stopped after 3 runs (exit 3), a torn row appended as a kill mid-write leaves it, resumed.
