@@ -233,7 +233,7 @@ class Run {
       }
     } catch (const odeint::odeint_error& e) {
       Fail(Termination::kStepSizeCollapse, t_,
-           fmt::format("integrator could not adjust the step at t = {:.6f} s: {}", t_, e.what()));
+           fmt::format("integrator could not adjust the step at t = {:.9g} s: {}", t_, e.what()));
     }
     return Finish();
   }
@@ -270,7 +270,7 @@ class Run {
   bool Log(const State& xs, double t) {
     const Sample s = loop_.MakeSample(xs, t, Held());
     if (!SampleFinite(s)) {
-      Fail(Termination::kNonFinite, t, fmt::format("non-finite state or force at t = {:.6f} s", t));
+      Fail(Termination::kNonFinite, t, fmt::format("non-finite state or force at t = {:.9g} s", t));
       return false;
     }
     result_.trajectory.samples.push_back(s);
@@ -362,12 +362,12 @@ class Run {
     ++result_.status.steps;
     t_ = t;
     if (!AllFinite(xs)) {
-      Fail(Termination::kNonFinite, t, fmt::format("non-finite state at t = {:.6f} s", t));
+      Fail(Termination::kNonFinite, t, fmt::format("non-finite state at t = {:.9g} s", t));
       return false;
     }
     if (config_.integrator == IntegratorKind::kDormandPrince45 && dt < config_.min_step_s) {
       Fail(Termination::kStepSizeCollapse, t,
-           fmt::format("step size {:.3e} s below min_step_s = {:.3e} s at t = {:.6f} s", dt,
+           fmt::format("step size {:.3e} s below min_step_s = {:.3e} s at t = {:.9g} s", dt,
                        config_.min_step_s, t));
       return false;
     }
@@ -376,7 +376,7 @@ class Run {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
       if (elapsed > config_.wall_time_budget_s) {
         Fail(Termination::kWallTimeBudget, t,
-             fmt::format("wall-clock budget of {} s exhausted at t = {:.6f} s",
+             fmt::format("wall-clock budget of {} s exhausted at t = {:.9g} s",
                          config_.wall_time_budget_s, t));
         return false;
       }

@@ -142,7 +142,7 @@ TEST(RobustnessTest, StepSizeCollapseIsReportedWithItsTime) {
   EXPECT_EQ(r.result.status.reason, Termination::kStepSizeCollapse) << r.result.status.message;
   EXPECT_EQ(TerminationName(r.result.status.reason), "step_size_collapse");
   EXPECT_THAT(r.result.status.message,
-              MatchesRegex(".*step size .* below min_step_s .* at t = [0-9.]+ s.*"));
+              MatchesRegex(".*step size .* below min_step_s .* at t = [-+0-9.e]+ s.*"));
 }
 
 TEST(RobustnessTest, WallTimeBudgetStopsALongRun) {
@@ -156,7 +156,7 @@ TEST(RobustnessTest, WallTimeBudgetStopsALongRun) {
   const TimedResult r = RunTimed(plant, config, ControllerKind::kAfppf);
   const SimulationStatus& s = r.result.status;
   EXPECT_EQ(s.reason, Termination::kWallTimeBudget) << s.message;
-  EXPECT_THAT(s.message, MatchesRegex("wall-clock budget of 0.3 s exhausted at t = [0-9.]+ s"));
+  EXPECT_THAT(s.message, MatchesRegex("wall-clock budget of 0.3 s exhausted at t = [-+0-9.e]+ s"));
   EXPECT_GT(s.t_s, 0.0);
   EXPECT_LT(s.t_s, config.duration_s);
   EXPECT_LT(r.wall_s, 2.0);
