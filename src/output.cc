@@ -52,6 +52,50 @@ std::vector<std::string> TrajectoryColumns() {
           "saturated_r"};
 }
 
+std::array<double, kNumTrajectoryColumns> TrajectoryRow(const Sample& s,
+                                                        const PerformanceEnvelope& heave,
+                                                        const PerformanceEnvelope& pitch) {
+  auto flag = [](bool b) { return b ? 1.0 : 0.0; };
+  return {s.t_s,
+          s.x[0],
+          s.x[1],
+          s.x[2],
+          s.x[3],
+          s.x[4],
+          s.x[5],
+          s.x[6],
+          s.x[7],
+          s.zs_ddot_m_per_s2,
+          s.pitch_ddot_rad_per_s2,
+          s.commanded.heave_N,
+          s.commanded.pitch_Nm,
+          s.applied.heave_N,
+          s.applied.pitch_Nm,
+          s.wheels.front_N,
+          s.wheels.rear_N,
+          s.road.z_front_m,
+          s.road.z_rear_m,
+          s.road.zdot_front_m_per_s,
+          s.road.zdot_rear_m_per_s,
+          s.out.suspension.deflection_front_m,
+          s.out.suspension.deflection_rear_m,
+          s.out.rsd_front,
+          s.out.rsd_rear,
+          s.out.tire_front_N,
+          s.out.tire_rear_N,
+          s.out.rtf_sum,
+          s.out.rtf_front,
+          s.out.rtf_rear,
+          heave.beta_upper * Evaluate(heave.delta, s.t_s).delta,
+          pitch.beta_upper * Evaluate(pitch.delta, s.t_s).delta,
+          flag(s.clamped_heave),
+          flag(s.clamped_pitch),
+          s.wheel_commands.front_N,
+          s.wheel_commands.rear_N,
+          flag(s.saturated_front),
+          flag(s.saturated_rear)};
+}
+
 std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelope& heave,
                           const PerformanceEnvelope& pitch) {
   fmt::memory_buffer buf;
@@ -62,47 +106,8 @@ std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelop
   buf.push_back('\n');
   const std::size_t num_signals = trajectory.signal_names.size();
   for (const Sample& s : trajectory.samples) {
-    const double bound_heave = heave.beta_upper * Evaluate(heave.delta, s.t_s).delta;
-    const double bound_pitch = pitch.beta_upper * Evaluate(pitch.delta, s.t_s).delta;
-    const double values[] = {s.t_s,
-                             s.x[0],
-                             s.x[1],
-                             s.x[2],
-                             s.x[3],
-                             s.x[4],
-                             s.x[5],
-                             s.x[6],
-                             s.x[7],
-                             s.zs_ddot_m_per_s2,
-                             s.pitch_ddot_rad_per_s2,
-                             s.commanded.heave_N,
-                             s.commanded.pitch_Nm,
-                             s.applied.heave_N,
-                             s.applied.pitch_Nm,
-                             s.wheels.front_N,
-                             s.wheels.rear_N,
-                             s.road.z_front_m,
-                             s.road.z_rear_m,
-                             s.road.zdot_front_m_per_s,
-                             s.road.zdot_rear_m_per_s,
-                             s.out.suspension.deflection_front_m,
-                             s.out.suspension.deflection_rear_m,
-                             s.out.rsd_front,
-                             s.out.rsd_rear,
-                             s.out.tire_front_N,
-                             s.out.tire_rear_N,
-                             s.out.rtf_sum,
-                             s.out.rtf_front,
-                             s.out.rtf_rear,
-                             bound_heave,
-                             bound_pitch};
-    fmt::format_to(std::back_inserter(buf), "{:.10g}", values[0]);
-    for (std::size_t i = 1; i < std::size(values); ++i) {
-      fmt::format_to(std::back_inserter(buf), ",{:.10g}", values[i]);
-    }
-    fmt::format_to(std::back_inserter(buf), ",{},{},{:.10g},{:.10g},{},{}", s.clamped_heave ? 1 : 0,
-                   s.clamped_pitch ? 1 : 0, s.wheel_commands.front_N, s.wheel_commands.rear_N,
-                   s.saturated_front ? 1 : 0, s.saturated_rear ? 1 : 0);
+    const auto values = TrajectoryRow(s, heave, pitch);
+    fmt::format_to(std::back_inserter(buf), "{:.10g}", fmt::join(values, ","));
     for (std::size_t i = 0; i < num_signals; ++i) {
       fmt::format_to(std::back_inserter(buf), ",{:.10g}", s.signals[i]);
     }

@@ -4,6 +4,8 @@
 /// file is written to a temporary name in the same folder and renamed, so that a failed run
 /// never leaves a half-written file.
 
+#include <array>
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -19,6 +21,15 @@ namespace suspsim {
 
 /// The CSV header names in column order (without controller signals).
 std::vector<std::string> TrajectoryColumns();
+
+/// The number of TrajectoryColumns().
+inline constexpr std::size_t kNumTrajectoryColumns = 38;
+
+/// One sample's values in TrajectoryColumns() order (flags as 0 or 1); the one place that
+/// says which field is which column, for the CSV and the Python arrays alike.
+std::array<double, kNumTrajectoryColumns> TrajectoryRow(const Sample& s,
+                                                        const PerformanceEnvelope& heave,
+                                                        const PerformanceEnvelope& pitch);
 
 /// One row per sample; columns are TrajectoryColumns() then the controller's signal names.
 /// The envelopes add the bound columns bound_heave_m and bound_pitch_rad (beta_u delta(t)).

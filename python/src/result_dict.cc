@@ -13,51 +13,7 @@ namespace py = pybind11;
 namespace suspsim::python {
 namespace {
 
-constexpr std::size_t kNumColumns = 38;
-
-/// One sample as the CSV row of TrajectoryCsv() (output.cc), column for column.
-std::array<double, kNumColumns> Row(const Sample& s, const PerformanceEnvelope& heave,
-                                    const PerformanceEnvelope& pitch) {
-  auto flag = [](bool b) { return b ? 1.0 : 0.0; };
-  return {s.t_s,
-          s.x[0],
-          s.x[1],
-          s.x[2],
-          s.x[3],
-          s.x[4],
-          s.x[5],
-          s.x[6],
-          s.x[7],
-          s.zs_ddot_m_per_s2,
-          s.pitch_ddot_rad_per_s2,
-          s.commanded.heave_N,
-          s.commanded.pitch_Nm,
-          s.applied.heave_N,
-          s.applied.pitch_Nm,
-          s.wheels.front_N,
-          s.wheels.rear_N,
-          s.road.z_front_m,
-          s.road.z_rear_m,
-          s.road.zdot_front_m_per_s,
-          s.road.zdot_rear_m_per_s,
-          s.out.suspension.deflection_front_m,
-          s.out.suspension.deflection_rear_m,
-          s.out.rsd_front,
-          s.out.rsd_rear,
-          s.out.tire_front_N,
-          s.out.tire_rear_N,
-          s.out.rtf_sum,
-          s.out.rtf_front,
-          s.out.rtf_rear,
-          heave.beta_upper * Evaluate(heave.delta, s.t_s).delta,
-          pitch.beta_upper * Evaluate(pitch.delta, s.t_s).delta,
-          flag(s.clamped_heave),
-          flag(s.clamped_pitch),
-          s.wheel_commands.front_N,
-          s.wheel_commands.rear_N,
-          flag(s.saturated_front),
-          flag(s.saturated_rear)};
-}
+constexpr std::size_t kNumColumns = kNumTrajectoryColumns;
 
 }  // namespace
 
@@ -122,7 +78,7 @@ py::dict ResultDict(const SimulationResult& result, const RunReport& report,
   for (auto& a : arrays) out.push_back(a.mutable_data());
   for (std::size_t i = 0; i < n; ++i) {
     const Sample& s = traj.samples[i];
-    const auto row = Row(s, scenario.heave_envelope, scenario.pitch_envelope);
+    const auto row = TrajectoryRow(s, scenario.heave_envelope, scenario.pitch_envelope);
     for (std::size_t c = 0; c < kNumColumns; ++c) out[c][i] = row[c];
     for (std::size_t k = 0; k < num_signals; ++k) out[kNumColumns + k][i] = s.signals[k];
   }
