@@ -58,25 +58,28 @@ void BM_PaperRun(benchmark::State& state) {
   Scenario s = BuiltinScenario("paper");
   s.controller.kind = static_cast<ControllerKind>(state.range(0));
   s.simulation.integrator = static_cast<IntegratorKind>(state.range(1));
+  const bool log_1kHz = state.range(2) != 0;
+  if (!log_1kHz) s.simulation.log_period_s = s.simulation.duration_s;
   const AnyController controller = MakeController(s.controller, s.nominal);
   const Plant plant = BuildPlant(s);
   state.SetLabel(std::string(ControllerName(s.controller.kind)) +
                  (s.simulation.integrator == IntegratorKind::kRungeKutta4 ? " rk4 1e-4 s"
-                                                                          : " dopri5 rtol 1e-9"));
+                                                                          : " dopri5 rtol 1e-9") +
+                 (log_1kHz ? ", 1 kHz log" : ", integration alone"));
   for (auto _ : state) {
     auto r = Simulate(plant, controller, s.simulation, s.initial_state);
     benchmark::DoNotOptimize(r);
   }
 }
 BENCHMARK(BM_PaperRun)
-    ->Args({static_cast<int>(ControllerKind::kPassive),
-            static_cast<int>(IntegratorKind::kDormandPrince45)})
-    ->Args({static_cast<int>(ControllerKind::kPassive),
-            static_cast<int>(IntegratorKind::kRungeKutta4)})
-    ->Args({static_cast<int>(ControllerKind::kBacksteppingPpf),
-            static_cast<int>(IntegratorKind::kDormandPrince45)})
-    ->Args({static_cast<int>(ControllerKind::kAfppf),
-            static_cast<int>(IntegratorKind::kDormandPrince45)})
+    ->Args({static_cast<int>(ControllerKind::kPassive), static_cast<int>(IntegratorKind::kDormandPrince45), 1})
+    ->Args({static_cast<int>(ControllerKind::kPassive), static_cast<int>(IntegratorKind::kDormandPrince45), 0})
+    ->Args({static_cast<int>(ControllerKind::kPassive), static_cast<int>(IntegratorKind::kRungeKutta4), 1})
+    ->Args({static_cast<int>(ControllerKind::kPassive), static_cast<int>(IntegratorKind::kRungeKutta4), 0})
+    ->Args({static_cast<int>(ControllerKind::kBacksteppingPpf), static_cast<int>(IntegratorKind::kDormandPrince45), 1})
+    ->Args({static_cast<int>(ControllerKind::kBacksteppingPpf), static_cast<int>(IntegratorKind::kDormandPrince45), 0})
+    ->Args({static_cast<int>(ControllerKind::kAfppf), static_cast<int>(IntegratorKind::kDormandPrince45), 1})
+    ->Args({static_cast<int>(ControllerKind::kAfppf), static_cast<int>(IntegratorKind::kDormandPrince45), 0})
     ->Unit(benchmark::kMillisecond);
 
 /// The paper's four metric windows of one back-ppf run: one window at a time (the comfort

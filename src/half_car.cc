@@ -45,7 +45,11 @@ VirtualForces CombineForces(const WheelForces& wheel_forces, double c_m, double 
           .pitch_Nm = d_m * wheel_forces.rear_N - c_m * wheel_forces.front_N};
 }
 
-SuspensionForces CalcSuspensionForces(const HalfCarParams& p, const HalfCarState& x) noexcept {
+namespace {
+
+/// CalcSuspensionForces, inlined into the right-hand side (which needs it at every stage).
+[[gnu::always_inline]] inline SuspensionForces SuspensionForcesOf(const HalfCarParams& p,
+                                                                  const HalfCarState& x) noexcept {
   // E1/E2: psi > 0 lowers the front; the body point over the front axle is z_s - c sin(psi),
   // over the rear axle z_s + d sin(psi); the damper rates are their exact time derivatives.
   // sin and cos together by the fdlibm kernels (fast_sincos.h): a pitch angle is within pi/4
@@ -65,15 +69,21 @@ SuspensionForces CalcSuspensionForces(const HalfCarParams& p, const HalfCarState
   return out;
 }
 
+}  // namespace
+
+SuspensionForces CalcSuspensionForces(const HalfCarParams& p, const HalfCarState& x) noexcept {
+  return SuspensionForcesOf(p, x);
+}
+
 BodyLoads CalcSuspensionBodyLoads(const HalfCarParams& p, const HalfCarState& x) noexcept {
-  const SuspensionForces f = CalcSuspensionForces(p, x);
+  const SuspensionForces f = SuspensionForcesOf(p, x);
   return {.heave_N = f.front_N + f.rear_N,
           .pitch_Nm = p.cg_to_front_axle_m * f.front_N - p.cg_to_rear_axle_m * f.rear_N};
 }
 
 HalfCarState CalcDerivatives(const HalfCarParams& p, MomentArms arms, const HalfCarState& x,
                              const RoadInput& road, const WheelForces& applied) noexcept {
-  const SuspensionForces susp = CalcSuspensionForces(p, x);
+  const SuspensionForces susp = SuspensionForcesOf(p, x);
   const double tire_front = p.tire_stiffness_front_N_per_m * (x[kZuf] - road.z_front_m) +
                             p.tire_damping_front_Ns_per_m * (x[kZufDot] - road.zdot_front_m_per_s);
   const double tire_rear = p.tire_stiffness_rear_N_per_m * (x[kZur] - road.z_rear_m) +

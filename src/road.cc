@@ -34,6 +34,8 @@ constexpr double kMaxSamples = 1e8;
 // ran into the fuzzer's timeout (tests/fuzz_regressions/road/).
 constexpr double kMaxResampledPoints = 1e7;
 constexpr int kMaxComponents = 1'000'000;
+// components x samples of one ISO 8608 synthesis: 1e10 is about 10 s (the default spec: 1.6e7)
+constexpr double kMaxSynthesisTerms = 1e10;
 
 // ---- evaluation --------------------------------------------------------------------------
 
@@ -49,14 +51,14 @@ detail::SinCosValue PhaseSinCos(double phase_rad) noexcept {
   return cached;
 }
 
-RoadInput EvaluateSine(const SineRoad& road, double t_s) noexcept {
+/// The sine road given sin and cos of its rear phase.
+RoadInput EvaluateSine(const SineRoad& road, detail::SinCosValue phase, double t_s) noexcept {
   // Reduce the phase to one period before the trigonometry, so that long runs keep full
   // accuracy; the reduced phase in cycles goes to the quadrant-reducing kernel (fast_sincos.h).
   const double cycles = road.frequency_Hz * t_s;
   const detail::SinCosValue front = detail::SinCosCycles(cycles - detail::RoundToInteger(cycles));
   const double s = front.sin;
   const double c = front.cos;
-  const detail::SinCosValue phase = PhaseSinCos(road.rear_phase_rad);
   const double sp = phase.sin;
   const double cp = phase.cos;
   const double a = road.amplitude_m;
@@ -70,26 +72,35 @@ RoadInput EvaluateSine(const SineRoad& road, double t_s) noexcept {
   return out;
 }
 
-// Height and velocity of the cosine bump at time tau after the wheel reaches it.
-void EvaluateBumpAt(const BumpRoad& road, double tau_s, double* z_m, double* zdot_m_per_s) {
+/// The bump's constants: duration L/V (s), angular rate 2 pi/duration (rad/s), rear delay wb/V (s).
+struct BumpTiming {
+  double duration_s{};
+  double omega_rad_per_s{};
+  double delay_s{};
+};
+BumpTiming TimingOf(const BumpRoad& road) noexcept {
   const double duration_s = road.length_m / road.speed_m_per_s;
-  if (tau_s >= 0.0 && tau_s <= duration_s) {
-    const double omega_rad_per_s = kTwoPi / duration_s;
-    const double angle = omega_rad_per_s * tau_s;
+  return {duration_s, kTwoPi / duration_s, road.wheelbase_m / road.speed_m_per_s};
+}
+
+// Height and velocity of the cosine bump at time tau after the wheel reaches it.
+void EvaluateBumpAt(const BumpRoad& road, const BumpTiming& timing, double tau_s, double* z_m,
+                    double* zdot_m_per_s) {
+  if (tau_s >= 0.0 && tau_s <= timing.duration_s) {
+    const double angle = timing.omega_rad_per_s * tau_s;
     *z_m = 0.5 * road.height_m * (1.0 - std::cos(angle));
-    *zdot_m_per_s = 0.5 * road.height_m * omega_rad_per_s * std::sin(angle);
+    *zdot_m_per_s = 0.5 * road.height_m * timing.omega_rad_per_s * std::sin(angle);
   } else {
     *z_m = 0.0;
     *zdot_m_per_s = 0.0;
   }
 }
 
-RoadInput EvaluateBump(const BumpRoad& road, double t_s) noexcept {
+RoadInput EvaluateBump(const BumpRoad& road, const BumpTiming& timing, double t_s) noexcept {
   RoadInput out;
   const double tau_front_s = t_s - road.start_s;
-  const double delay_s = road.wheelbase_m / road.speed_m_per_s;
-  EvaluateBumpAt(road, tau_front_s, &out.z_front_m, &out.zdot_front_m_per_s);
-  EvaluateBumpAt(road, tau_front_s - delay_s, &out.z_rear_m, &out.zdot_rear_m_per_s);
+  EvaluateBumpAt(road, timing, tau_front_s, &out.z_front_m, &out.zdot_front_m_per_s);
+  EvaluateBumpAt(road, timing, tau_front_s - timing.delay_s, &out.z_rear_m, &out.zdot_rear_m_per_s);
   return out;
 }
 
@@ -220,12 +231,43 @@ ProfileSample EvaluateProfile(const SampledRoad& road, double x_m) noexcept {
 
 RoadInput EvaluateRoad(const RoadProfile& road, double t_s) noexcept {
   // get_if rather than std::visit: no bad_variant_access path in a noexcept function.
-  if (const auto* sine = std::get_if<SineRoad>(&road)) return EvaluateSine(*sine, t_s);
-  if (const auto* bump = std::get_if<BumpRoad>(&road)) return EvaluateBump(*bump, t_s);
+  if (const auto* sine = std::get_if<SineRoad>(&road)) {
+    return EvaluateSine(*sine, PhaseSinCos(sine->rear_phase_rad), t_s);
+  }
+  if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    return EvaluateBump(*bump, TimingOf(*bump), t_s);
+  }
   if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
     return EvaluateSampled(*sampled, t_s);
   }
   return {};  // FlatRoad
+}
+
+PreparedRoad::PreparedRoad(const RoadProfile& road) noexcept : road_(&road) {
+  if (const auto* sine = std::get_if<SineRoad>(&road)) {
+    kind_ = Kind::kSine;
+    const detail::SinCosValue phase = PhaseSinCos(sine->rear_phase_rad);
+    constants_ = {phase.sin, phase.cos, 0.0};
+  } else if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    kind_ = Kind::kBump;
+    const BumpTiming timing = TimingOf(*bump);
+    constants_ = {timing.duration_s, timing.omega_rad_per_s, timing.delay_s};
+  } else if (std::holds_alternative<SampledRoad>(road)) {
+    kind_ = Kind::kSampled;
+  }
+}
+
+RoadInput PreparedRoad::Evaluate(double t_s) const noexcept {
+  switch (kind_) {
+    case Kind::kSine:
+      return EvaluateSine(*std::get_if<SineRoad>(road_), {constants_[0], constants_[1]}, t_s);
+    case Kind::kBump:
+      return EvaluateBump(*std::get_if<BumpRoad>(road_),
+                          {constants_[0], constants_[1], constants_[2]}, t_s);
+    case Kind::kSampled: return EvaluateSampled(*std::get_if<SampledRoad>(road_), t_s);
+    case Kind::kFlat: break;
+  }
+  return {};
 }
 
 std::vector<double> RoadBreakpoints(const RoadProfile& road, double t_end_s) {
@@ -318,6 +360,16 @@ void Validate(const Iso8608Spec& spec) {
     ThrowField(
         kOwner, "spacing_m", spec.spacing_m,
         fmt::format(">= length_m / 1e8 = {} (at most 1e8 samples)", spec.length_m / kMaxSamples));
+  }
+  // The synthesis costs one phasor rotation per component and sample (about 1 ns): cap the
+  // product, so that a valid spec cannot ask for hours of work before a run starts.
+  const double terms = static_cast<double>(spec.num_components) * spec.length_m / spec.spacing_m;
+  if (!(terms <= kMaxSynthesisTerms)) {
+    throw std::invalid_argument(fmt::format(
+        "Iso8608Spec.num_components = {} is invalid for length_m / spacing_m = {:.6g} samples: "
+        "{:.3g} component-samples; allowed: at most {:.0e} (fewer components, a shorter road or a "
+        "coarser spacing)",
+        spec.num_components, spec.length_m / spec.spacing_m, terms, kMaxSynthesisTerms));
   }
 }
 

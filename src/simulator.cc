@@ -17,6 +17,12 @@ namespace odeint = boost::numeric::odeint;
 
 inline constexpr std::size_t kNumActuatorStates = 2;  // lagged F_uf, F_ur (N)
 
+// A sample is about 360 bytes: 1e7 of them (2.8 h at the paper's 1 kHz) are 3.6 GB of trajectory,
+// the most a run may log; the vector grows from at most kReservedSamples, so that a run that
+// stops early does not hold the whole reservation.
+constexpr double kMaxLoggedSamples = 1e7;
+constexpr long long kReservedSamples = 1 << 20;
+
 /// What a sampled-data controller holds between its instants (zero-order hold).
 template <class C>
 struct HeldControl {
@@ -40,8 +46,9 @@ class ClosedLoop {
   static constexpr std::size_t kStates = kControllerOffset + kControllerStates;
   using State = std::array<double, kStates>;
 
+  /// What an evaluation of the closed loop yields besides the state derivative: the signals
+  /// a logged sample needs.
   struct Evaluation {
-    State dx{};
     RoadInput road;
     ControlOutput control;
     VirtualForces applied;
@@ -49,7 +56,8 @@ class ClosedLoop {
     WheelForces wheel_commands;
   };
 
-  ClosedLoop(const Plant& plant, const C& controller) : plant_(plant), controller_(controller) {}
+  ClosedLoop(const Plant& plant, const C& controller)
+      : plant_(plant), controller_(controller), road_eval_(plant.road) {}
 
   static HalfCarState PlantState(const State& xs) noexcept {
     HalfCarState x;
@@ -69,56 +77,67 @@ class ClosedLoop {
     return h;
   }
 
+  /// The state derivative dx at (xs, t), and in `*e` (unless null) what else a sample logs.
   /// `regime_t` selects the fault regime: within a step segment it is frozen at the segment's
   /// midpoint, so an RK stage that lands exactly on a window edge still sees the segment's
   /// regime. Logging evaluates with regime_t = t. `held` is the zero-order-hold output in
-  /// sampled-data mode, nullptr for continuous-time control on the true state.
-  /// Always inlined: in the integrator's right-hand side only dx is used, and inlining lets
-  /// the compiler drop the stores of everything else (about a tenth of a passive run).
-  [[gnu::always_inline]] inline Evaluation Evaluate(const State& xs, double t, double regime_t,
-                                                    const HeldControl<C>* held) const noexcept {
+  /// sampled-data mode, nullptr for continuous-time control on the true state. dx must not
+  /// alias xs. Always inlined, and every intermediate is a local initialised by its value:
+  /// with e == nullptr (the integrators' right-hand side) nothing but dx is stored.
+  [[gnu::always_inline]] inline void Evaluate(const State& xs, double t, double regime_t,
+                                              const HeldControl<C>* held, State& dx,
+                                              Evaluation* e) const noexcept {
     const HalfCarState x = PlantState(xs);
+    const RoadInput road = Road(t);
     typename C::State cs_dot{};
-    Evaluation e;
-    e.road = Road(t);
-    if (held != nullptr) {
-      e.control = held->output;
-      cs_dot = held->state_dot;
-    } else {
-      e.control = controller_.Compute(Measurement{t, x}, ControllerState(xs), cs_dot);
-    }
+    const ControlOutput control =
+        held != nullptr ? held->output
+                        : controller_.Compute(Measurement{t, x}, ControllerState(xs), cs_dot);
+    if (held != nullptr) cs_dot = held->state_dot;
+    WheelForces wheels{};
     if constexpr (kActuated) {
       const ActuatorConfig& act = plant_.actuators;
       // eq. (4) on the virtual channels, the split of eq. (42), saturation, the actuator lag,
       // then faults on the physical actuators; what reaches the body is recombined by eq. (2).
       const double c = plant_.truth.cg_to_front_axle_m;
       const double d = plant_.truth.cg_to_rear_axle_m;
-      const VirtualForces faulted = ApplyVirtualFaults(plant_.faults, regime_t, e.control.command);
-      e.wheel_commands = SplitForces(faulted, c, d);
-      WheelForces delivered{SaturateForce(act, e.wheel_commands.front_N),
-                            SaturateForce(act, e.wheel_commands.rear_N)};
+      const VirtualForces faulted = ApplyVirtualFaults(plant_.faults, regime_t, control.command);
+      const WheelForces wheel_commands = SplitForces(faulted, c, d);
+      WheelForces delivered{SaturateForce(act, wheel_commands.front_N),
+                            SaturateForce(act, wheel_commands.rear_N)};
       if (act.has_lag()) {
         const WheelForces lagged{xs[kActuatorOffset], xs[kActuatorOffset + 1]};
-        e.dx[kActuatorOffset] = ActuatorForceRate(act, delivered.front_N, lagged.front_N);
-        e.dx[kActuatorOffset + 1] = ActuatorForceRate(act, delivered.rear_N, lagged.rear_N);
+        dx[kActuatorOffset] = ActuatorForceRate(act, delivered.front_N, lagged.front_N);
+        dx[kActuatorOffset + 1] = ActuatorForceRate(act, delivered.rear_N, lagged.rear_N);
         delivered = lagged;
+      } else {
+        dx[kActuatorOffset] = 0.0;  // the lag states stay at zero, unused
+        dx[kActuatorOffset + 1] = 0.0;
       }
-      e.wheels = ApplyPhysicalFaults(plant_.faults, regime_t, delivered);
-      e.applied = CombineForces(e.wheels, c, d);
+      wheels = ApplyPhysicalFaults(plant_.faults, regime_t, delivered);
+      if (e != nullptr) {
+        e->wheel_commands = wheel_commands;
+        e->applied = CombineForces(wheels, c, d);
+      }
     }
-    const HalfCarState dx = CalcDerivatives(plant_.truth, plant_.arms, x, e.road, e.wheels);
-    std::copy(dx.begin(), dx.end(), e.dx.begin());
-    std::copy(cs_dot.begin(), cs_dot.end(), e.dx.begin() + kControllerOffset);
-    return e;
+    const HalfCarState plant_dx = CalcDerivatives(plant_.truth, plant_.arms, x, road, wheels);
+    std::copy(plant_dx.begin(), plant_dx.end(), dx.begin());
+    std::copy(cs_dot.begin(), cs_dot.end(), dx.begin() + kControllerOffset);
+    if (e != nullptr) {
+      e->road = road;
+      e->control = control;
+      e->wheels = wheels;
+    }
   }
 
-  Sample MakeSample(const State& xs, double t, const HeldControl<C>* held) const noexcept {
-    const Evaluation e = Evaluate(xs, t, t, held);
+  /// The logged sample at (xs, t) from the evaluation there (Evaluate(xs, t, t, held, ...)).
+  Sample MakeSample(const State& xs, double t, const State& dx,
+                    const Evaluation& e) const noexcept {
     Sample s;
     s.t_s = t;
     s.x = PlantState(xs);
-    s.zs_ddot_m_per_s2 = e.dx[kZsDot];
-    s.pitch_ddot_rad_per_s2 = e.dx[kPitchDot];
+    s.zs_ddot_m_per_s2 = dx[kZsDot];
+    s.pitch_ddot_rad_per_s2 = dx[kPitchDot];
     s.road = e.road;
     s.commanded = e.control.command;
     s.applied = e.applied;
@@ -135,21 +154,22 @@ class ClosedLoop {
   }
 
  private:
-  /// EvaluateRoad(plant_.road, t), remembered for the last two times: the road is a pure
-  /// function of t and the stages revisit times (RK4's two midpoint stages, Dormand-Prince's
-  /// stage 6 and its FSAL derivative at t + h, the sample logged at a step's end), so a hit
-  /// returns exactly what the evaluation would.
+  /// EvaluateRoad(plant_.road, t) (by the prepared road), remembered for the last two times: the
+  /// road is a pure function of t and the stages revisit times (RK4's two midpoint stages,
+  /// Dormand-Prince's stage 6 and its FSAL derivative at t + h, the sample logged at a step's end),
+  /// so a hit returns exactly what the evaluation would.
   RoadInput Road(double t) const noexcept {
     if (t == road_t_[0]) return road_[0];
     if (t == road_t_[1]) return road_[1];
     road_slot_ ^= 1;
     road_t_[road_slot_] = t;
-    road_[road_slot_] = EvaluateRoad(plant_.road, t);
+    road_[road_slot_] = road_eval_.Evaluate(t);
     return road_[road_slot_];
   }
 
   const Plant& plant_;
   const C& controller_;
+  PreparedRoad road_eval_;
   // the road cache: one closed loop belongs to one run on one thread
   mutable std::array<double, 2> road_t_{std::numeric_limits<double>::quiet_NaN(),
                                         std::numeric_limits<double>::quiet_NaN()};
@@ -211,7 +231,8 @@ class Run {
     merged.back() = t_end;
     breakpoints_ = std::move(merged);
     num_samples_ = static_cast<long long>(std::floor(t_end / config.log_period_s + 1e-9)) + 1;
-    result_.trajectory.samples.reserve(static_cast<std::size_t>(num_samples_));
+    result_.trajectory.samples.reserve(
+        static_cast<std::size_t>(std::min(num_samples_, kReservedSamples)));
     const auto names = controller.SignalNames();
     result_.trajectory.signal_names.assign(names.begin(), names.end());
   }
@@ -223,12 +244,22 @@ class Run {
     try {
       if (config_.integrator == IntegratorKind::kRungeKutta4) {
         Integrate(xs, [this](State& x, double ta, double tb) { return AdvanceRk4(x, ta, tb); });
+      } else if (config_.log_period_s >= config_.max_step_s) {
+        // Steps no longer than the log period can land on every log time at no extra cost:
+        // the sample is then the step's end and its last stage (FSAL) is reused.
+        auto controlled =
+            odeint::make_controlled(config_.absolute_tolerance, config_.relative_tolerance,
+                                    config_.max_step_s, odeint::runge_kutta_dopri5<State>());
+        Integrate(xs, [this, &controlled](State& x, double ta, double tb) {
+          return AdvanceDopriOntoLogTimes(controlled, x, ta, tb);
+        });
       } else {
+        // Several samples per step: interpolate them from the dense output.
         auto dense =
             odeint::make_dense_output(config_.absolute_tolerance, config_.relative_tolerance,
                                       config_.max_step_s, odeint::runge_kutta_dopri5<State>());
         Integrate(xs, [this, &dense](State& x, double ta, double tb) {
-          return AdvanceDopri(dense, x, ta, tb);
+          return AdvanceDopriDense(dense, x, ta, tb);
         });
       }
     } catch (const odeint::odeint_error& e) {
@@ -247,6 +278,9 @@ class Run {
     return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
   }
   const HeldControl<C>* Held() const noexcept { return sampled_ ? &held_ : nullptr; }
+  double NextControlTime() const noexcept {
+    return static_cast<double>(num_control_samples_) * config_.control_period_s;
+  }
 
   /// The sampled-data controller at instant t: measurement (delayed, noisy), compute, hold.
   void SampleController(const State& xs, double t) {
@@ -268,7 +302,14 @@ class Run {
 
   /// Records the sample at time t; false when it is not finite (the run then stops).
   bool Log(const State& xs, double t) {
-    const Sample s = loop_.MakeSample(xs, t, Held());
+    State dx;
+    typename Loop::Evaluation e;
+    loop_.Evaluate(xs, t, t, Held(), dx, &e);
+    return Log(xs, t, dx, e);
+  }
+  /// The same with the closed loop already evaluated at (xs, t).
+  bool Log(const State& xs, double t, const State& dx, const typename Loop::Evaluation& e) {
+    const Sample s = loop_.MakeSample(xs, t, dx, e);
     if (!SampleFinite(s)) {
       Fail(Termination::kNonFinite, t, fmt::format("non-finite state or force at t = {:.9g} s", t));
       return false;
@@ -286,7 +327,10 @@ class Run {
     initial_state_ = Loop::PlantState(xs);
     double t = 0.0;
     for (double segment_end : breakpoints_) {
-      if (sampled_) SampleController(xs, t);
+      // The controller runs at its instants k * control_period_s only: a road or fault
+      // breakpoint between two instants starts a segment but keeps the held command (as a
+      // real sampled-data loop, and the C interface's host loop, would).
+      if (sampled_ && Near(t, NextControlTime())) SampleController(xs, t);
       if (SamplesLeft() && Near(NextLogTime(), t) && !Log(xs, t)) return;
       regime_t_ = 0.5 * (t + segment_end);
       if (!advance(xs, t, segment_end)) return;
@@ -299,7 +343,7 @@ class Run {
     odeint::runge_kutta4<State> stepper;
     auto system = [this](const State& x, State& dx, double time) {
       ++result_.status.rhs_evaluations;
-      dx = loop_.Evaluate(x, time, regime_t_, Held()).dx;
+      loop_.Evaluate(x, time, regime_t_, Held(), dx, nullptr);
     };
     double t = ta;
     while (!Near(t, tb)) {
@@ -335,11 +379,62 @@ class Run {
     return CheckStep(dense.current_state(), t_new, t_new - t_old);
   }
 
+  /// Dormand-Prince from ta to tb with every step ending on a log time or before it: each
+  /// sample is a step's end state, and its evaluation is the step's last (FSAL) stage, kept
+  /// whole, so logging costs no right-hand side of its own (one in seven without this).
+  template <class Controlled>
+  bool AdvanceDopriOntoLogTimes(Controlled& stepper, State& xs, double ta, double tb) {
+    using Evaluation = typename Loop::Evaluation;
+    Evaluation last;  // the evaluation of the last stage, at (x_new, t_new) after an accepted step
+    auto system = [this, &last](const State& x, State& dx, double time) {
+      ++result_.status.rhs_evaluations;
+      loop_.Evaluate(x, time, regime_t_, Held(), dx, &last);
+    };
+    // Two state and derivative buffers, swapped after each accepted step (no copies).
+    std::array<State, 2> x{xs, State{}};
+    std::array<State, 2> dxdt{};
+    std::size_t now = 0;
+    system(x[now], dxdt[now], ta);  // the right-hand side may jump at ta: a fresh derivative
+    double t = ta;
+    double dt = std::min({1e-4, config_.max_step_s, tb - ta});
+    while (!Near(t, tb)) {
+      const bool log_due = SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb);
+      const double target = log_due ? NextLogTime() : tb;
+      while (!Near(t, target)) {
+        const double remaining = target - t;
+        // Land on the target: shorten a step that would pass it, and stretch one that would
+        // leave a sliver (< 1 % of the step) before it, within the maximum step.
+        const bool clipped = remaining <= dt * 1.01 && remaining <= config_.max_step_s;
+        double h = clipped ? remaining : dt;
+        odeint::failed_step_checker fail_checker;  // throws after 500 rejected tries
+        const double t_old = t;
+        bool rejected = false;
+        while (stepper.try_step(system, x[now], dxdt[now], t, x[1 - now], dxdt[1 - now], h) ==
+               odeint::fail) {
+          rejected = true;
+          fail_checker();
+        }
+        now = 1 - now;
+        if (!CheckStep(x[now], t, t - t_old)) return false;
+        // A step shortened to land on the target, accepted at once, says nothing against the
+        // step proposed before it: keep that one (the suggestion after it is based on the
+        // shortened length and would shrink the steps at every log time).
+        dt = clipped && !rejected ? std::max(h, dt) : h;
+      }
+      if (log_due) {
+        // the last stage of the accepted step was evaluated at exactly (x[now], t)
+        if (!Log(x[now], t, dxdt[now], last)) return false;
+      }
+    }
+    xs = x[now];
+    return true;
+  }
+
   template <class Dense>
-  bool AdvanceDopri(Dense& dense, State& xs, double ta, double tb) {
+  bool AdvanceDopriDense(Dense& dense, State& xs, double ta, double tb) {
     auto system = [this](const State& x, State& dx, double time) {
       ++result_.status.rhs_evaluations;
-      dx = loop_.Evaluate(x, time, regime_t_, Held()).dx;
+      loop_.Evaluate(x, time, regime_t_, Held(), dx, nullptr);
     };
     dense.initialize(xs, ta, std::min({1e-4, config_.max_step_s, tb - ta}));
     State x_log{};
@@ -450,10 +545,13 @@ void Validate(const SimulationConfig& c) {
         fmt::format("simulation.log_period_s = {}: must not exceed duration_s = {}", c.log_period_s,
                     c.duration_s));
   }
-  if (c.duration_s / c.log_period_s > 1e8) {
-    throw std::invalid_argument(
-        fmt::format("simulation.log_period_s = {}: more than 1e8 samples over duration_s = {}",
-                    c.log_period_s, c.duration_s));
+  if (c.duration_s / c.log_period_s > kMaxLoggedSamples) {
+    throw std::invalid_argument(fmt::format(
+        "simulation.log_period_s = {}: {:.3g} samples over duration_s = {} would take {:.3g} GB; "
+        "allowed: at most {:.0e} samples (a longer log period or a shorter run)",
+        c.log_period_s, c.duration_s / c.log_period_s, c.duration_s,
+        c.duration_s / c.log_period_s * static_cast<double>(sizeof(Sample)) * 1e-9,
+        kMaxLoggedSamples));
   }
   if (!std::isfinite(c.wall_time_budget_s) || c.wall_time_budget_s < 0.0) {
     throw std::invalid_argument(

@@ -3,6 +3,7 @@
 /// Road profiles under the two wheels. Each profile is prepared once and then evaluated as a
 /// pure function of time, giving heights and exact vertical velocities.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -66,6 +67,22 @@ using RoadProfile = std::variant<FlatRoad, SineRoad, BumpRoad, SampledRoad>;
 /// as piecewise linear; one with no sample is flat, one with a single sample is constant.
 RoadInput EvaluateRoad(const RoadProfile& road, double t_s) noexcept;
 
+/// A road profile made ready to be evaluated at many times: the constants of its formula (the
+/// sine's rear phase as its sine and cosine, the bump's duration, rate and rear delay) are
+/// computed once, and the alternative is chosen once. Evaluate(t) equals EvaluateRoad(road, t)
+/// exactly. Refers to `road`, which must outlive it. The simulator's right-hand side uses it.
+class PreparedRoad {
+ public:
+  explicit PreparedRoad(const RoadProfile& road) noexcept;
+  RoadInput Evaluate(double t_s) const noexcept;
+
+ private:
+  enum class Kind { kFlat, kSine, kBump, kSampled };
+  const RoadProfile* road_;
+  Kind kind_{Kind::kFlat};
+  std::array<double, 3> constants_{};  ///< sine: sin, cos of the phase; bump: duration, rate, delay
+};
+
 /// Height (m) and slope dh/dx (m/m) of a SampledRoad's spline at distance x_m, with the same
 /// out-of-range rule as EvaluateRoad (end height held, zero slope).
 struct ProfileSample {
@@ -110,7 +127,8 @@ struct Iso8608Spec {
 /// Throws std::invalid_argument naming the field, its value and the allowed range unless:
 /// road_class in A..H (either case); speed, length, spacing finite and > 0; wheelbase finite,
 /// >= 0 and < length; 0 < n_min < n_max, both finite; n_max <= 1 / (2 spacing) (Nyquist);
-/// 1 <= num_components <= 1e6; length / spacing <= 1e8.
+/// 1 <= num_components <= 1e6; length / spacing <= 1e8; num_components x length / spacing
+/// <= 1e10 (the synthesis' cost, about 10 s).
 void Validate(const Iso8608Spec& spec);
 
 /// Synthesises h(s) = sum_i sqrt(2 Gd(n_i) dn) cos(2 pi n_i s + phi_i), Gd(n) = Gd(n0)(n/n0)^-2,

@@ -148,6 +148,31 @@ TEST(ZeroOrderHold, CommandIsHeldOverEachControlPeriod) {
   EXPECT_EQ(changes, 99);
 }
 
+// A fault edge between two control instants starts an integration segment; the controller
+// must not run there: its command stays held until the next instant k * period.
+TEST(ZeroOrderHold, FaultEdgesOffTheControlGridDoNotRunTheController) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = ControllerKind::kAfppf;
+  s.simulation.duration_s = 1.0;
+  s.simulation.control_period_s = 0.01;
+  s.faults = FaultSchedule{};
+  s.faults.heave = {FaultWindow{0.505, 0.805, 0.6, 300.0}};
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const auto& smp = r.trajectory.samples;
+  int changes = 0;
+  bool fault_seen = false;
+  for (std::size_t i = 1; i < smp.size(); ++i) {
+    if (smp[i].commanded.heave_N != smp[i - 1].commanded.heave_N) {
+      ++changes;
+      EXPECT_EQ(i % 10, 0u) << "command changed between instants at t = " << smp[i].t_s;
+    }
+    fault_seen |= smp[i].applied.heave_N != smp[i].commanded.heave_N;
+  }
+  EXPECT_EQ(changes, 99);
+  EXPECT_TRUE(fault_seen);  // the window did act, at its own edges
+}
+
 TEST(SensorDelay, ControllerSeesTheStateOfTwoPeriodsAgo) {
   Scenario s = BuiltinScenario("paper");
   s.controller.kind = ControllerKind::kBackstepping;  // stateless: its command is a function of y

@@ -384,6 +384,13 @@ TEST(Iso8608Test, ValidateNamesFieldValueAndRange) {
   spec = {};
   spec.wheelbase_m = 500.0;
   expect_error(spec, "Iso8608Spec.wheelbase_m = 500");
+  // the cost cap: 1e6 components x 40000 samples = 4e10 terms > 1e10; 1e6 x 8000 passes
+  spec = {};
+  spec.num_components = 1'000'000;
+  spec.length_m = 2000.0;
+  expect_error(spec, "4e+10 component-samples; allowed: at most 1e+10");
+  spec.length_m = 400.0;
+  EXPECT_NO_THROW(Validate(spec));
 }
 
 // Direct evaluation of the documented sum, for comparison with the synthesised samples.

@@ -23,6 +23,7 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 /// The built-in paper scenario with one controller and horizon.
 Scenario Paper(ControllerKind kind, double duration_s) {
@@ -353,6 +354,53 @@ TEST(SimulatorTest, RungeKutta4AndDormandPrinceAgree) {
   EXPECT_GT(peak, 1e-3);  // a real response, not two zeros
 }
 
+// Dormand-Prince has two ways to produce the 1 kHz samples: with steps no longer than the log
+// period it lands a step on every log time and reuses the step's last stage (FSAL) for the
+// sample; with a coarser step it interpolates the dense output. Both are rtol 1e-9 solutions of
+// the same closed loop, so their samples agree far below any physical resolution.
+TEST(SimulatorTest, StepsOntoLogTimesAndDenseOutputAgree) {
+  Scenario onto = Paper(ControllerKind::kBacksteppingPpf, 15.0);  // fault 5-10 s included
+  Scenario dense = onto;
+  dense.simulation.max_step_s = 1.25e-3;  // > log period: the dense-output path
+  const SimulationResult a = Simulate(onto);
+  const SimulationResult b = Simulate(dense);
+  ASSERT_TRUE(a.status.ok()) << a.status.message;
+  ASSERT_TRUE(b.status.ok()) << b.status.message;
+  ASSERT_EQ(a.trajectory.samples.size(), b.trajectory.samples.size());
+  double worst_state = 0.0;
+  double worst_force = 0.0;
+  double peak_force = 0.0;
+  for (std::size_t i = 0; i < a.trajectory.samples.size(); ++i) {
+    const Sample& x = a.trajectory.samples[i];
+    const Sample& y = b.trajectory.samples[i];
+    ASSERT_EQ(x.t_s, y.t_s);
+    worst_state = std::max(worst_state, ScaledError(x.x, y.x));
+    worst_force = std::max(worst_force, std::abs(x.commanded.heave_N - y.commanded.heave_N));
+    peak_force = std::max(peak_force, std::abs(x.commanded.heave_N));
+  }
+  std::cout << "[          ] back-ppf paper run: onto log times vs dense output: scaled state "
+            << worst_state << ", |F_v| " << worst_force << " N of " << peak_force << " N\n";
+  EXPECT_LT(worst_state, 1e-6);
+  EXPECT_LT(worst_force, 1e-6 * peak_force);
+  EXPECT_GT(peak_force, 100.0);  // a real control force, not two zeros
+}
+
+// A sample reuses the evaluation of the step that ended on it: its accelerations must be the
+// right-hand side at the logged state, road and wheel forces, exactly, on both paths.
+TEST(SimulatorTest, LoggedAccelerationsAreTheRightHandSideAtTheLoggedState) {
+  for (const double max_step_s : {1e-3, 1.25e-3}) {
+    Scenario s = Paper(ControllerKind::kBacksteppingPpf, 6.0);
+    s.simulation.max_step_s = max_step_s;
+    const SimulationResult r = Simulate(s);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    for (const Sample& x : r.trajectory.samples) {
+      const HalfCarState dx = CalcDerivatives(s.truth, s.arms, x.x, x.road, x.wheels);
+      ASSERT_EQ(x.zs_ddot_m_per_s2, dx[kZsDot]) << "t = " << x.t_s << ", max step " << max_step_s;
+      ASSERT_EQ(x.pitch_ddot_rad_per_s2, dx[kPitchDot]) << "t = " << x.t_s;
+    }
+  }
+}
+
 struct BadConfig {
   double SimulationConfig::*field;
   const char* name;
@@ -375,7 +423,7 @@ TEST(SimulatorTest, ValidateNamesTheField) {
         BadConfig{&SimulationConfig::min_step_s, "min_step_s", 0.0},
         BadConfig{&SimulationConfig::log_period_s, "log_period_s", 0.0},
         BadConfig{&SimulationConfig::log_period_s, "log_period_s", 20.0},  // > duration
-        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 1e-8},  // > 1e8 samples
+        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 1e-6},  // > 1e7 samples
         BadConfig{&SimulationConfig::wall_time_budget_s, "wall_time_budget_s", -1.0},
         BadConfig{&SimulationConfig::wall_time_budget_s, "wall_time_budget_s", nan}}) {
     SimulationConfig c;
@@ -387,6 +435,17 @@ TEST(SimulatorTest, ValidateNamesTheField) {
       EXPECT_THAT(e.what(), HasSubstr(std::string("simulation.") + bad.name));
     }
   }
+  // The log cap names the count and the memory: 3.6e7 samples of an hour-long 10 kHz log.
+  SimulationConfig hour;
+  hour.duration_s = 3600.0;
+  hour.log_period_s = 1e-4;
+  EXPECT_THAT([&] { Validate(hour); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(fmt::format(
+                  "3.6e+07 samples over duration_s = 3600 would take {:.3g} GB; allowed: at "
+                  "most 1e+07 samples",
+                  3.6e7 * static_cast<double>(sizeof(Sample)) * 1e-9))));
+  hour.log_period_s = 1e-3;  // 3.6e6 samples: allowed
+  EXPECT_NO_THROW(Validate(hour));
   // Simulate validates at the boundary too.
   SimulationConfig c;
   c.duration_s = -1.0;
