@@ -31,11 +31,6 @@ void Validate(const ActuatorConfig& a) {
   }
 }
 
-double SaturateForce(const ActuatorConfig& a, double command_N) noexcept {
-  if (a.max_force_N <= 0.0) return command_N;
-  return std::clamp(command_N, -a.max_force_N, a.max_force_N);
-}
-
 double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force_N) noexcept {
   const double rate = (command_N - force_N) * 2.0 * kPi * a.bandwidth_Hz;
   if (a.max_rate_N_per_s <= 0.0) return rate;

@@ -57,6 +57,23 @@ double ApplyFault(const std::vector<FaultWindow>& windows, double t_s, double co
   return commanded;
 }
 
+namespace {
+
+ChannelFault ChannelFaultAt(const std::vector<FaultWindow>& windows, double t_s) noexcept {
+  // the same test as ApplyFault
+  for (const FaultWindow& w : windows) {
+    if (t_s >= w.start_s && t_s < w.end_s) return {true, w.effectiveness, w.bias};
+  }
+  return {};
+}
+
+}  // namespace
+
+FaultRegime FaultRegimeAt(const FaultSchedule& f, double t_s) noexcept {
+  return {ChannelFaultAt(f.heave, t_s), ChannelFaultAt(f.pitch, t_s), ChannelFaultAt(f.front, t_s),
+          ChannelFaultAt(f.rear, t_s)};
+}
+
 VirtualForces ApplyVirtualFaults(const FaultSchedule& f, double t_s,
                                  const VirtualForces& commanded) noexcept {
   return {.heave_N = ApplyFault(f.heave, t_s, commanded.heave_N),

@@ -34,17 +34,6 @@ void Validate(const HalfCarParams& p) {
   RequirePositive(p.gravity_m_per_s2, "gravity_m_per_s2");
 }
 
-WheelForces SplitForces(const VirtualForces& virtual_forces, double c_m, double d_m) noexcept {
-  const double wheelbase = c_m + d_m;
-  return {.front_N = (d_m * virtual_forces.heave_N - virtual_forces.pitch_Nm) / wheelbase,
-          .rear_N = (c_m * virtual_forces.heave_N + virtual_forces.pitch_Nm) / wheelbase};
-}
-
-VirtualForces CombineForces(const WheelForces& wheel_forces, double c_m, double d_m) noexcept {
-  return {.heave_N = wheel_forces.front_N + wheel_forces.rear_N,
-          .pitch_Nm = d_m * wheel_forces.rear_N - c_m * wheel_forces.front_N};
-}
-
 namespace {
 
 /// CalcSuspensionForces, inlined into the right-hand side (which needs it at every stage).

@@ -78,13 +78,13 @@ class ClosedLoop {
   }
 
   /// The state derivative dx at (xs, t), and in `*e` (unless null) what else a sample logs.
-  /// `regime_t` selects the fault regime: within a step segment it is frozen at the segment's
+  /// `regime` is the fault regime: within a step segment it is frozen at the segment's
   /// midpoint, so an RK stage that lands exactly on a window edge still sees the segment's
-  /// regime. Logging evaluates with regime_t = t. `held` is the zero-order-hold output in
-  /// sampled-data mode, nullptr for continuous-time control on the true state. dx must not
-  /// alias xs. Always inlined, and every intermediate is a local initialised by its value:
-  /// with e == nullptr (the integrators' right-hand side) nothing but dx is stored.
-  [[gnu::always_inline]] inline void Evaluate(const State& xs, double t, double regime_t,
+  /// regime. Logging evaluates with the regime at the sample's time. `held` is the zero-order-hold
+  /// output in sampled-data mode, nullptr for continuous-time control on the true state. dx must
+  /// not alias xs. Always inlined, and every intermediate is a local initialised by its value: with
+  /// e == nullptr (the integrators' right-hand side) nothing but dx is stored.
+  [[gnu::always_inline]] inline void Evaluate(const State& xs, double t, const FaultRegime& regime,
                                               const HeldControl<C>* held, State& dx,
                                               Evaluation* e) const noexcept {
     const HalfCarState x = PlantState(xs);
@@ -101,7 +101,7 @@ class ClosedLoop {
       // then faults on the physical actuators; what reaches the body is recombined by eq. (2).
       const double c = plant_.truth.cg_to_front_axle_m;
       const double d = plant_.truth.cg_to_rear_axle_m;
-      const VirtualForces faulted = ApplyVirtualFaults(plant_.faults, regime_t, control.command);
+      const VirtualForces faulted = ApplyVirtualFaults(regime, control.command);
       const WheelForces wheel_commands = SplitForces(faulted, c, d);
       WheelForces delivered{SaturateForce(act, wheel_commands.front_N),
                             SaturateForce(act, wheel_commands.rear_N)};
@@ -114,7 +114,7 @@ class ClosedLoop {
         dx[kActuatorOffset] = 0.0;  // the lag states stay at zero, unused
         dx[kActuatorOffset + 1] = 0.0;
       }
-      wheels = ApplyPhysicalFaults(plant_.faults, regime_t, delivered);
+      wheels = ApplyPhysicalFaults(regime, delivered);
       if (e != nullptr) {
         e->wheel_commands = wheel_commands;
         e->applied = CombineForces(wheels, c, d);
@@ -202,6 +202,7 @@ class Run {
 
   Run(const Plant& plant, const C& controller, const SimulationConfig& config)
       : loop_(plant, controller),
+        faults_(plant.faults),
         config_(config),
         noise_(plant.sensors),
         start_(std::chrono::steady_clock::now()) {
@@ -304,7 +305,7 @@ class Run {
   bool Log(const State& xs, double t) {
     State dx;
     typename Loop::Evaluation e;
-    loop_.Evaluate(xs, t, t, Held(), dx, &e);
+    loop_.Evaluate(xs, t, FaultRegimeAt(faults_, t), Held(), dx, &e);
     return Log(xs, t, dx, e);
   }
   /// The same with the closed loop already evaluated at (xs, t).
@@ -332,7 +333,7 @@ class Run {
       // real sampled-data loop, and the C interface's host loop, would).
       if (sampled_ && Near(t, NextControlTime())) SampleController(xs, t);
       if (SamplesLeft() && Near(NextLogTime(), t) && !Log(xs, t)) return;
-      regime_t_ = 0.5 * (t + segment_end);
+      regime_ = FaultRegimeAt(faults_, 0.5 * (t + segment_end));
       if (!advance(xs, t, segment_end)) return;
       t = segment_end;
     }
@@ -343,7 +344,7 @@ class Run {
     odeint::runge_kutta4<State> stepper;
     auto system = [this](const State& x, State& dx, double time) {
       ++result_.status.rhs_evaluations;
-      loop_.Evaluate(x, time, regime_t_, Held(), dx, nullptr);
+      loop_.Evaluate(x, time, regime_, Held(), dx, nullptr);
     };
     double t = ta;
     while (!Near(t, tb)) {
@@ -388,7 +389,7 @@ class Run {
     Evaluation last;  // the evaluation of the last stage, at (x_new, t_new) after an accepted step
     auto system = [this, &last](const State& x, State& dx, double time) {
       ++result_.status.rhs_evaluations;
-      loop_.Evaluate(x, time, regime_t_, Held(), dx, &last);
+      loop_.Evaluate(x, time, regime_, Held(), dx, &last);
     };
     // Two state and derivative buffers, swapped after each accepted step (no copies).
     std::array<State, 2> x{xs, State{}};
@@ -434,7 +435,7 @@ class Run {
   bool AdvanceDopriDense(Dense& dense, State& xs, double ta, double tb) {
     auto system = [this](const State& x, State& dx, double time) {
       ++result_.status.rhs_evaluations;
-      loop_.Evaluate(x, time, regime_t_, Held(), dx, nullptr);
+      loop_.Evaluate(x, time, regime_, Held(), dx, nullptr);
     };
     dense.initialize(xs, ta, std::min({1e-4, config_.max_step_s, tb - ta}));
     State x_log{};
@@ -496,6 +497,7 @@ class Run {
   }
 
   Loop loop_;
+  const FaultSchedule& faults_;
   const SimulationConfig& config_;
   SensorNoise noise_;
   std::chrono::steady_clock::time_point start_;
@@ -508,7 +510,7 @@ class Run {
   HeldControl<C> held_{};
   long long num_samples_{0};
   long long next_sample_{0};
-  double regime_t_{0.0};
+  FaultRegime regime_{};  // of the current segment
   double t_{0.0};
   SimulationResult result_;
 };

@@ -5,6 +5,7 @@
 /// noise and delay on the measured state. Sampled-data control (zero-order hold) is
 /// SimulationConfig::control_period_s.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <random>
@@ -25,7 +26,10 @@ struct ActuatorConfig {
 void Validate(const ActuatorConfig& actuators);
 
 /// Saturates a command: clamp to +/- max_force_N when a limit is set.
-double SaturateForce(const ActuatorConfig& a, double command_N) noexcept;
+inline double SaturateForce(const ActuatorConfig& a, double command_N) noexcept {
+  if (a.max_force_N <= 0.0) return command_N;
+  return std::clamp(command_N, -a.max_force_N, a.max_force_N);
+}
 
 /// Lag state derivative: (command - force) 2 pi bandwidth, clamped to +/- max_rate_N_per_s.
 double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force_N) noexcept;

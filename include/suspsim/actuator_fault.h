@@ -46,6 +46,39 @@ VirtualForces ApplyVirtualFaults(const FaultSchedule& f, double t_s,
 WheelForces ApplyPhysicalFaults(const FaultSchedule& f, double t_s,
                                 const WheelForces& commanded) noexcept;
 
+/// The fault of one channel at one instant: `active` when a window contains it.
+struct ChannelFault {
+  bool active{false};
+  double effectiveness{1.0};
+  double bias{0.0};
+  /// mu F + phi when active, else F: exactly ApplyFault at that instant.
+  double Apply(double commanded) const noexcept {
+    return active ? effectiveness * commanded + bias : commanded;
+  }
+};
+
+/// Every channel's fault at one instant. The simulator freezes the regime per step segment
+/// (no window edge lies inside one), so it looks the windows up once per segment, not at
+/// every stage.
+struct FaultRegime {
+  ChannelFault heave;
+  ChannelFault pitch;
+  ChannelFault front;
+  ChannelFault rear;
+};
+FaultRegime FaultRegimeAt(const FaultSchedule& f, double t_s) noexcept;
+
+/// ApplyVirtualFaults / ApplyPhysicalFaults at the regime's instant.
+inline VirtualForces ApplyVirtualFaults(const FaultRegime& r,
+                                        const VirtualForces& commanded) noexcept {
+  return {.heave_N = r.heave.Apply(commanded.heave_N),
+          .pitch_Nm = r.pitch.Apply(commanded.pitch_Nm)};
+}
+inline WheelForces ApplyPhysicalFaults(const FaultRegime& r,
+                                       const WheelForces& commanded) noexcept {
+  return {.front_N = r.front.Apply(commanded.front_N), .rear_N = r.rear.Apply(commanded.rear_N)};
+}
+
 /// Window edges in (0, t_end), sorted and unique: the simulator steps exactly onto each.
 std::vector<double> FaultBreakpoints(const FaultSchedule& f, double t_end_s);
 

@@ -77,9 +77,19 @@ struct WheelForces {
 };
 
 /// Eq. (42): the front/rear split that realises F_v and F_psi. Inverse of CombineForces.
-WheelForces SplitForces(const VirtualForces& virtual_forces, double c_m, double d_m) noexcept;
+/// (Inline, like CombineForces: both run at every stage of the closed loop.)
+inline WheelForces SplitForces(const VirtualForces& virtual_forces, double c_m,
+                               double d_m) noexcept {
+  const double wheelbase = c_m + d_m;
+  return {.front_N = (d_m * virtual_forces.heave_N - virtual_forces.pitch_Nm) / wheelbase,
+          .rear_N = (c_m * virtual_forces.heave_N + virtual_forces.pitch_Nm) / wheelbase};
+}
 /// Eq. (2): F_v = F_uf + F_ur, F_psi = d F_ur - c F_uf.
-VirtualForces CombineForces(const WheelForces& wheel_forces, double c_m, double d_m) noexcept;
+inline VirtualForces CombineForces(const WheelForces& wheel_forces, double c_m,
+                                   double d_m) noexcept {
+  return {.heave_N = wheel_forces.front_N + wheel_forces.rear_N,
+          .pitch_Nm = d_m * wheel_forces.rear_N - c_m * wheel_forces.front_N};
+}
 
 /// Suspension forces (E1/E2 geometry), each positive when it pulls the body down.
 struct SuspensionForces {

@@ -2,6 +2,7 @@
 // lock-in-place.
 #include "suspsim/actuator_fault.h"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -130,6 +131,33 @@ TEST(ActuatorFaultTest, VirtualAndPhysicalChannelsAreIndependent) {
   const WheelForces p = ApplyPhysicalFaults(f, 0.5, {100.0, 100.0});
   EXPECT_EQ(p.front_N, 52.0);
   EXPECT_EQ(p.rear_N, 100.0);
+}
+
+// The regime looked up once (per simulator segment) applies exactly what ApplyFault does at
+// that instant, on every channel, at window edges, inside, outside and for a signed zero.
+TEST(ActuatorFaultTest, RegimeAtAnInstantAppliesExactlyApplyFault) {
+  FaultSchedule f;
+  f.heave = {FaultWindow{1.0, 2.0, 0.6, 300.0}, FaultWindow{3.0, 4.0, 0.0, -50.0}};
+  f.pitch = {FaultWindow{1.5, 2.5, 0.3, 100.0}};
+  f.front = {FaultWindow{0.5, 1.0, 0.8, 10.0}};
+  f.rear = {FaultWindow{2.0, 3.0, 0.0, 0.0}};
+  for (const double t : {0.0, 0.5, 0.999, 1.0, 1.5, 1.999, 2.0, 2.5, 3.0, 3.5, 4.0, 9.0}) {
+    const FaultRegime r = FaultRegimeAt(f, t);
+    for (const double force : {0.0, -0.0, 1234.5, -987.25}) {
+      const VirtualForces v = ApplyVirtualFaults(r, {force, -force});
+      const VirtualForces v_ref = ApplyVirtualFaults(f, t, {force, -force});
+      EXPECT_EQ(v.heave_N, v_ref.heave_N) << "t = " << t;
+      EXPECT_EQ(v.pitch_Nm, v_ref.pitch_Nm) << "t = " << t;
+      EXPECT_EQ(std::signbit(v.heave_N), std::signbit(v_ref.heave_N)) << "t = " << t;
+      const WheelForces w = ApplyPhysicalFaults(r, {force, -force});
+      const WheelForces w_ref = ApplyPhysicalFaults(f, t, {force, -force});
+      EXPECT_EQ(w.front_N, w_ref.front_N) << "t = " << t;
+      EXPECT_EQ(w.rear_N, w_ref.rear_N) << "t = " << t;
+    }
+  }
+  EXPECT_TRUE(FaultRegimeAt(f, 1.0).heave.active);             // [start, end): the start is inside
+  EXPECT_FALSE(FaultRegimeAt(f, 2.0).heave.active);            // the end is not
+  EXPECT_EQ(FaultRegimeAt(f, 3.5).heave.Apply(777.0), -50.0);  // lock-in-place
 }
 
 TEST(ActuatorFaultTest, BreakpointsAreSortedUniqueAndInsideTheHorizon) {
