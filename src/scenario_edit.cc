@@ -15,7 +15,8 @@
 namespace suspsim {
 namespace {
 
-/// What one walk over the field lists does: list every key, or read or write the one key.
+/// What one walk over the field lists does: list every key with its kind and value, or read or
+/// write the one key.
 struct EditJob {
   enum class Mode { kList, kGet, kSet };
   Mode mode{Mode::kList};
@@ -23,7 +24,7 @@ struct EditJob {
   const ScenarioValue* in{nullptr};  ///< kSet
   ScenarioValue out;                 ///< kGet
   bool found{false};
-  std::vector<std::string> keys;  ///< kList
+  std::vector<ScenarioEntry> entries;  ///< kList
   std::string source;
 };
 
@@ -48,9 +49,9 @@ class Editor {
   Editor(EditJob& job, std::string path) : job_(job), path_(std::move(path)) {}
 
   void Number(std::string_view key, double& value, FieldNeed = FieldNeed::kOptional) {
-    if (!Hit(key)) return;
-    if (job_.mode == EditJob::Mode::kGet) {
-      job_.out = value;
+    if (!Hit(key, ScenarioKeyKind::kNumber)) return;
+    if (Reading()) {
+      Out() = value;
     } else {
       value = NumberIn("a number");
     }
@@ -58,9 +59,9 @@ class Editor {
 
   template <class T>
   void Integer(std::string_view key, T& value, FieldNeed = FieldNeed::kOptional) {
-    if (!Hit(key)) return;
-    if (job_.mode == EditJob::Mode::kGet) {
-      job_.out = static_cast<double>(value);
+    if (!Hit(key, ScenarioKeyKind::kInteger)) return;
+    if (Reading()) {
+      Out() = static_cast<double>(value);
       return;
     }
     using Limits = std::numeric_limits<T>;
@@ -77,18 +78,18 @@ class Editor {
   }
 
   void Text(std::string_view key, std::string& value, FieldNeed = FieldNeed::kOptional) {
-    if (!Hit(key)) return;
-    if (job_.mode == EditJob::Mode::kGet) {
-      job_.out = value;
+    if (!Hit(key, ScenarioKeyKind::kText)) return;
+    if (Reading()) {
+      Out() = value;
     } else {
       value = TextIn("text");
     }
   }
 
   void Path(std::string_view key, std::filesystem::path& value, FieldNeed = FieldNeed::kOptional) {
-    if (!Hit(key)) return;
-    if (job_.mode == EditJob::Mode::kGet) {
-      job_.out = value.string();
+    if (!Hit(key, ScenarioKeyKind::kPath)) return;
+    if (Reading()) {
+      Out() = value.string();
     } else {
       value = std::filesystem::absolute(TextIn("a path"));
     }
@@ -97,10 +98,10 @@ class Editor {
   template <class T>
   void Choice(std::string_view key, T& value, std::span<const NamedValue<T>> names,
               FieldNeed = FieldNeed::kOptional) {
-    if (!Hit(key)) return;
-    if (job_.mode == EditJob::Mode::kGet) {
+    if (!Hit(key, ScenarioKeyKind::kChoice)) return;
+    if (Reading()) {
       for (const auto& n : names) {
-        if (n.value == value) job_.out = std::string(n.name);
+        if (n.value == value) Out() = std::string(n.name);
       }
       return;
     }
@@ -145,9 +146,9 @@ class Editor {
   template <class... A>
   void Variant(std::string_view key, std::variant<A...>& value,
                std::span<const std::string_view> names, FieldNeed = FieldNeed::kOptional) {
-    if (Hit(key)) {
-      if (job_.mode == EditJob::Mode::kGet) {
-        job_.out = std::string(names[value.index()]);
+    if (Hit(key, ScenarioKeyKind::kChoice)) {
+      if (Reading()) {
+        Out() = std::string(names[value.index()]);
       } else {
         const std::string allowed = fmt::format("one of {}", fmt::join(names, ", "));
         const std::string name = TextIn(allowed);
@@ -163,22 +164,32 @@ class Editor {
           value = Make<std::variant<A...>>(index, std::index_sequence_for<A...>{});
         }
       }
-      return;
+      if (job_.mode != EditJob::Mode::kList) return;
     }
+    // The keys of the current alternative follow the tag in the same table.
     std::visit([this](auto& alternative) { VisitFields(alternative, *this); }, value);
   }
 
  private:
-  /// Whether `key` (under this table) is the job's key; lists it in list mode.
-  bool Hit(std::string_view key) {
+  /// Whether `key` (under this table) is the job's key; in list mode every key is, and is
+  /// listed with its kind.
+  bool Hit(std::string_view key, ScenarioKeyKind kind) {
     std::string dotted = Dotted(path_, key);
     if (job_.mode == EditJob::Mode::kList) {
-      job_.keys.push_back(std::move(dotted));
-      return false;
+      job_.entries.push_back({std::move(dotted), kind, {}});
+      return true;
     }
     if (job_.found || dotted != job_.target) return false;
     job_.found = true;
     return true;
+  }
+
+  /// Whether the hit key's value is read (kGet, kList) rather than written (kSet).
+  bool Reading() const { return job_.mode != EditJob::Mode::kSet; }
+
+  /// Where a read value goes: the listed entry, or the job's one value.
+  ScenarioValue& Out() {
+    return job_.mode == EditJob::Mode::kList ? job_.entries.back().value : job_.out;
   }
 
   double NumberIn(std::string_view allowed) const {
@@ -226,11 +237,17 @@ void Walk(Scenario& scenario, EditJob& job) {
 
 }  // namespace
 
-std::vector<std::string> ScenarioKeys(const Scenario& scenario) {
+std::vector<ScenarioEntry> ScenarioEntries(const Scenario& scenario) {
   Scenario copy = scenario;  // the field lists take non-const references
   EditJob job;
   Walk(copy, job);
-  return std::move(job.keys);
+  return std::move(job.entries);
+}
+
+std::vector<std::string> ScenarioKeys(const Scenario& scenario) {
+  std::vector<std::string> keys;
+  for (ScenarioEntry& entry : ScenarioEntries(scenario)) keys.push_back(std::move(entry.key));
+  return keys;
 }
 
 ScenarioValue GetScenarioValue(const Scenario& scenario, std::string_view key,

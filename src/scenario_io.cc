@@ -23,6 +23,7 @@
 #include <toml++/toml.h>
 
 #include "suspsim/field_list.h"
+#include "suspsim/scenario_edit.h"
 
 namespace suspsim {
 
@@ -750,62 +751,6 @@ void Emit(const OutTable& table, const std::string& path, bool array_element, st
   }
 }
 
-// ---- key listing --------------------------------------------------------------------------
-
-class KeyLister {
- public:
-  static constexpr bool kLoading = false;
-
-  KeyLister(std::vector<std::pair<std::string, double>>& values, std::string path)
-      : values_(values), path_(std::move(path)) {}
-
-  void Number(std::string_view key, double& value, FieldNeed = FieldNeed::kOptional) {
-    Add(key, value);
-  }
-  template <class T>
-  void Integer(std::string_view key, T& value, FieldNeed = FieldNeed::kOptional) {
-    Add(key, static_cast<double>(value));
-  }
-  void Text(std::string_view, std::string&, FieldNeed = FieldNeed::kOptional) {}
-  void Path(std::string_view, std::filesystem::path&, FieldNeed = FieldNeed::kOptional) {}
-  template <class T>
-  void Choice(std::string_view, T&, std::span<const NamedValue<T>>,
-              FieldNeed = FieldNeed::kOptional) {}
-  template <class F>
-  void Table(std::string_view key, F&& fields) {
-    KeyLister sub(values_, Dotted(path_, key));
-    if constexpr (std::is_invocable_v<F&, KeyLister&>) {
-      fields(sub);
-    } else {
-      VisitFields(fields, sub);
-    }
-  }
-  template <class T>
-  void TableArray(std::string_view key, std::vector<T>& values) {
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      KeyLister sub(values_, fmt::format("{}[{}]", Dotted(path_, key), i));
-      VisitFields(values[i], sub);
-    }
-  }
-  template <std::size_t N>
-  void NamedArray(std::string_view key, std::array<double, N>& values,
-                  std::span<const std::string_view> names) {
-    KeyLister sub(values_, Dotted(path_, key));
-    for (std::size_t i = 0; i < N; ++i) sub.Number(names[i], values[i]);
-  }
-  template <class... A>
-  void Variant(std::string_view, std::variant<A...>& value, std::span<const std::string_view>,
-               FieldNeed = FieldNeed::kOptional) {
-    std::visit([this](auto& alternative) { VisitFields(alternative, *this); }, value);
-  }
-
- private:
-  void Add(std::string_view key, double value) { values_.emplace_back(Dotted(path_, key), value); }
-
-  std::vector<std::pair<std::string, double>>& values_;
-  std::string path_;
-};
-
 }  // namespace
 
 ScenarioError::ScenarioError(std::string file, long line, std::string key, std::string_view problem)
@@ -880,10 +825,12 @@ Scenario ResolveScenario(std::string_view name_or_file) {
 }
 
 std::vector<std::pair<std::string, double>> ScenarioNumericValues(const Scenario& scenario) {
-  Scenario copy = scenario;
   std::vector<std::pair<std::string, double>> values;
-  KeyLister lister(values, "");
-  VisitFields(copy, lister);
+  for (ScenarioEntry& entry : ScenarioEntries(scenario)) {
+    if (entry.kind == ScenarioKeyKind::kNumber || entry.kind == ScenarioKeyKind::kInteger) {
+      values.emplace_back(std::move(entry.key), std::get<double>(entry.value));
+    }
+  }
   return values;
 }
 

@@ -8,7 +8,6 @@
 
 #include "commands.h"
 #include "suspsim/figures.h"
-#include "suspsim/output.h"
 #include "suspsim/paper.h"
 #include "suspsim/scenario_io.h"
 
@@ -60,46 +59,32 @@ int Paper(const PaperOptions& o) {
   const double sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const std::filesystem::path out(o.out_dir);
-  try {
-    std::filesystem::create_directories(out / "runs");
-    for (const PaperCase& c : cases) {
-      WriteFileAtomically(
-          out / "runs" / (PaperCaseStem(c) + ".csv"),
-          TrajectoryCsv(c.result.trajectory, scenario.heave_envelope, scenario.pitch_envelope));
+  bool gnuplot_missing = false;
+  bool drawing = false;
+  PaperOutputOptions output;
+  output.figures = !o.no_figures;
+  output.before_figures = [&] {
+    if (!GnuplotAvailable()) {
+      gnuplot_missing = true;
+      return false;
     }
-    WriteFileAtomically(out / "scenario.toml", SaveScenarioToString(scenario));
-    WriteFileAtomically(out / "summary.csv", PaperSummaryCsv(cases));
-    WriteFileAtomically(out / "summary.md", PaperSummaryMarkdown(cases, scenario));
-    WriteFileAtomically(out / "summary.json", PaperSummaryJson(cases, scenario));
+    if (tty) fmt::print(stderr, "drawing figures 3-11 with gnuplot ...");
+    drawing = true;
+    return true;
+  };
+  try {
+    const auto images = WritePaperOutputs(out, cases, scenario, output);
+    if (drawing && tty) fmt::print(stderr, " {} images\n", images.size());
   } catch (const std::exception& e) {
-    fmt::print(stderr, "suspsim paper: {}\n", e.what());
+    // A figure error ends the "drawing figures" line first.
+    fmt::print(stderr, "{}suspsim paper: {}\n", drawing ? "\n" : "", e.what());
     return kExitCannotWrite;
   }
-  if (!o.no_figures) {
-    if (!GnuplotAvailable()) {
-      fmt::print(stderr,
-                 "suspsim paper: gnuplot with the pngcairo and svg terminals is not on PATH; "
-                 "figures skipped (install gnuplot-nox, or pass --no-figures)\n");
-      return kExitCannotWrite;
-    }
-    std::vector<FigureRun> runs;
-    runs.reserve(cases.size());
-    for (const PaperCase& c : cases) {
-      runs.push_back({std::string(ControllerName(c.controller)), c.fault,
-                      out / "runs" / (PaperCaseStem(c) + ".csv")});
-    }
-    FigureOptions fig;
-    const FaultWindow& w = scenario.faults.heave.front();
-    fig.fault_start_s = w.start_s;
-    fig.fault_end_s = w.end_s;
-    if (tty) fmt::print(stderr, "drawing figures 3-11 with gnuplot ...");
-    try {
-      const auto images = WritePaperFigures(out, runs, fig);
-      if (tty) fmt::print(stderr, " {} images\n", images.size());
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "\nsuspsim paper: {}\n", e.what());
-      return kExitCannotWrite;
-    }
+  if (gnuplot_missing) {
+    fmt::print(stderr,
+               "suspsim paper: gnuplot with the pngcairo and svg terminals is not on PATH; "
+               "figures skipped (install gnuplot-nox, or pass --no-figures)\n");
+    return kExitCannotWrite;
   }
   const double total_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -3,6 +3,7 @@
 /// The reproduction of the seed paper: every controller with the fault off and on, on the
 /// built-in `paper` scenario, and the comparison tables the paper's claims are judged by.
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,5 +44,22 @@ std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario
 
 /// File stem of a case, e.g. "back-ppf_fault-on".
 std::string PaperCaseStem(const PaperCase& c);
+
+struct PaperOutputOptions {
+  bool figures{true};  ///< draw figures 3-11 (figures.h) after the data files
+  /// Called once the data files are written, before the figures are drawn (only when `figures`
+  /// is set); returning false skips the figures (e.g. when gnuplot is missing).
+  std::function<bool()> before_figures;
+};
+
+/// Writes the files of `suspsim paper` into `out` (created as needed), each atomically
+/// (WriteFileAtomically): runs/STEM.csv for every case, scenario.toml, summary.csv, summary.md,
+/// summary.json and, with options.figures, figures/ (WritePaperFigures; the fault window shaded
+/// is the scenario's first heave fault, if any). Returns the images written (none without
+/// figures). Throws what WriteFileAtomically and WritePaperFigures throw.
+std::vector<std::filesystem::path> WritePaperOutputs(const std::filesystem::path& out,
+                                                     const std::vector<PaperCase>& cases,
+                                                     const Scenario& scenario,
+                                                     const PaperOutputOptions& options = {});
 
 }  // namespace suspsim

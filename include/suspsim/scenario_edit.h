@@ -25,6 +25,20 @@ using ScenarioValue = std::variant<double, std::string>;
 /// road type has keys (besides "road.type" itself).
 std::vector<std::string> ScenarioKeys(const Scenario& scenario);
 
+/// What a key holds, as the field list declares it (field_list.h): a number, an integer, text,
+/// a path, or a choice by name (an enum, or "road.type").
+enum class ScenarioKeyKind { kNumber, kInteger, kText, kPath, kChoice };
+
+/// One key of a scenario with its kind and its value (as GetScenarioValue gives it).
+struct ScenarioEntry {
+  std::string key;
+  ScenarioKeyKind kind{ScenarioKeyKind::kNumber};
+  ScenarioValue value;
+};
+
+/// The keys of ScenarioKeys, in the same order, with their kinds and values (one walk).
+std::vector<ScenarioEntry> ScenarioEntries(const Scenario& scenario);
+
 /// The value of one key. Throws ScenarioError (file `source`, no line) for an unknown key.
 ScenarioValue GetScenarioValue(const Scenario& scenario, std::string_view key,
                                std::string_view source = "scenario");

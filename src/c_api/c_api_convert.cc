@@ -1,8 +1,14 @@
 #include "c_api_convert.h"
 
+#include <array>
+#include <bit>
+#include <cstddef>
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+
+#include "suspsim/field_list.h"
 
 namespace suspsim::c_api {
 namespace {
@@ -15,52 +21,67 @@ static_assert(sizeof(suspsim_back_ppf_gains) == sizeof(BacksteppingPpfGains));
 static_assert(sizeof(suspsim_afppf_gains) == sizeof(AdaptiveFuzzyPpfGains));
 static_assert(sizeof(suspsim_afppf_ftc_gains) == sizeof(AfppfFtcGains));
 
-PerformanceEnvelope ToCpp(const suspsim_envelope& e) noexcept {
-  return {{e.delta_0, e.delta_inf, e.rate_per_s}, e.beta_lower, e.beta_upper, e.eta_clamp_fraction};
+/// A field-list visitor (field_list.h) that copies every number of a parameter or gains struct
+/// to (kToCpp) or from a flat array of the doubles of its C struct. The C structs declare their
+/// fields in field-list order, under the field-list keys, sub-tables (the envelopes) in place:
+/// tests/unit/c_api_layout_test.cc holds controller_c.h to that.
+template <std::size_t N, bool kToCpp>
+class FlatCopy {
+ public:
+  static constexpr bool kLoading = false;
+
+  explicit FlatCopy(std::array<double, N>& slots) : slots_(slots) {}
+
+  void Number(std::string_view, double& value, FieldNeed = FieldNeed::kOptional) {
+    double& slot = slots_[next_++];
+    if constexpr (kToCpp) {
+      value = slot;
+    } else {
+      slot = value;
+    }
+  }
+
+  template <class T>
+  void Table(std::string_view, T& fields) {
+    VisitFields(fields, *this);
+  }
+
+ private:
+  std::array<double, N>& slots_;
+  std::size_t next_{0};
+};
+
+template <class C>
+inline constexpr std::size_t kNumSlots = sizeof(C) / sizeof(double);
+template <class C>
+using Slots = std::array<double, kNumSlots<C>>;
+
+template <class Cpp, class C>
+Cpp FromC(const C& c) noexcept {
+  static_assert(sizeof(C) == sizeof(Cpp) && sizeof(C) % sizeof(double) == 0);
+  Slots<C> slots = std::bit_cast<Slots<C>>(c);
+  Cpp out;
+  FlatCopy<kNumSlots<C>, true> copy(slots);
+  VisitFields(out, copy);
+  return out;
 }
-suspsim_envelope ToC(const PerformanceEnvelope& e) noexcept {
-  return {e.delta.delta_0, e.delta.delta_inf, e.delta.rate_per_s,
-          e.beta_lower,    e.beta_upper,      e.eta_clamp_fraction};
+
+template <class C, class Cpp>
+C IntoC(const Cpp& value) noexcept {
+  static_assert(sizeof(C) == sizeof(Cpp) && sizeof(C) % sizeof(double) == 0);
+  Slots<C> slots{};
+  Cpp source = value;  // the field lists take non-const references
+  FlatCopy<kNumSlots<C>, false> copy(slots);
+  VisitFields(source, copy);
+  return std::bit_cast<C>(slots);
 }
 
 }  // namespace
 
-HalfCarParams ToCpp(const suspsim_half_car_params& p) noexcept {
-  return {p.sprung_mass_kg,
-          p.pitch_inertia_kg_m2,
-          p.unsprung_mass_front_kg,
-          p.unsprung_mass_rear_kg,
-          p.spring_front_N_per_m,
-          p.spring_rear_N_per_m,
-          p.damper_front_Ns_per_m,
-          p.damper_rear_Ns_per_m,
-          p.tire_stiffness_front_N_per_m,
-          p.tire_stiffness_rear_N_per_m,
-          p.tire_damping_front_Ns_per_m,
-          p.tire_damping_rear_Ns_per_m,
-          p.cg_to_front_axle_m,
-          p.cg_to_rear_axle_m,
-          p.stroke_limit_m,
-          p.gravity_m_per_s2};
-}
+HalfCarParams ToCpp(const suspsim_half_car_params& p) noexcept { return FromC<HalfCarParams>(p); }
 
 suspsim_half_car_params ToC(const HalfCarParams& p) noexcept {
-  return {p.sprung_mass_kg,
-          p.pitch_inertia_kg_m2,
-          p.unsprung_mass_front_kg,
-          p.unsprung_mass_rear_kg,
-          p.spring_front_N_per_m,
-          p.spring_rear_N_per_m,
-          p.damper_front_Ns_per_m,
-          p.damper_rear_Ns_per_m,
-          p.tire_stiffness_front_N_per_m,
-          p.tire_stiffness_rear_N_per_m,
-          p.tire_damping_front_Ns_per_m,
-          p.tire_damping_rear_Ns_per_m,
-          p.cg_to_front_axle_m,
-          p.cg_to_rear_axle_m,
-          p.stroke_limit_m,
-          p.gravity_m_per_s2};
+  return IntoC<suspsim_half_car_params>(p);
 }
 
 ControllerConfig ToCpp(const suspsim_controller_config& c) {
@@ -75,58 +96,20 @@ ControllerConfig ToCpp(const suspsim_controller_config& c) {
   }
   ControllerConfig out;
   out.kind = static_cast<ControllerKind>(kind);
-  out.backstepping = {c.backstepping.k1_per_s, c.backstepping.k2_per_s};
-  out.backstepping_ppf = {c.back_ppf.k1_per_s, c.back_ppf.k2_per_s, ToCpp(c.back_ppf.heave),
-                          ToCpp(c.back_ppf.pitch)};
-  const suspsim_afppf_gains& a = c.afppf;
-  out.afppf = {a.k1,    a.k2,       a.kappa1_per_s, a.kappa2_per_s, a.zeta_v,
-               a.rho_v, a.zeta_psi, a.rho_psi,      ToCpp(a.heave), ToCpp(a.pitch)};
-  const suspsim_afppf_ftc_gains& f = c.afppf_ftc;
-  out.afppf_ftc = {f.k1_per_s,
-                   f.k2_per_s,
-                   f.barrier_rate_heave_per_s,
-                   f.barrier_rate_pitch_per_s,
-                   f.observer_bandwidth_per_s,
-                   f.fuzzy_rate_heave_per_s2,
-                   f.fuzzy_rate_pitch_per_s2,
-                   f.fuzzy_leakage_per_s,
-                   f.fuzzy_rate_scale_per_s,
-                   f.mu_rate_heave,
-                   f.mu_rate_pitch,
-                   f.bias_rate_heave,
-                   f.bias_rate_pitch,
-                   f.mu_min,
-                   ToCpp(f.heave),
-                   ToCpp(f.pitch)};
+  out.backstepping = FromC<BacksteppingGains>(c.backstepping);
+  out.backstepping_ppf = FromC<BacksteppingPpfGains>(c.back_ppf);
+  out.afppf = FromC<AdaptiveFuzzyPpfGains>(c.afppf);
+  out.afppf_ftc = FromC<AfppfFtcGains>(c.afppf_ftc);
   return out;
 }
 
 suspsim_controller_config ToC(const ControllerConfig& c) noexcept {
   suspsim_controller_config out{};
   out.kind = static_cast<suspsim_controller_kind>(static_cast<int>(c.kind));
-  out.backstepping = {c.backstepping.k1_per_s, c.backstepping.k2_per_s};
-  out.back_ppf = {c.backstepping_ppf.k1_per_s, c.backstepping_ppf.k2_per_s,
-                  ToC(c.backstepping_ppf.heave), ToC(c.backstepping_ppf.pitch)};
-  const AdaptiveFuzzyPpfGains& a = c.afppf;
-  out.afppf = {a.k1,    a.k2,       a.kappa1_per_s, a.kappa2_per_s, a.zeta_v,
-               a.rho_v, a.zeta_psi, a.rho_psi,      ToC(a.heave),   ToC(a.pitch)};
-  const AfppfFtcGains& f = c.afppf_ftc;
-  out.afppf_ftc = {f.k1_per_s,
-                   f.k2_per_s,
-                   f.barrier_rate_heave_per_s,
-                   f.barrier_rate_pitch_per_s,
-                   f.observer_bandwidth_per_s,
-                   f.fuzzy_rate_heave_per_s2,
-                   f.fuzzy_rate_pitch_per_s2,
-                   f.fuzzy_leakage_per_s,
-                   f.fuzzy_rate_scale_per_s,
-                   f.mu_rate_heave,
-                   f.mu_rate_pitch,
-                   f.bias_rate_heave,
-                   f.bias_rate_pitch,
-                   f.mu_min,
-                   ToC(f.heave),
-                   ToC(f.pitch)};
+  out.backstepping = IntoC<suspsim_backstepping_gains>(c.backstepping);
+  out.back_ppf = IntoC<suspsim_back_ppf_gains>(c.backstepping_ppf);
+  out.afppf = IntoC<suspsim_afppf_gains>(c.afppf);
+  out.afppf_ftc = IntoC<suspsim_afppf_ftc_gains>(c.afppf_ftc);
   return out;
 }
 

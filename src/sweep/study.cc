@@ -15,13 +15,12 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
-#include <type_traits>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <toml++/toml.h>
 
-#include "suspsim/field_list.h"
+#include "suspsim/scenario_edit.h"
 #include "suspsim/scenario_io.h"
 
 namespace suspsim::sweep {
@@ -29,63 +28,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/* ---- which keys hold integers (a continuous draw cannot go there) ------------------------ */
-
 std::string Dotted(std::string_view prefix, std::string_view key) {
   if (prefix.empty()) return std::string(key);
   return fmt::format("{}.{}", prefix, key);
 }
 
-/// A field-list visitor that only records the dotted keys of integer fields.
-class IntegerKeyLister {
- public:
-  static constexpr bool kLoading = false;
-  IntegerKeyLister(std::set<std::string>& keys, std::string path)
-      : keys_(keys), path_(std::move(path)) {}
-  void Number(std::string_view, double&, FieldNeed = FieldNeed::kOptional) {}
-  template <class T>
-  void Integer(std::string_view key, T&, FieldNeed = FieldNeed::kOptional) {
-    keys_.insert(Dotted(path_, key));
-  }
-  void Text(std::string_view, std::string&, FieldNeed = FieldNeed::kOptional) {}
-  void Path(std::string_view, fs::path&, FieldNeed = FieldNeed::kOptional) {}
-  template <class T>
-  void Choice(std::string_view, T&, std::span<const NamedValue<T>>,
-              FieldNeed = FieldNeed::kOptional) {}
-  template <class F>
-  void Table(std::string_view key, F&& fields) {
-    IntegerKeyLister sub(keys_, Dotted(path_, key));
-    if constexpr (std::is_invocable_v<F&, IntegerKeyLister&>) {
-      fields(sub);
-    } else {
-      VisitFields(fields, sub);
-    }
-  }
-  template <class T>
-  void TableArray(std::string_view key, std::vector<T>& values) {
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      IntegerKeyLister sub(keys_, fmt::format("{}[{}]", Dotted(path_, key), i));
-      VisitFields(values[i], sub);
-    }
-  }
-  template <std::size_t N>
-  void NamedArray(std::string_view, std::array<double, N>&, std::span<const std::string_view>) {}
-  template <class... A>
-  void Variant(std::string_view, std::variant<A...>& value, std::span<const std::string_view>,
-               FieldNeed = FieldNeed::kOptional) {
-    std::visit([this](auto& alternative) { VisitFields(alternative, *this); }, value);
-  }
-
- private:
-  std::set<std::string>& keys_;
-  std::string path_;
-};
-
+/// The keys that hold integers (a continuous draw cannot go there).
 std::set<std::string> IntegerKeys(const Scenario& scenario) {
-  Scenario copy = scenario;
   std::set<std::string> keys;
-  IntegerKeyLister lister(keys, "");
-  VisitFields(copy, lister);
+  for (ScenarioEntry& entry : ScenarioEntries(scenario)) {
+    if (entry.kind == ScenarioKeyKind::kInteger) keys.insert(std::move(entry.key));
+  }
   return keys;
 }
 

@@ -33,6 +33,43 @@ TEST(ScenarioEdit, KeysAreTheFileKeys) {
   EXPECT_FALSE(Contains(keys, "road.class"));  // the paper's road is a sine
 }
 
+TEST(ScenarioEdit, EntriesGiveEveryKeyWithItsKindAndValue) {
+  Scenario s = BuiltinScenario("paper");
+  SetScenarioValue(s, "road.type", std::string("iso8608"));
+  const std::vector<ScenarioEntry> entries = ScenarioEntries(s);
+  const std::vector<std::string> keys = ScenarioKeys(s);
+  ASSERT_EQ(entries.size(), keys.size());
+  std::vector<std::string> integers;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const ScenarioEntry& e = entries[i];
+    EXPECT_EQ(e.key, keys[i]);
+    EXPECT_EQ(e.value, GetScenarioValue(s, e.key)) << e.key;
+    const bool number = e.kind == ScenarioKeyKind::kNumber || e.kind == ScenarioKeyKind::kInteger;
+    EXPECT_EQ(std::holds_alternative<double>(e.value), number) << e.key;
+    if (e.kind == ScenarioKeyKind::kInteger) integers.push_back(e.key);
+  }
+  EXPECT_EQ(integers,
+            (std::vector<std::string>{"road.seed", "road.num_components", "sensors.seed"}));
+  const auto kind_of = [&entries](std::string_view key) {
+    for (const ScenarioEntry& e : entries) {
+      if (e.key == key) return e.kind;
+    }
+    ADD_FAILURE() << "no key " << key;
+    return ScenarioKeyKind::kNumber;
+  };
+  EXPECT_EQ(kind_of("name"), ScenarioKeyKind::kText);
+  EXPECT_EQ(kind_of("road.type"), ScenarioKeyKind::kChoice);
+  EXPECT_EQ(kind_of("road.class"), ScenarioKeyKind::kChoice);
+  EXPECT_EQ(kind_of("controller.kind"), ScenarioKeyKind::kChoice);
+  EXPECT_EQ(kind_of("road.speed_m_per_s"), ScenarioKeyKind::kNumber);
+  SetScenarioValue(s, "road.type", std::string("measured"));
+  bool has_path = false;
+  for (const ScenarioEntry& e : ScenarioEntries(s)) {
+    if (e.key == "road.csv_path") has_path = e.kind == ScenarioKeyKind::kPath;
+  }
+  EXPECT_TRUE(has_path);
+}
+
 TEST(ScenarioEdit, EveryNumericKeyIsWrittenWhereTheFileReadsIt) {
   // Setting a value must change exactly the value the file key names: after the edit, the
   // saved and reloaded scenario carries the new value under that key and nothing else moved.
