@@ -208,11 +208,33 @@ void EvaluateBasis(const DiagonalRuleBase& rules, const double* x, double* s) no
   const double clamped = std::clamp(position + 0.5, 0.0, static_cast<double>(n - 1));
   const int best = static_cast<int>(clamped);  // truncation of a value >= 0: the floor
   const double c_best = c0 + best * h;
+  // m_{k+1}/m_k = exp(t - h^2 W) and m_{k-1}/m_k = exp(-t - h^2 W) at k = best, with
+  // t = 2 h (M - W c_best); each further rule multiplies by ratio_step = exp(-2 h^2 W). The
+  // two first ratios multiply to ratio_step, so ONE exponential gives both. The smaller one,
+  // exp(-|t| - h^2 W), is on the side away from M/W and never overflows. The larger one, on
+  // the side of M/W, is needed only when rules lie on that side, and then c_best is the centre
+  // nearest M/W (no clamping to an end), so |t| <= h^2 W: smaller >= ratio_step, and
+  // larger = ratio_step / smaller <= 1 to rounding.
+  const double t = 2.0 * h * (weighted_sum - w * c_best);
+  const double half_log_step = h * h * w;  // -ln(ratio_step)/2
+  const double smaller = std::exp(-std::abs(t) - half_log_step);
+  const bool has_up = best + 1 < n;
+  const bool has_down = best > 0;
+  const bool up_is_larger = t >= 0.0;  // M/W lies at or above c_best
+  double larger = 0.0;
+  if (up_is_larger ? has_up : has_down) {
+    // the quotient has full precision while ratio_step is a normal number; a rule base whose
+    // ratio_step underflows (2 h^2 W > 708, extreme) takes its own exponential
+    larger = rules.ratio_step >= std::numeric_limits<double>::min()
+                 ? rules.ratio_step / smaller
+                 : std::exp(std::abs(t) - half_log_step);
+  }
+  const double up_ratio = up_is_larger ? larger : smaller;
+  const double down_ratio = up_is_larger ? smaller : larger;
   s[best] = 1.0;
   double sum = 1.0;
-  if (best + 1 < n) {
-    // m_{k+1}/m_k = exp(2 h (M - W (c_k + h/2))), times exp(-2 h^2 W) for each further rule
-    double ratio = std::exp(2.0 * h * (weighted_sum - w * (c_best + 0.5 * h)));
+  if (has_up) {
+    double ratio = up_ratio;
     double value = 1.0;
     for (int k = best + 1; k < n; ++k) {
       value *= ratio;
@@ -221,9 +243,8 @@ void EvaluateBasis(const DiagonalRuleBase& rules, const double* x, double* s) no
       ratio *= rules.ratio_step;
     }
   }
-  if (best > 0) {
-    // m_{k-1}/m_k = exp(-2 h (M - W (c_k - h/2))), with the same factor per further rule
-    double ratio = std::exp(-2.0 * h * (weighted_sum - w * (c_best - 0.5 * h)));
+  if (has_down) {
+    double ratio = down_ratio;
     double value = 1.0;
     for (int k = best - 1; k >= 0; --k) {
       value *= ratio;

@@ -46,7 +46,8 @@ void EvaluateBasis(const FuzzyRuleBase& rules, const double* x, double* s) noexc
 /// exponents -sum_i (x_i - c_k)^2 / w_i are a quadratic in k, so the ratio of neighbouring
 /// memberships is exp(2 spacing (M - W m_k)) with W = sum_i 1/w_i, M = sum_i x_i/w_i and m_k the
 /// midpoint (c_k + c_{k+1})/2, and each further ratio is the previous one times
-/// exp(-2 spacing^2 W). S(X) then costs 2 exponentials instead of num_rules.
+/// exp(-2 spacing^2 W). The first ratios up and down from one rule multiply to that factor, so
+/// S(X) costs 1 exponential (and a division) instead of num_rules.
 struct DiagonalRuleBase {
   int num_rules{0};
   int num_inputs{0};

@@ -57,6 +57,11 @@ struct TransformedError {
   double zeta_dot{};  ///< d zeta / dt
   double w{};         ///< e_dot - e delta_dot/delta;  z_dot = zeta w (eq. 24 corrected, E3)
   double r{};         ///< d/dt (e delta_dot / delta)
+  // by-products the laws would otherwise divide for again (a division costs as much as ten
+  // multiplications, and a control step used to spend most of its time in them)
+  double zeta_inverse{};  ///< 1/zeta = 2 delta/g(eta), unit [e]
+  double rate{};          ///< delta_dot/delta, 1/s
+  double eta_dot{};       ///< w/delta, 1/s (0 while clamped)
   PerformanceValue delta;
   bool clamped{false};  ///< the raw error reached the clamp (the envelope was left)
 };
@@ -70,6 +75,26 @@ TransformedError TransformError(const PerformanceEnvelope& env, double t_s, doub
 /// The same with delta(t) already evaluated (Evaluate(env.delta, t_s) or the pair above).
 TransformedError TransformError(const PerformanceEnvelope& env, const PerformanceValue& delta,
                                 double e, double e_dot) noexcept;
+
+/// Both channels of a control step (heave, pitch) at once, equal bit for bit to TransformError
+/// of each: the two go through the same arithmetic in lockstep, as the two lanes of SSE2
+/// registers (one divpd gives both channels' division for the price of one). The single-channel
+/// TransformError is this function with the channel in both lanes.
+struct TransformedErrorPair {
+  TransformedError first;
+  TransformedError second;
+};
+TransformedErrorPair TransformErrors(const PerformanceEnvelope& first,
+                                     const PerformanceEnvelope& second,
+                                     const PerformanceValuePair& delta, double e_first,
+                                     double e_dot_first, double e_second,
+                                     double e_dot_second) noexcept;
+/// The same at time t_s, with both delta(t) from the pair Evaluate (one exponential when the
+/// envelopes decay at the same rate): what a control step of the PPF laws starts with.
+TransformedErrorPair TransformErrors(const PerformanceEnvelope& first,
+                                     const PerformanceEnvelope& second, double t_s, double e_first,
+                                     double e_dot_first, double e_second,
+                                     double e_dot_second) noexcept;
 
 /// Q(z) of eq. (17) with the offset of (23), such that e = delta Q(z) inverts TransformError:
 /// eta = (b_u b_l (exp(2 z) - 1)) / (b_l exp(2 z) + b_u). Returns eta (multiply by delta(t) for

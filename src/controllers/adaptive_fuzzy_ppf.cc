@@ -55,12 +55,12 @@ ChannelLaw AfppfChannel(AfppfLaw law, const TransformedError& te, const FuzzyRul
   double command = 0.0;
   if (law == AfppfLaw::kPrinted) {
     // eqs. (30)/(39) as printed
-    command = (load - fuzzy - k * h) / te.zeta;
+    command = (load - fuzzy - k * h) * te.zeta_inverse;
   } else {
     // section C: h_dot = (kappa zeta + zeta_dot) w - zeta r + zeta e_ddot = -k h - theta^T S
     // on the nominal model
     const double bracket = -(kappa * te.zeta + te.zeta_dot) * te.w + te.zeta * te.r - k * h - fuzzy;
-    command = load + inertia / te.zeta * bracket;
+    command = load + inertia * te.zeta_inverse * bracket;
   }
 
   // eqs. (31)/(40): theta_dot = zeta (h S - rho theta)
@@ -102,11 +102,12 @@ AdaptiveFuzzyPpf::AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& ga
 
 ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
                                         State& s_dot) const noexcept {
-  // both envelopes at once: one exponential when they decay at the same rate
-  const PerformanceValuePair deltas = Evaluate(gains_.heave.delta, gains_.pitch.delta, y.t_s);
-  const TransformedError heave = TransformError(gains_.heave, deltas.first, y.x[kZs], y.x[kZsDot]);
-  const TransformedError pitch =
-      TransformError(gains_.pitch, deltas.second, y.x[kPitch], y.x[kPitchDot]);
+  // both envelopes at once (one exponential when they decay at the same rate), both
+  // transforms in lockstep
+  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, y.x[kZs],
+                                                  y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
+  const TransformedError& heave = te.first;
+  const TransformedError& pitch = te.second;
   const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
 
   // fuzzy inputs X_v = [x1, x2], X_psi = [x3, x4] (unscaled, as in the paper)

@@ -34,11 +34,7 @@ constexpr std::array<std::string_view, std::size_t{2} * AfppfFtc::kChannelStates
     "theta2_12", "theta2_13", "theta2_14", "theta2_15", "theta2_16", "theta2_17", "theta2_18",
     "theta2_19", "theta2_20", "theta2_21", "theta2_22", "theta2_23", "theta2_24", "theta2_25"};
 
-/// Gains of one channel.
-struct ChannelGains {
-  double k1, k2, barrier_weight, omega_o, fuzzy_rate, fuzzy_leakage, rate_scale, mu_rate, bias_rate,
-      mu_min;
-};
+using detail::FtcChannelConstants;
 
 struct ChannelLaw {
   double command{};  ///< F* (N or N m)
@@ -54,24 +50,24 @@ constexpr std::array<double, kAxisSets> kCentres{-1.0, -0.5, 0.0, 0.5, 1.0};
 constexpr double kWidthSq = 0.25;
 static_assert(kAxisSets * kAxisSets == AfppfFtc::kRules);
 
-/// One channel. `load` is SF (heave) or -M_s (pitch), `inertia` the nominal m or I, `v` the
-/// measured (unclamped) error rate. x points at the channel's kChannelStates values.
-ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env,
-                      const FuzzyRuleBase& rules, const std::optional<DiagonalRuleBase>& axis,
-                      const ChannelGains& g, double v, double load, double inertia, const double* x,
-                      double* x_dot) noexcept {
-  // 1. PPF backstepping core (Back-PPF, errata C)
-  const double rate = te.delta.delta_dot / te.delta.delta;
-  const double alpha = te.e * rate - g.k1 * te.z / te.zeta;
+/// One channel. `load` is SF (heave) or -M_s (pitch), `v` the measured (unclamped) error
+/// rate. x points at the channel's kChannelStates values.
+ChannelLaw FtcChannel(const TransformedError& te, const FuzzyRuleBase& rules,
+                      const std::optional<DiagonalRuleBase>& axis, const FtcChannelConstants& g,
+                      double v, double load, const double* x, double* x_dot) noexcept {
+  // 1. PPF backstepping core (Back-PPF, errata C; 1/zeta and delta_dot/delta come with te)
+  const double z_over_zeta = te.z * te.zeta_inverse;
+  const double alpha = te.e * te.rate - g.k1 * z_over_zeta;
   const double s = te.e_dot - alpha;
-  const double alpha_dot = te.r - g.k1 * (te.w - te.z * te.zeta_dot / (te.zeta * te.zeta));
+  const double alpha_dot = te.r - g.k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
   // V = z^2/2 + c_s s^2/2 with c_s = (zeta_inf/omega_b)^2: the cross term is zeta z/c_s
   const double a_ppf = alpha_dot - g.barrier_weight * te.zeta * te.z - g.k2 * s;
 
   // 3. fuzzy term on inputs normalised by the envelope: eta/beta and eta_dot/omega_x
-  const double beta = 0.5 * (env.beta_lower + env.beta_upper);
-  const std::array<double, 2> x_fuzzy{te.eta / beta, te.w / te.delta.delta / g.rate_scale};
+  const std::array<double, 2> x_fuzzy{te.eta * g.inv_beta, te.eta_dot * g.inv_rate_scale};
   std::array<double, AfppfFtc::kRules> basis{};
+  const double* theta = x + AfppfFtc::kTheta;
+  double fuzzy = 0.0;
   // NaN, infinite or huge inputs take the direct grid, whose uniform vector does not factorise
   const bool tame = std::abs(x_fuzzy[0]) <= 1e100 && std::abs(x_fuzzy[1]) <= 1e100;
   if (axis && tame) {
@@ -82,14 +78,21 @@ ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env
     EvaluateBasis(*axis, &x_fuzzy[0], first.data());
     EvaluateBasis(*axis, &x_fuzzy[1], second.data());
     for (std::size_t i = 0; i < kAxisSets; ++i) {
-      for (std::size_t j = 0; j < kAxisSets; ++j) basis[kAxisSets * i + j] = first[i] * second[j];
+      // theta^T S = sum_i S_i(a) (sum_j theta_5i+j S_j(b)): five short independent sums
+      // instead of one dependent chain of 25 additions
+      double row = 0.0;
+      for (std::size_t j = 0; j < kAxisSets; ++j) {
+        basis[kAxisSets * i + j] = first[i] * second[j];
+        row += theta[kAxisSets * i + j] * second[j];
+      }
+      fuzzy += first[i] * row;
     }
   } else {
     EvaluateBasis(rules, x_fuzzy.data(), basis.data());
+    for (int j = 0; j < AfppfFtc::kRules; ++j) {
+      fuzzy += theta[j] * basis[static_cast<std::size_t>(j)];
+    }
   }
-  const double* theta = x + AfppfFtc::kTheta;
-  double fuzzy = 0.0;
-  for (int j = 0; j < AfppfFtc::kRules; ++j) fuzzy += theta[j] * basis[static_cast<std::size_t>(j)];
 
   // 2. disturbance observer: d_hat = p + L v, p_dot = -L (d_hat + a_cmd), so that
   //    d_hat_dot = L (d - d_hat) with d = v_dot - a_cmd the lumped unknown acceleration
@@ -98,7 +101,7 @@ ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env
 
   // command: a_cmd = a_ppf - d_hat - f_hat, F_des = l + J a_cmd, F* = (F_des - phi_hat)/mu_hat
   const double a_cmd = a_ppf - d_hat - fuzzy;
-  const double f_des = load + inertia * a_cmd;
+  const double f_des = load + g.inertia * a_cmd;
   // the state holds mu_hat - 1 (0 at rest, so that every controller starts from a zero state)
   const double mu_hat = std::clamp(1.0 + x[AfppfFtc::kMuDev], g.mu_min, 1.0);
   const double phi_hat = x[AfppfFtc::kPhiHat];
@@ -106,13 +109,13 @@ ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env
   x_dot[AfppfFtc::kP] = observer ? -g.omega_o * (d_hat + a_cmd) : 0.0;
 
   // 4. effectiveness (projection onto [mu_min, 1]) and bias
-  double mu_rate = g.mu_rate * s * command / inertia;
+  double mu_rate = g.mu_rate * s * command * g.inv_inertia;
   const double mu_state = 1.0 + x[AfppfFtc::kMuDev];
   if ((mu_state <= g.mu_min && mu_rate < 0.0) || (mu_state >= 1.0 && mu_rate > 0.0)) {
     mu_rate = 0.0;
   }
   x_dot[AfppfFtc::kMuDev] = mu_rate;
-  x_dot[AfppfFtc::kPhiHat] = g.bias_rate * s / inertia;
+  x_dot[AfppfFtc::kPhiHat] = g.bias_rate * s * g.inv_inertia;
 
   // fuzzy adaptation theta_dot = gamma_f s S - sigma_f theta (sigma_f: leakage rate, 1/s)
   double* theta_dot = x_dot + AfppfFtc::kTheta;
@@ -128,6 +131,24 @@ ChannelLaw FtcChannel(const TransformedError& te, const PerformanceEnvelope& env
 double BarrierWeight(const PerformanceEnvelope& env, double omega_b) {
   const double zeta_inf = 1.0 / (0.5 * (env.beta_lower + env.beta_upper) * env.delta.delta_inf);
   return (omega_b / zeta_inf) * (omega_b / zeta_inf);
+}
+
+FtcChannelConstants MakeChannel(const PerformanceEnvelope& env, double omega_b, double fuzzy_rate,
+                                double mu_rate, double bias_rate, double inertia,
+                                const AfppfFtcGains& gains) {
+  return {.k1 = gains.k1_per_s,
+          .k2 = gains.k2_per_s,
+          .barrier_weight = BarrierWeight(env, omega_b),
+          .omega_o = gains.observer_bandwidth_per_s,
+          .fuzzy_rate = fuzzy_rate,
+          .fuzzy_leakage = gains.fuzzy_leakage_per_s,
+          .mu_rate = mu_rate,
+          .bias_rate = bias_rate,
+          .mu_min = gains.mu_min,
+          .inv_beta = 1.0 / (0.5 * (env.beta_lower + env.beta_upper)),
+          .inv_rate_scale = 1.0 / gains.fuzzy_rate_scale_per_s,
+          .inertia = inertia,
+          .inv_inertia = 1.0 / inertia};
 }
 
 FuzzyRuleBase FtcRuleBase() {
@@ -170,43 +191,28 @@ AfppfFtc::AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal)
           GridRuleBase(1, kCentres.data(), static_cast<int>(kCentres.size()), kWidthSq))) {
   Validate(gains_);
   Validate(nominal_);
+  heave_ =
+      MakeChannel(gains_.heave, gains_.barrier_rate_heave_per_s, gains_.fuzzy_rate_heave_per_s2,
+                  gains_.mu_rate_heave, gains_.bias_rate_heave, nominal_.sprung_mass_kg, gains_);
+  pitch_ = MakeChannel(gains_.pitch, gains_.barrier_rate_pitch_per_s,
+                       gains_.fuzzy_rate_pitch_per_s2, gains_.mu_rate_pitch, gains_.bias_rate_pitch,
+                       nominal_.pitch_inertia_kg_m2, gains_);
 }
 
 AfppfFtc::State AfppfFtc::InitialState() const noexcept { return {}; }
 
 ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s, State& s_dot) const noexcept {
-  // both envelopes at once: one exponential when they decay at the same rate
-  const PerformanceValuePair deltas = Evaluate(gains_.heave.delta, gains_.pitch.delta, y.t_s);
-  const TransformedError heave = TransformError(gains_.heave, deltas.first, y.x[kZs], y.x[kZsDot]);
-  const TransformedError pitch =
-      TransformError(gains_.pitch, deltas.second, y.x[kPitch], y.x[kPitchDot]);
+  // both envelopes at once (one exponential when they decay at the same rate), both
+  // transforms in lockstep
+  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, y.x[kZs],
+                                                  y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
+  const TransformedError& heave = te.first;
+  const TransformedError& pitch = te.second;
   const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
 
-  const ChannelGains g1{gains_.k1_per_s,
-                        gains_.k2_per_s,
-                        BarrierWeight(gains_.heave, gains_.barrier_rate_heave_per_s),
-                        gains_.observer_bandwidth_per_s,
-                        gains_.fuzzy_rate_heave_per_s2,
-                        gains_.fuzzy_leakage_per_s,
-                        gains_.fuzzy_rate_scale_per_s,
-                        gains_.mu_rate_heave,
-                        gains_.bias_rate_heave,
-                        gains_.mu_min};
-  const ChannelGains g2{gains_.k1_per_s,
-                        gains_.k2_per_s,
-                        BarrierWeight(gains_.pitch, gains_.barrier_rate_pitch_per_s),
-                        gains_.observer_bandwidth_per_s,
-                        gains_.fuzzy_rate_pitch_per_s2,
-                        gains_.fuzzy_leakage_per_s,
-                        gains_.fuzzy_rate_scale_per_s,
-                        gains_.mu_rate_pitch,
-                        gains_.bias_rate_pitch,
-                        gains_.mu_min};
   const ChannelLaw law1 =
-      FtcChannel(heave, gains_.heave, rules_, axis_, g1, y.x[kZsDot], loads.heave_N,
-                 nominal_.sprung_mass_kg, s.data(), s_dot.data());
-  const ChannelLaw law2 = FtcChannel(pitch, gains_.pitch, rules_, axis_, g2, y.x[kPitchDot],
-                                     -loads.pitch_Nm, nominal_.pitch_inertia_kg_m2,
+      FtcChannel(heave, rules_, axis_, heave_, y.x[kZsDot], loads.heave_N, s.data(), s_dot.data());
+  const ChannelLaw law2 = FtcChannel(pitch, rules_, axis_, pitch_, y.x[kPitchDot], -loads.pitch_Nm,
                                      s.data() + kChannelStates, s_dot.data() + kChannelStates);
 
   ControlOutput out;

@@ -24,11 +24,12 @@ struct ChannelLaw {
 
 ChannelLaw BackPpfChannel(const TransformedError& te, double k1, double k2) noexcept {
   // alpha = e delta_dot/delta - k1 z/zeta gives z_dot = zeta w = -k1 z + zeta s
-  const double rate = te.delta.delta_dot / te.delta.delta;
-  const double alpha = te.e * rate - k1 * te.z / te.zeta;
+  // (1/zeta and delta_dot/delta come with the transform: no division here)
+  const double z_over_zeta = te.z * te.zeta_inverse;
+  const double alpha = te.e * te.rate - k1 * z_over_zeta;
   const double s = te.e_dot - alpha;
   // alpha_dot = r - k1 d/dt(z/zeta) = r - k1 (w - z zeta_dot/zeta^2)
-  const double alpha_dot = te.r - k1 * (te.w - te.z * te.zeta_dot / (te.zeta * te.zeta));
+  const double alpha_dot = te.r - k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
   // V = (z^2 + s^2)/2: V_dot = -k1 z^2 + s (zeta z + e_ddot - alpha_dot) = -k1 z^2 - k2 s^2
   return {.e_ddot = alpha_dot - te.zeta * te.z - k2 * s, .s = s, .v = 0.5 * (te.z * te.z + s * s)};
 }
@@ -49,11 +50,12 @@ BacksteppingPpf::BacksteppingPpf(const BacksteppingPpfGains& gains, const HalfCa
 }
 
 ControlOutput BacksteppingPpf::Compute(const Measurement& y, const State&, State&) const noexcept {
-  // both envelopes at once: one exponential when they decay at the same rate
-  const PerformanceValuePair deltas = Evaluate(gains_.heave.delta, gains_.pitch.delta, y.t_s);
-  const TransformedError heave = TransformError(gains_.heave, deltas.first, y.x[kZs], y.x[kZsDot]);
-  const TransformedError pitch =
-      TransformError(gains_.pitch, deltas.second, y.x[kPitch], y.x[kPitchDot]);
+  // both envelopes at once (one exponential when they decay at the same rate), both
+  // transforms in lockstep
+  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, y.x[kZs],
+                                                  y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
+  const TransformedError& heave = te.first;
+  const TransformedError& pitch = te.second;
   const ChannelLaw law1 = BackPpfChannel(heave, gains_.k1_per_s, gains_.k2_per_s);
   const ChannelLaw law2 = BackPpfChannel(pitch, gains_.k1_per_s, gains_.k2_per_s);
   const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);

@@ -135,6 +135,62 @@ TEST(FuzzyRecurrenceTest, NonFiniteAndHugeInputsBehaveLikeTheDirectBasis) {
   EXPECT_EQ(s[5], 0.0);  // entries past num_rules are left untouched
 }
 
+TEST(FuzzyRecurrenceTest, OneExponentialAlsoWhenTheRatioStepUnderflows) {
+  // narrow sets: 2 h^2 W = 2000, ratio_step = exp(-2000) = 0, so the second first-ratio takes
+  // its own exponential instead of ratio_step / smaller
+  const double centres[5] = {-2.0, -1.0, 0.0, 1.0, 2.0};
+  const FuzzyRuleBase grid = GridRuleBase(1, centres, 5, 1e-3);
+  const DiagonalRuleBase diagonal = MakeDiagonalRuleBase(grid).value();
+  ASSERT_EQ(diagonal.ratio_step, 0.0);
+  for (double x = -3.0; x <= 3.0; x += 0.013) {
+    EXPECT_LE(BasisDifference(grid, diagonal, &x), 1e-14) << x;
+  }
+}
+
+TEST(ErrorTransformSpeedTest, PairIsBitForBitEachChannel) {
+  // TransformErrors in lockstep against TransformError of each channel, inside, on and beyond
+  // the clamp, at NaN and infinite errors, with unequal envelopes and decay rates
+  const PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.7, 0.999};
+  const PerformanceEnvelope pitch{{0.3, 0.03, 0.7}, 0.5, 1.3, 0.99};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<double> errors{0.0, 1e-12, -3e-4, 0.004, -0.05, 0.2, -1.0, nan, inf, -inf};
+  const auto same = [](const TransformedError& a, const TransformedError& b) {
+    EXPECT_EQ(a.e, b.e);
+    EXPECT_EQ(a.e_dot, b.e_dot);
+    EXPECT_EQ(a.eta, b.eta);
+    EXPECT_EQ(a.z, b.z);
+    EXPECT_EQ(a.zeta, b.zeta);
+    EXPECT_EQ(a.zeta_dot, b.zeta_dot);
+    EXPECT_EQ(a.w, b.w);
+    EXPECT_EQ(a.r, b.r);
+    EXPECT_EQ(a.zeta_inverse, b.zeta_inverse);
+    EXPECT_EQ(a.rate, b.rate);
+    EXPECT_EQ(a.eta_dot, b.eta_dot);
+    EXPECT_EQ(a.clamped, b.clamped);
+  };
+  for (const double t : {0.0, 0.9, 6.0}) {
+    for (std::size_t i = 0; i < errors.size(); ++i) {
+      const double e1 = errors[i];
+      const double e2 = errors[errors.size() - 1 - i];
+      const TransformedErrorPair pair = TransformErrors(heave, pitch, t, e1, 0.3, e2, -0.7);
+      same(pair.first, TransformError(heave, t, e1, 0.3));
+      same(pair.second, TransformError(pitch, t, e2, -0.7));
+      // the by-products are what the laws used to divide for
+      for (const TransformedError* te : {&pair.first, &pair.second}) {
+        EXPECT_TRUE(std::isfinite(te->z) && std::isfinite(te->zeta_dot) && std::isfinite(te->r));
+        EXPECT_NEAR(te->zeta_inverse * te->zeta, 1.0, 1e-15);
+        EXPECT_NEAR(te->rate, te->delta.delta_dot / te->delta.delta, 5e-16 * std::abs(te->rate));
+        EXPECT_NEAR(te->eta_dot, te->w / te->delta.delta, 5e-16 * std::abs(te->eta_dot));
+        if (te->clamped) {
+          EXPECT_EQ(te->w, 0.0);
+          EXPECT_EQ(te->eta_dot, 0.0);
+        }
+      }
+    }
+  }
+}
+
 TEST(ErrorTransformSpeedTest, OneLog1pEqualsTheTwoLog1pForm) {
   const PerformanceEnvelope env{{0.058, 0.006, 1.2}, 0.98, 0.7, 0.999};
   const double t = 0.8;

@@ -70,7 +70,7 @@ class AdaptiveFuzzyPpf {
   AdaptiveFuzzyPpfGains gains_;
   HalfCarParams nominal_;
   FuzzyRuleBase rules_;
-  /// rules_ in diagonal form (always present for PaperRuleBase): 2 exponentials per basis
+  /// rules_ in diagonal form (always present for PaperRuleBase): 1 exponential per basis
   std::optional<DiagonalRuleBase> diagonal_;
 };
 

@@ -66,6 +66,21 @@ struct AfppfFtcGains {
 /// (the poles stay physically sensible) and both envelopes are valid.
 void Validate(const AfppfFtcGains& gains);
 
+namespace detail {
+/// One channel's gains of AfppfFtc and the constants derived from them, once at construction,
+/// so that a control step divides only by what changes (1/c_s, 1/beta, 1/omega_x and 1/J are
+/// fixed).
+struct FtcChannelConstants {
+  double k1{}, k2{};
+  double barrier_weight{};  ///< 1/c_s = (omega_b/zeta_inf)^2
+  double omega_o{}, fuzzy_rate{}, fuzzy_leakage{}, mu_rate{}, bias_rate{}, mu_min{};
+  double inv_beta{};        ///< 2/(b_l + b_u): the first fuzzy input is eta/beta
+  double inv_rate_scale{};  ///< 1/omega_x: the second is eta_dot/omega_x
+  double inertia{};         ///< nominal m or I
+  double inv_inertia{};
+};
+}  // namespace detail
+
 class AfppfFtc {
  public:
   static constexpr int kRules = 25;  ///< 5 x 5 grid per channel
@@ -94,8 +109,11 @@ class AfppfFtc {
   HalfCarParams nominal_;
   FuzzyRuleBase rules_;
   /// The grid is the product of one 5-set axis per input: S = S_axis(x1) (x) S_axis(x2), each
-  /// factor by the diagonal recurrence (4 exponentials per channel instead of 25).
+  /// factor by the diagonal recurrence (2 exponentials per channel instead of 25).
   std::optional<DiagonalRuleBase> axis_;
+
+  detail::FtcChannelConstants heave_;
+  detail::FtcChannelConstants pitch_;
 };
 
 }  // namespace suspsim
