@@ -52,7 +52,9 @@ detail::SinCosValue PhaseSinCos(double phase_rad) noexcept {
 }
 
 /// The sine road given sin and cos of its rear phase.
-RoadInput EvaluateSine(const SineRoad& road, detail::SinCosValue phase, double t_s) noexcept {
+[[gnu::always_inline]] inline RoadInput EvaluateSine(const SineRoad& road,
+                                                     detail::SinCosValue phase,
+                                                     double t_s) noexcept {
   // Reduce the phase to one period before the trigonometry, so that long runs keep full
   // accuracy; the reduced phase in cycles goes to the quadrant-reducing kernel (fast_sincos.h).
   const double cycles = road.frequency_Hz * t_s;

@@ -23,6 +23,23 @@ inline constexpr std::size_t kNumActuatorStates = 2;  // lagged F_uf, F_ur (N)
 constexpr double kMaxLoggedSamples = 1e7;
 constexpr long long kReservedSamples = 1 << 20;
 
+/// odeint's step adjuster without its two `pow` calls for a step at the maximum already: an
+/// accepted step's next size is min(dt * factor, max_dt), where factor > 1 whenever it grows
+/// (error < 0.5: factor >= 0.9 * 0.5^(-1/5)), and dt otherwise; at dt == max_dt both are
+/// max_dt, exactly what this returns. (The paper's runs are at the 1 ms maximum nearly always.)
+class MaxStepAwareAdjuster : public odeint::default_step_adjuster<double, double> {
+ public:
+  explicit MaxStepAwareAdjuster(double max_dt)
+      : odeint::default_step_adjuster<double, double>(max_dt), max_dt_(max_dt) {}
+  double increase_step(double dt, double error, int stepper_order) const {
+    if (dt == max_dt_) return dt;
+    return odeint::default_step_adjuster<double, double>::increase_step(dt, error, stepper_order);
+  }
+
+ private:
+  double max_dt_;  // the base's get_max_dt() is not const
+};
+
 /// What a sampled-data controller holds between its instants (zero-order hold).
 template <class C>
 struct HeldControl {
@@ -97,12 +114,20 @@ class ClosedLoop {
     WheelForces wheels{};
     if constexpr (kActuated) {
       const ActuatorConfig& act = plant_.actuators;
-      // eq. (4) on the virtual channels, the split of eq. (42), saturation, the actuator lag,
-      // then faults on the physical actuators; what reaches the body is recombined by eq. (2).
+      // The controller's allocation, eq. (42) with the axle distances it knows (nominal); the
+      // virtual-channel faults of eq. (4) act on what the actuators realise on the true body,
+      // F = mu F_realised + phi, and are split back in the true geometry; then saturation, the
+      // actuator lag and faults on the physical actuators; what reaches the body is recombined
+      // by eq. (2) with the true distances (the plant's own CalcDerivatives does the same).
       const double c = plant_.truth.cg_to_front_axle_m;
       const double d = plant_.truth.cg_to_rear_axle_m;
-      const VirtualForces faulted = ApplyVirtualFaults(regime, control.command);
-      const WheelForces wheel_commands = SplitForces(faulted, c, d);
+      const HalfCarParams& nominal = controller_.nominal();
+      WheelForces wheel_commands =
+          SplitForces(control.command, nominal.cg_to_front_axle_m, nominal.cg_to_rear_axle_m);
+      if (regime.heave.active || regime.pitch.active) {
+        wheel_commands =
+            SplitForces(ApplyVirtualFaults(regime, CombineForces(wheel_commands, c, d)), c, d);
+      }
       WheelForces delivered{SaturateForce(act, wheel_commands.front_N),
                             SaturateForce(act, wheel_commands.rear_N)};
       if (act.has_lag()) {
@@ -248,9 +273,15 @@ class Run {
       } else if (config_.log_period_s >= config_.max_step_s) {
         // Steps no longer than the log period can land on every log time at no extra cost:
         // the sample is then the step's end and its last stage (FSAL) is reused.
-        auto controlled =
-            odeint::make_controlled(config_.absolute_tolerance, config_.relative_tolerance,
-                                    config_.max_step_s, odeint::runge_kutta_dopri5<State>());
+        using Dopri = odeint::runge_kutta_dopri5<State>;
+        using ErrorChecker = odeint::default_error_checker<double, typename Dopri::algebra_type,
+                                                           typename Dopri::operations_type>;
+        // what make_controlled(atol, rtol, max_step, Dopri()) builds, with the adjuster above
+        odeint::controlled_runge_kutta<Dopri, ErrorChecker, MaxStepAwareAdjuster,
+                                       odeint::initially_resizer,
+                                       odeint::explicit_error_stepper_fsal_tag>
+            controlled(ErrorChecker(config_.absolute_tolerance, config_.relative_tolerance),
+                       MaxStepAwareAdjuster(config_.max_step_s), Dopri());
         Integrate(xs, [this, &controlled](State& x, double ta, double tb) {
           return AdvanceDopriOntoLogTimes(controlled, x, ta, tb);
         });

@@ -26,7 +26,8 @@ struct ActuatorConfig {
 void Validate(const ActuatorConfig& actuators);
 
 /// Saturates a command: clamp to +/- max_force_N when a limit is set.
-inline double SaturateForce(const ActuatorConfig& a, double command_N) noexcept {
+[[gnu::always_inline]] inline double SaturateForce(const ActuatorConfig& a,
+                                                   double command_N) noexcept {
   if (a.max_force_N <= 0.0) return command_N;
   return std::clamp(command_N, -a.max_force_N, a.max_force_N);
 }

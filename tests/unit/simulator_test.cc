@@ -144,42 +144,57 @@ TEST(SimulatorTest, ApplyFaultActsExactlyInsideHalfOpenWindow) {
 
 bool InWindow(double t) { return t >= 5.0 && t < 10.0; }
 
-TEST(SimulatorTest, VirtualFaultWindowAppliesExactlyInSimulation) {
-  Scenario s = Paper(ControllerKind::kBackstepping, 10.5);
-  ASSERT_EQ(s.faults.heave.size(), 1U);
-  const SimulationResult r = Simulate(s);
-  ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const double c = s.truth.cg_to_front_axle_m;
-  const double d = s.truth.cg_to_rear_axle_m;
-  bool saw_start = false;
-  bool saw_end = false;
-  int inside = 0;
-  for (const Sample& x : r.trajectory.samples) {
-    saw_start |= x.t_s == 5.0;
-    saw_end |= x.t_s == 10.0;
-    const VirtualForces& cmd = x.commanded;
-    const double tol_v = 1e-9 * std::max(1.0, std::abs(cmd.heave_N));
-    const double tol_p = 1e-9 * std::max(1.0, std::abs(cmd.pitch_Nm));
-    if (InWindow(x.t_s)) {
-      ++inside;
-      ASSERT_NEAR(x.applied.heave_N, 0.6 * cmd.heave_N + 300.0, tol_v) << "t = " << x.t_s;
-      ASSERT_NEAR(x.applied.pitch_Nm, 0.6 * cmd.pitch_Nm + 100.0, tol_p) << "t = " << x.t_s;
-    } else {
-      ASSERT_NEAR(x.applied.heave_N, cmd.heave_N, tol_v) << "t = " << x.t_s;
-      ASSERT_NEAR(x.applied.pitch_Nm, cmd.pitch_Nm, tol_p) << "t = " << x.t_s;
+// Eq. (42) is the controller's allocation: it splits its command with the axle distances it
+// knows (nominal), while the body recombines the wheel forces with the true ones. The virtual
+// faults of eq. (4) act, inside the half-open window [5, 10), on the virtual forces the
+// actuators realise on the true body: exactly mu F* + phi when the geometry is the nominal one.
+TEST(SimulatorTest, VirtualFaultActsOnTheRealisedForcesOfTheNominalSplit) {
+  for (const double true_c_m : {1.2, 1.35}) {  // the nominal geometry, then the cg 15 cm back
+    Scenario s = Paper(ControllerKind::kBacksteppingPpf, 10.5);
+    s.truth.cg_to_front_axle_m = true_c_m;
+    s.truth.cg_to_rear_axle_m = 2.7 - true_c_m;
+    const SimulationResult r = Simulate(s);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    const double c = s.truth.cg_to_front_axle_m;
+    const double d = s.truth.cg_to_rear_axle_m;
+    int inside = 0;
+    bool saw_start = false;
+    bool saw_end = false;
+    for (const Sample& x : r.trajectory.samples) {
+      saw_start |= x.t_s == 5.0;
+      saw_end |= x.t_s == 10.0;
+      const WheelForces nominal_split =
+          SplitForces(x.commanded, s.nominal.cg_to_front_axle_m, s.nominal.cg_to_rear_axle_m);
+      const VirtualForces realised = CombineForces(nominal_split, c, d);
+      const double tol =
+          1e-9 * std::max(1.0, std::abs(x.commanded.heave_N) + std::abs(x.commanded.pitch_Nm));
+      if (InWindow(x.t_s)) {
+        ++inside;
+        ASSERT_NEAR(x.applied.heave_N, 0.6 * realised.heave_N + 300.0, tol) << "t = " << x.t_s;
+        ASSERT_NEAR(x.applied.pitch_Nm, 0.6 * realised.pitch_Nm + 100.0, tol) << "t = " << x.t_s;
+      } else {
+        ASSERT_NEAR(x.wheel_commands.front_N, nominal_split.front_N, tol) << "t = " << x.t_s;
+        ASSERT_NEAR(x.wheel_commands.rear_N, nominal_split.rear_N, tol) << "t = " << x.t_s;
+        ASSERT_NEAR(x.applied.heave_N, realised.heave_N, tol) << "t = " << x.t_s;
+      }
+      // what the body gets is the wheel forces recombined with the true distances
+      const VirtualForces on_body = CombineForces(x.wheels, c, d);
+      ASSERT_NEAR(x.applied.heave_N, on_body.heave_N, tol);
+      ASSERT_NEAR(x.applied.pitch_Nm, on_body.pitch_Nm, tol);
     }
-    // The physical actuators realise the applied (post-fault) channels through eq. (42).
-    const WheelForces split = SplitForces(x.applied, c, d);
-    ASSERT_NEAR(x.wheels.front_N, split.front_N, 1e-9 * std::max(1.0, std::abs(split.front_N)));
-    ASSERT_NEAR(x.wheels.rear_N, split.rear_N, 1e-9 * std::max(1.0, std::abs(split.rear_N)));
+    EXPECT_TRUE(saw_start);
+    EXPECT_TRUE(saw_end);
+    EXPECT_EQ(inside, 5000);  // t = 5.000, 5.001, ..., 9.999
+    // The fault is not a no-op: the bias is visible in the applied force.
+    const Sample& at5 = r.trajectory.samples[5000];
+    ASSERT_EQ(at5.t_s, 5.0);
+    EXPECT_GT(std::abs(at5.applied.heave_N - at5.commanded.heave_N), 1.0);
+    if (true_c_m != s.nominal.cg_to_front_axle_m) {
+      // the geometry matters: the nominal and the true split differ by far more than rounding
+      const Sample& x = r.trajectory.samples[1000];
+      EXPECT_GT(std::abs(SplitForces(x.commanded, c, d).front_N - x.wheel_commands.front_N), 1.0);
+    }
   }
-  EXPECT_TRUE(saw_start);
-  EXPECT_TRUE(saw_end);
-  EXPECT_EQ(inside, 5000);  // t = 5.000, 5.001, ..., 9.999
-  // The fault is not a no-op: the bias is visible in the applied force.
-  const Sample& at5 = r.trajectory.samples[5000];
-  ASSERT_EQ(at5.t_s, 5.0);
-  EXPECT_GT(std::abs(at5.applied.heave_N - at5.commanded.heave_N), 1.0);
 }
 
 TEST(SimulatorTest, PhysicalFrontFaultAppliesExactlyInSimulation) {

@@ -63,6 +63,9 @@ class AdaptiveFuzzyPpf {
   /// X_v = [x1, x2], X_psi = [x3, x4] (unscaled, errata E8), with PaperRuleBase(2).
   ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
   std::span<const std::string_view> SignalNames() const noexcept;
+  /// The nominal parameters it was built from; the simulator splits its command by their
+  /// axle distances (eq. 42 is the controller's allocation).
+  const HalfCarParams& nominal() const noexcept { return nominal_; }
   std::span<const std::string_view> StateNames() const noexcept;
 
  private:

@@ -102,6 +102,9 @@ class AfppfFtc {
   ///   fuzzy1_m_per_s2, fuzzy2_rad_per_s2   theta^T S(X)
   ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
   std::span<const std::string_view> SignalNames() const noexcept;
+  /// The nominal parameters it was built from; the simulator splits its command by their
+  /// axle distances (eq. 42 is the controller's allocation).
+  const HalfCarParams& nominal() const noexcept { return nominal_; }
   std::span<const std::string_view> StateNames() const noexcept;
 
  private:

@@ -38,6 +38,9 @@ class BacksteppingPpf {
   /// e delta_dot/delta (eta_dot = 0), so the law no longer sees the measured error rate.
   ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
   std::span<const std::string_view> SignalNames() const noexcept;
+  /// The nominal parameters it was built from; the simulator splits its command by their
+  /// axle distances (eq. 42 is the controller's allocation).
+  const HalfCarParams& nominal() const noexcept { return nominal_; }
   std::span<const std::string_view> StateNames() const noexcept { return {}; }
 
  private:
