@@ -25,8 +25,8 @@ void AddRunOptions(CLI::App& cmd, RunOptions& o) {
       ->capture_default_str()
       ->excludes(file);
   cmd.add_option("--controller", o.controller,
-                 "passive | backstepping | back-ppf | afppf-printed | afppf "
-                 "(default: the scenario's)");
+                 "passive | backstepping | back-ppf | afppf-printed | afppf | afppf-ftc "
+                 "(default: the scenario's; `suspsim list controllers`)");
   cmd.add_option("--fault", o.fault,
                  "on: the scenario's fault schedule; off: no fault; scenario: as the scenario says")
       ->check(CLI::IsMember({"on", "off", "scenario"}))
