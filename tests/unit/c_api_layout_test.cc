@@ -4,12 +4,13 @@
 // swap values silently. This reads the header and holds both sides to the same names in the same
 // order.
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,28 @@ std::vector<std::string> KeysOf() {
   return lister.keys;
 }
 
+/// The name of a declaration line `TYPE NAME;` (leading spaces, anything after the ';'
+/// ignored), or "" for any other line. (No std::regex: g++ 12 warns inside <regex> under -O1
+/// with the sanitizers, and the warnings are errors.)
+std::string DeclaredName(const std::string& line) {
+  const auto is_word = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  };
+  const auto is_space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  std::size_t i = 0;
+  while (i < line.size() && is_space(line[i])) ++i;
+  const std::size_t type_begin = i;
+  while (i < line.size() && is_word(line[i])) ++i;
+  if (i == type_begin || i == line.size() || !is_space(line[i])) return "";
+  while (i < line.size() && is_space(line[i])) ++i;
+  const std::size_t name_begin = i;
+  while (i < line.size() && is_word(line[i])) ++i;
+  const std::size_t name_end = i;
+  while (i < line.size() && is_space(line[i])) ++i;
+  if (name_end == name_begin || i == line.size() || line[i] != ';') return "";
+  return line.substr(name_begin, name_end - name_begin);
+}
+
 /// The field names of `typedef struct NAME { ... } NAME;` in controller_c.h, in order.
 std::vector<std::string> CFields(const std::string& header, const std::string& name) {
   const std::string open = "typedef struct " + name + " {";
@@ -50,11 +73,9 @@ std::vector<std::string> CFields(const std::string& header, const std::string& n
   const std::size_t end = header.find("} " + name + ";", begin);
   if (end == std::string::npos) return {};
   std::istringstream body(header.substr(begin + open.size(), end - begin - open.size()));
-  const std::regex field(R"(^\s*\w+\s+(\w+)\s*;)");
   std::vector<std::string> names;
   for (std::string line; std::getline(body, line);) {
-    std::smatch m;
-    if (std::regex_search(line, m, field)) names.push_back(m[1]);
+    if (std::string field = DeclaredName(line); !field.empty()) names.push_back(std::move(field));
   }
   return names;
 }
