@@ -72,14 +72,22 @@ void BM_PaperRun(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PaperRun)
-    ->Args({static_cast<int>(ControllerKind::kPassive), static_cast<int>(IntegratorKind::kDormandPrince45), 1})
-    ->Args({static_cast<int>(ControllerKind::kPassive), static_cast<int>(IntegratorKind::kDormandPrince45), 0})
-    ->Args({static_cast<int>(ControllerKind::kPassive), static_cast<int>(IntegratorKind::kRungeKutta4), 1})
-    ->Args({static_cast<int>(ControllerKind::kPassive), static_cast<int>(IntegratorKind::kRungeKutta4), 0})
-    ->Args({static_cast<int>(ControllerKind::kBacksteppingPpf), static_cast<int>(IntegratorKind::kDormandPrince45), 1})
-    ->Args({static_cast<int>(ControllerKind::kBacksteppingPpf), static_cast<int>(IntegratorKind::kDormandPrince45), 0})
-    ->Args({static_cast<int>(ControllerKind::kAfppf), static_cast<int>(IntegratorKind::kDormandPrince45), 1})
-    ->Args({static_cast<int>(ControllerKind::kAfppf), static_cast<int>(IntegratorKind::kDormandPrince45), 0})
+    ->Args({static_cast<int>(ControllerKind::kPassive),
+            static_cast<int>(IntegratorKind::kDormandPrince45), 1})
+    ->Args({static_cast<int>(ControllerKind::kPassive),
+            static_cast<int>(IntegratorKind::kDormandPrince45), 0})
+    ->Args({static_cast<int>(ControllerKind::kPassive),
+            static_cast<int>(IntegratorKind::kRungeKutta4), 1})
+    ->Args({static_cast<int>(ControllerKind::kPassive),
+            static_cast<int>(IntegratorKind::kRungeKutta4), 0})
+    ->Args({static_cast<int>(ControllerKind::kBacksteppingPpf),
+            static_cast<int>(IntegratorKind::kDormandPrince45), 1})
+    ->Args({static_cast<int>(ControllerKind::kBacksteppingPpf),
+            static_cast<int>(IntegratorKind::kDormandPrince45), 0})
+    ->Args({static_cast<int>(ControllerKind::kAfppf),
+            static_cast<int>(IntegratorKind::kDormandPrince45), 1})
+    ->Args({static_cast<int>(ControllerKind::kAfppf),
+            static_cast<int>(IntegratorKind::kDormandPrince45), 0})
     ->Unit(benchmark::kMillisecond);
 
 /// The paper's four metric windows of one back-ppf run: one window at a time (the comfort
