@@ -282,6 +282,42 @@ TEST(BacksteppingPpfTest, LyapunovDerivativeIdentityAtRandomStates) {
   }
 }
 
+TEST(BacksteppingPpfTest, BothChannelsInLockstepAreTheScalarLawBitForBit) {
+  // the control step runs the transform and the law of both channels as the two lanes of SSE2
+  // registers; each lane must give exactly the scalar law on TransformError (errata C)
+  Uniform u(7);
+  const BacksteppingPpfGains gains;
+  const BacksteppingPpf law(gains, kNominal);
+  const double k1 = gains.k1_per_s;
+  const double k2 = gains.k2_per_s;
+  int clamped = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double t = 0.25 * trial;
+    HalfCarState x = RandomStateInside(u, t);
+    if (trial % 4 == 1) x[kZs] *= 2.0;      // some beyond the heave clamp
+    if (trial % 4 == 2) x[kPitch] *= -3.0;  // some beyond the pitch clamp
+    const ControlOutput out = ComputeAt(law, t, x);
+    clamped += out.clamped_heave || out.clamped_pitch ? 1 : 0;
+    const auto e_ddot = [&](const PerformanceEnvelope& env, double e, double e_dot) {
+      const TransformedError te = TransformError(env, t, e, e_dot);
+      const double z_over_zeta = te.z * te.zeta_inverse;
+      const double alpha = te.e * te.rate - k1 * z_over_zeta;
+      const double s = te.e_dot - alpha;
+      const double alpha_dot = te.r - k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
+      return alpha_dot - te.zeta * te.z - k2 * s;
+    };
+    const BodyLoads loads = CalcSuspensionBodyLoads(kNominal, x);
+    EXPECT_EQ(out.command.heave_N,
+              loads.heave_N + kNominal.sprung_mass_kg * e_ddot(gains.heave, x[kZs], x[kZsDot]))
+        << "t = " << t;
+    EXPECT_EQ(out.command.pitch_Nm,
+              -loads.pitch_Nm +
+                  kNominal.pitch_inertia_kg_m2 * e_ddot(gains.pitch, x[kPitch], x[kPitchDot]))
+        << "t = " << t;
+  }
+  EXPECT_GE(clamped, 10);  // the clamp branch was exercised
+}
+
 TEST(BacksteppingPpfTest, LinearisedStiffnessIsK1K2PlusZetaSquared) {
   // errata C: about e = 0, e'' + (k1 + k2) e' + (k1 k2 + zeta^2) e = 0, zeta = 1/(beta delta)
   const BacksteppingPpf law(BacksteppingPpfGains{}, kNominal);
