@@ -249,11 +249,14 @@ PreparedRoad::PreparedRoad(const RoadProfile& road) noexcept : road_(&road) {
   if (const auto* sine = std::get_if<SineRoad>(&road)) {
     kind_ = Kind::kSine;
     const detail::SinCosValue phase = PhaseSinCos(sine->rear_phase_rad);
-    constants_ = {phase.sin, phase.cos, 0.0};
+    phase_sin_ = phase.sin;
+    phase_cos_ = phase.cos;
   } else if (const auto* bump = std::get_if<BumpRoad>(&road)) {
     kind_ = Kind::kBump;
     const BumpTiming timing = TimingOf(*bump);
-    constants_ = {timing.duration_s, timing.omega_rad_per_s, timing.delay_s};
+    bump_duration_s_ = timing.duration_s;
+    bump_rate_rad_per_s_ = timing.omega_rad_per_s;
+    bump_delay_s_ = timing.delay_s;
   } else if (std::holds_alternative<SampledRoad>(road)) {
     kind_ = Kind::kSampled;
   }
@@ -262,10 +265,10 @@ PreparedRoad::PreparedRoad(const RoadProfile& road) noexcept : road_(&road) {
 RoadInput PreparedRoad::Evaluate(double t_s) const noexcept {
   switch (kind_) {
     case Kind::kSine:
-      return EvaluateSine(*std::get_if<SineRoad>(road_), {constants_[0], constants_[1]}, t_s);
+      return EvaluateSine(*std::get_if<SineRoad>(road_), {phase_sin_, phase_cos_}, t_s);
     case Kind::kBump:
       return EvaluateBump(*std::get_if<BumpRoad>(road_),
-                          {constants_[0], constants_[1], constants_[2]}, t_s);
+                          {bump_duration_s_, bump_rate_rad_per_s_, bump_delay_s_}, t_s);
     case Kind::kSampled: return EvaluateSampled(*std::get_if<SampledRoad>(road_), t_s);
     case Kind::kFlat: break;
   }

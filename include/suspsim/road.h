@@ -3,7 +3,6 @@
 /// Road profiles under the two wheels. Each profile is prepared once and then evaluated as a
 /// pure function of time, giving heights and exact vertical velocities.
 
-#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -80,7 +79,13 @@ class PreparedRoad {
   enum class Kind { kFlat, kSine, kBump, kSampled };
   const RoadProfile* road_;
   Kind kind_{Kind::kFlat};
-  std::array<double, 3> constants_{};  ///< sine: sin, cos of the phase; bump: duration, rate, delay
+  // sine: the sine and cosine of the rear wheel's phase
+  double phase_sin_{};
+  double phase_cos_{};
+  // bump: its duration L/V (s), angular rate 2 pi/duration (rad/s), the rear wheel's delay (s)
+  double bump_duration_s_{};
+  double bump_rate_rad_per_s_{};
+  double bump_delay_s_{};
 };
 
 /// Height (m) and slope dh/dx (m/m) of a SampledRoad's spline at distance x_m, with the same
