@@ -263,6 +263,34 @@ class Run {
     result_.trajectory.signal_names.assign(names.begin(), names.end());
   }
 
+  /// Dormand-Prince 5(4) with error control (odeint), steps at most max_step_s.
+  void IntegrateDopri(State& xs) {
+    using Dopri = odeint::runge_kutta_dopri5<State>;
+    using ErrorChecker = odeint::default_error_checker<double, typename Dopri::algebra_type,
+                                                       typename Dopri::operations_type>;
+    using Controlled = odeint::controlled_runge_kutta<Dopri, ErrorChecker, MaxStepAwareAdjuster,
+                                                      odeint::initially_resizer,
+                                                      odeint::explicit_error_stepper_fsal_tag>;
+    // what make_controlled(atol, rtol, max_step, Dopri()) builds, with the adjuster above
+    Controlled controlled(ErrorChecker(config_.absolute_tolerance, config_.relative_tolerance),
+                          MaxStepAwareAdjuster(config_.max_step_s), Dopri());
+    if (config_.log_period_s >= config_.max_step_s) {
+      // Steps no longer than the log period can land on every log time at no extra cost:
+      // the sample is then the step's end and its last stage (FSAL) is reused.
+      Integrate(xs, [this, &controlled](State& x, double ta, double tb) {
+        return AdvanceDopriOntoLogTimes(controlled, x, ta, tb);
+      });
+    } else {
+      // Several samples per step: interpolate them from the dense output (what
+      // make_dense_output(atol, rtol, max_step, Dopri()) builds, with the same adjuster).
+      odeint::dense_output_runge_kutta<Controlled, odeint::explicit_controlled_stepper_fsal_tag>
+          dense(controlled);
+      Integrate(xs, [this, &dense](State& x, double ta, double tb) {
+        return AdvanceDopriDense(dense, x, ta, tb);
+      });
+    }
+  }
+
   SimulationResult Execute(const HalfCarState& x0, const typename C::State& c0) {
     State xs{};
     std::copy(x0.begin(), x0.end(), xs.begin());
@@ -270,29 +298,8 @@ class Run {
     try {
       if (config_.integrator == IntegratorKind::kRungeKutta4) {
         Integrate(xs, [this](State& x, double ta, double tb) { return AdvanceRk4(x, ta, tb); });
-      } else if (config_.log_period_s >= config_.max_step_s) {
-        // Steps no longer than the log period can land on every log time at no extra cost:
-        // the sample is then the step's end and its last stage (FSAL) is reused.
-        using Dopri = odeint::runge_kutta_dopri5<State>;
-        using ErrorChecker = odeint::default_error_checker<double, typename Dopri::algebra_type,
-                                                           typename Dopri::operations_type>;
-        // what make_controlled(atol, rtol, max_step, Dopri()) builds, with the adjuster above
-        odeint::controlled_runge_kutta<Dopri, ErrorChecker, MaxStepAwareAdjuster,
-                                       odeint::initially_resizer,
-                                       odeint::explicit_error_stepper_fsal_tag>
-            controlled(ErrorChecker(config_.absolute_tolerance, config_.relative_tolerance),
-                       MaxStepAwareAdjuster(config_.max_step_s), Dopri());
-        Integrate(xs, [this, &controlled](State& x, double ta, double tb) {
-          return AdvanceDopriOntoLogTimes(controlled, x, ta, tb);
-        });
       } else {
-        // Several samples per step: interpolate them from the dense output.
-        auto dense =
-            odeint::make_dense_output(config_.absolute_tolerance, config_.relative_tolerance,
-                                      config_.max_step_s, odeint::runge_kutta_dopri5<State>());
-        Integrate(xs, [this, &dense](State& x, double ta, double tb) {
-          return AdvanceDopriDense(dense, x, ta, tb);
-        });
+        IntegrateDopri(xs);
       }
     } catch (const odeint::odeint_error& e) {
       Fail(Termination::kStepSizeCollapse, t_,
