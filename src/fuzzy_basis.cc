@@ -1,4 +1,5 @@
 #include "suspsim/fuzzy_basis.h"
+#include "simd_lanes.h"
 
 #include <fmt/format.h>
 
@@ -9,6 +10,42 @@
 
 namespace suspsim {
 namespace {
+
+using detail::Lanes;  // two channels in the lanes of one SSE2 register (simd_lanes.h)
+
+/// u = 2 h (M - W c_2) of FiveRuleDiagonal at x, and whether the closed form applies there
+/// (tame inputs, as the recurrence requires, and |u| within the bound; a NaN fails both tests).
+struct FiveRuleExponent {
+  double u;
+  bool closed;
+};
+
+FiveRuleExponent Exponent(const FiveRuleDiagonal& rules, const double* x) noexcept {
+  const DiagonalRuleBase& d = rules.general;
+  bool tame = true;
+  double weighted_sum = 0.0;  // M = sum_i x_i / w_i
+  for (int i = 0; i < d.num_inputs; ++i) {
+    tame = tame && std::abs(x[i]) <= 1e100;
+    weighted_sum += x[i] * d.inv_width_sq[i];
+  }
+  const double u = rules.two_spacing * (weighted_sum - rules.weighted_middle);
+  return {u, tame && std::abs(u) <= kFiveRuleMaxExponent};
+}
+
+/// S_0..S_4 from q = exp(u): terms q^j g_j over their sum. V is double or Lanes; both go through
+/// the same operations in the same order, so a lane of the pair equals the single evaluation
+/// bit for bit (no FMA contraction on the x86-64 baseline this is built for).
+template <class V>
+std::array<V, 5> FiveRuleClosedForm(V q, double g1, double g2) noexcept {
+  const V r = 1.0 / q;
+  const V t0 = g2 * (r * r);
+  const V t1 = g1 * r;
+  const V t3 = g1 * q;
+  const V t4 = g2 * (q * q);
+  // the middle term is 1, so the sum is >= 1 and its reciprocal is finite
+  const V inv_sum = 1.0 / (((t0 + t4) + (t1 + t3)) + 1.0);
+  return {t0 * inv_sum, t1 * inv_sum, inv_sum, t3 * inv_sum, t4 * inv_sum};
+}
 
 void RequireInputCount(int num_inputs) {
   if (num_inputs < 1 || num_inputs > kMaxFuzzyInputs) {
@@ -255,6 +292,51 @@ void EvaluateBasis(const DiagonalRuleBase& rules, const double* x, double* s) no
   }
   const double inv_sum = 1.0 / sum;
   for (int k = 0; k < n; ++k) s[k] *= inv_sum;
+}
+
+std::optional<FiveRuleDiagonal> MakeFiveRuleDiagonal(const DiagonalRuleBase& rules) noexcept {
+  if (rules.num_rules != 5) return std::nullopt;
+  const double h = rules.spacing;
+  const double w = rules.sum_inv_width_sq;
+  const double log_g1 = h * h * w;  // W h^2; g_2 = exp(-4 W h^2) must be normal (and W finite)
+  if (!(4.0 * log_g1 <= 700.0)) return std::nullopt;
+  FiveRuleDiagonal f;
+  f.general = rules;
+  f.weighted_middle = w * (rules.first_centre + 2.0 * h);
+  f.two_spacing = 2.0 * h;
+  // each its own exponential (not g1^4), for full precision
+  f.g1 = std::exp(-log_g1);
+  f.g2 = std::exp(-4.0 * log_g1);
+  return f;
+}
+
+void EvaluateBasis(const FiveRuleDiagonal& rules, const double* x, double* s) noexcept {
+  const FiveRuleExponent e = Exponent(rules, x);
+  if (!e.closed) {
+    EvaluateBasis(rules.general, x, s);
+    return;
+  }
+  const std::array<double, 5> t = FiveRuleClosedForm(std::exp(e.u), rules.g1, rules.g2);
+  for (int k = 0; k < 5; ++k) s[k] = t[static_cast<std::size_t>(k)];
+}
+
+void EvaluateBasisPair(const FiveRuleDiagonal& rules, const double* x_first, const double* x_second,
+                       double* s_first, double* s_second) noexcept {
+  const FiveRuleExponent a = Exponent(rules, x_first);
+  const FiveRuleExponent b = Exponent(rules, x_second);
+  if (!(a.closed && b.closed)) {
+    // rare (far out or non-finite): each on its own, which is what the pair must equal
+    EvaluateBasis(rules, x_first, s_first);
+    EvaluateBasis(rules, x_second, s_second);
+    return;
+  }
+  // two exponentials (glibc has no packed one), then both channels' 1/q and 1/sum as one divpd
+  const std::array<Lanes, 5> t =
+      FiveRuleClosedForm(Lanes{std::exp(a.u), std::exp(b.u)}, rules.g1, rules.g2);
+  for (int k = 0; k < 5; ++k) {
+    s_first[k] = t[static_cast<std::size_t>(k)][0];
+    s_second[k] = t[static_cast<std::size_t>(k)][1];
+  }
 }
 
 }  // namespace suspsim

@@ -73,4 +73,43 @@ std::optional<DiagonalRuleBase> MakeDiagonalRuleBase(const FuzzyRuleBase& rules)
 /// results as EvaluateBasis (the uniform vector for NaN).
 void EvaluateBasis(const DiagonalRuleBase& rules, const double* x, double* s) noexcept;
 
+/// The 5-rule diagonal basis (the paper's eq. 11 is one) in closed form. With the middle rule as
+/// the reference, j = k - 2 in -2..2, the exponents of the comment above give
+///   m_{2+j} / m_2 = q^j g_j,   q = exp(u),  u = 2 h (M - W c_2),  g_j = exp(-W h^2 j^2),
+/// so S(X) costs one exponential, one reciprocal (1/q) and one reciprocal of the sum, with g_1
+/// and g_2 fixed at construction. The closed form holds for |u| <= kFiveRuleMaxExponent and tame
+/// inputs (|x_i| <= 1e100, as the recurrence); everything else takes EvaluateBasis(general, ...).
+struct FiveRuleDiagonal {
+  DiagonalRuleBase general;  ///< the rule base; its recurrence is the fallback
+  double weighted_middle{};  ///< W c_2
+  double two_spacing{};      ///< 2 h
+  double g1{};               ///< exp(-W h^2)
+  double g2{};               ///< exp(-4 W h^2), a normal number (see MakeFiveRuleDiagonal)
+};
+
+/// |u| bound of the closed form: q^2 and q^-2 stay within exp(+-600), finite and normal
+/// (DBL_MAX = exp(709.78), DBL_MIN = exp(-708.4)), so no term overflows, none is 0 * inf, and
+/// the sum (<= 5 exp(600)) and its reciprocal (>= exp(-602)) are finite and normal. Beyond it
+/// one rule dominates by more than exp(300) anyway, and the recurrence is as cheap.
+inline constexpr double kFiveRuleMaxExponent = 300.0;
+
+/// The closed form of `rules` when it has 5 rules and 4 W h^2 <= 700 (g_2 is then a normal
+/// number: a g_2 that underflowed would lose terms that still matter for |u| near the bound);
+/// std::nullopt otherwise.
+std::optional<FiveRuleDiagonal> MakeFiveRuleDiagonal(const DiagonalRuleBase& rules) noexcept;
+
+/// S(X) in s[0..5), equal to EvaluateBasis(rules.general, x, s) and to EvaluateBasis of the rule
+/// base it was made from to rounding: each entry within 2e-15 (1 + U) relative of the exact
+/// value, U = 2 h (sum_i |x_i|/w_i + W |c_2|) the scale of u's own rounding (more accurate than
+/// the direct form, whose exponents cancel). NaN, infinite or huge inputs take the fallback,
+/// with its semantics (the uniform vector for NaN).
+void EvaluateBasis(const FiveRuleDiagonal& rules, const double* x, double* s) noexcept;
+
+/// Two inputs at once (e.g. afppf's heave X_v and pitch X_psi), equal bit for bit to
+/// EvaluateBasis(rules, x_first, s_first) and EvaluateBasis(rules, x_second, s_second): the two
+/// go through the same IEEE operations in the two lanes of SSE2 registers, so that their two
+/// reciprocals cost one divpd each.
+void EvaluateBasisPair(const FiveRuleDiagonal& rules, const double* x_first, const double* x_second,
+                       double* s_first, double* s_second) noexcept;
+
 }  // namespace suspsim

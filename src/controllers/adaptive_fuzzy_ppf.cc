@@ -31,17 +31,11 @@ struct ChannelLaw {
 };
 
 /// `load` is the suspension term the channel cancels: SF (heave) or -M_s (pitch); `inertia` is
-/// the nominal m or I. theta and theta_dot point at the channel's 5 adaptive weights.
-ChannelLaw AfppfChannel(AfppfLaw law, const TransformedError& te, const FuzzyRuleBase& rules,
-                        const std::optional<DiagonalRuleBase>& diagonal, const double* x_fuzzy,
+/// the nominal m or I. basis is S(X) of the channel; theta and theta_dot point at its 5
+/// adaptive weights.
+ChannelLaw AfppfChannel(AfppfLaw law, const TransformedError& te, const Basis& basis,
                         const double* theta, double* theta_dot, double load, double inertia,
                         double k, double kappa, double adapt_rate, double sigma) noexcept {
-  Basis basis;
-  if (diagonal) {
-    EvaluateBasis(*diagonal, x_fuzzy, basis.data());
-  } else {
-    EvaluateBasis(rules, x_fuzzy, basis.data());
-  }
   double fuzzy = 0.0;
   double norm_sq = 0.0;
   for (int j = 0; j < AdaptiveFuzzyPpf::kRules; ++j) {
@@ -91,7 +85,8 @@ AdaptiveFuzzyPpf::AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& ga
       gains_(gains),
       nominal_(nominal),
       rules_(PaperRuleBase(2)),
-      diagonal_(MakeDiagonalRuleBase(rules_)) {
+      diagonal_(MakeDiagonalRuleBase(rules_)),
+      five_(diagonal_ ? MakeFiveRuleDiagonal(*diagonal_) : std::nullopt) {
   if (law_ != AfppfLaw::kPrinted && law_ != AfppfLaw::kConsistent) {
     throw std::invalid_argument(
         fmt::format("law = {}: must be kPrinted or kConsistent", static_cast<int>(law_)));
@@ -113,13 +108,25 @@ ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
   // fuzzy inputs X_v = [x1, x2], X_psi = [x3, x4] (unscaled, as in the paper)
   const std::array<double, 2> x_v{y.x[kZs], y.x[kZsDot]};
   const std::array<double, 2> x_psi{y.x[kPitch], y.x[kPitchDot]};
-  const ChannelLaw law1 = AfppfChannel(law_, heave, rules_, diagonal_, x_v.data(), s.data(),
-                                       s_dot.data(), loads.heave_N, nominal_.sprung_mass_kg,
-                                       gains_.k1, gains_.kappa1_per_s, gains_.zeta_v, gains_.rho_v);
+  Basis basis_v;
+  Basis basis_psi;
+  if (five_) {
+    // the usual case: both bases in closed form, their divisions shared
+    EvaluateBasisPair(*five_, x_v.data(), x_psi.data(), basis_v.data(), basis_psi.data());
+  } else if (diagonal_) {
+    EvaluateBasis(*diagonal_, x_v.data(), basis_v.data());
+    EvaluateBasis(*diagonal_, x_psi.data(), basis_psi.data());
+  } else {
+    EvaluateBasis(rules_, x_v.data(), basis_v.data());
+    EvaluateBasis(rules_, x_psi.data(), basis_psi.data());
+  }
+  const ChannelLaw law1 = AfppfChannel(law_, heave, basis_v, s.data(), s_dot.data(), loads.heave_N,
+                                       nominal_.sprung_mass_kg, gains_.k1, gains_.kappa1_per_s,
+                                       gains_.zeta_v, gains_.rho_v);
   const ChannelLaw law2 =
-      AfppfChannel(law_, pitch, rules_, diagonal_, x_psi.data(), s.data() + kRules,
-                   s_dot.data() + kRules, -loads.pitch_Nm, nominal_.pitch_inertia_kg_m2, gains_.k2,
-                   gains_.kappa2_per_s, gains_.zeta_psi, gains_.rho_psi);
+      AfppfChannel(law_, pitch, basis_psi, s.data() + kRules, s_dot.data() + kRules,
+                   -loads.pitch_Nm, nominal_.pitch_inertia_kg_m2, gains_.k2, gains_.kappa2_per_s,
+                   gains_.zeta_psi, gains_.rho_psi);
 
   ControlOutput out;
   out.command.heave_N = law1.command;

@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace suspsim {
@@ -50,10 +52,46 @@ constexpr std::array<double, kAxisSets> kCentres{-1.0, -0.5, 0.0, 0.5, 1.0};
 constexpr double kWidthSq = 0.25;
 static_assert(kAxisSets * kAxisSets == AfppfFtc::kRules);
 
+/// theta^T S(X) of one channel into `fuzzy`, and theta_dot = gamma_f s S - sigma_f theta.
+void FtcFuzzyTerm(const std::optional<FiveRuleDiagonal>& axis, const FuzzyRuleBase& rules,
+                  const FtcChannelConstants& g, double s, const TransformedError& te,
+                  const double* theta, double* theta_dot, double& fuzzy) noexcept {
+  const std::array<double, 2> x_fuzzy{te.eta * g.inv_beta, te.eta_dot * g.inv_rate_scale};
+  const double rate_s = g.fuzzy_rate * s;  // gamma_f s, as the left-to-right product had it
+  // NaN, infinite or huge inputs take the direct grid, whose uniform vector does not factorise
+  const bool tame = std::abs(x_fuzzy[0]) <= 1e100 && std::abs(x_fuzzy[1]) <= 1e100;
+  if (axis && tame) {
+    // the normalised grid basis factorises: exp(-(a - c_i)^2/w - (b - c_j)^2/w) over the sum of
+    // all products is S_i(a) S_j(b), rule index 5 i + j (the last input varies fastest)
+    std::array<double, kAxisSets> first{};
+    std::array<double, kAxisSets> second{};
+    EvaluateBasisPair(*axis, &x_fuzzy[0], &x_fuzzy[1], first.data(), second.data());
+    for (std::size_t i = 0; i < kAxisSets; ++i) {
+      // theta^T S = sum_i S_i(a) (sum_j theta_5i+j S_j(b)): five short independent sums
+      // instead of one dependent chain of 25 additions
+      double row = 0.0;
+      for (std::size_t j = 0; j < kAxisSets; ++j) {
+        row += theta[kAxisSets * i + j] * second[j];
+        // the basis entry S_5i+j = S_i(a) S_j(b) is used right here, never stored
+        theta_dot[kAxisSets * i + j] =
+            rate_s * (first[i] * second[j]) - g.fuzzy_leakage * theta[kAxisSets * i + j];
+      }
+      fuzzy += first[i] * row;
+    }
+    return;
+  }
+  std::array<double, AfppfFtc::kRules> basis{};
+  EvaluateBasis(rules, x_fuzzy.data(), basis.data());
+  for (std::size_t j = 0; j < basis.size(); ++j) {
+    fuzzy += theta[j] * basis[j];
+    theta_dot[j] = rate_s * basis[j] - g.fuzzy_leakage * theta[j];
+  }
+}
+
 /// One channel. `load` is SF (heave) or -M_s (pitch), `v` the measured (unclamped) error
 /// rate. x points at the channel's kChannelStates values.
 ChannelLaw FtcChannel(const TransformedError& te, const FuzzyRuleBase& rules,
-                      const std::optional<DiagonalRuleBase>& axis, const FtcChannelConstants& g,
+                      const std::optional<FiveRuleDiagonal>& axis, const FtcChannelConstants& g,
                       double v, double load, const double* x, double* x_dot) noexcept {
   // 1. PPF backstepping core (Back-PPF, errata C; 1/zeta and delta_dot/delta come with te)
   const double z_over_zeta = te.z * te.zeta_inverse;
@@ -64,34 +102,21 @@ ChannelLaw FtcChannel(const TransformedError& te, const FuzzyRuleBase& rules,
   const double a_ppf = alpha_dot - g.barrier_weight * te.zeta * te.z - g.k2 * s;
 
   // 3. fuzzy term on inputs normalised by the envelope: eta/beta and eta_dot/omega_x
-  const std::array<double, 2> x_fuzzy{te.eta * g.inv_beta, te.eta_dot * g.inv_rate_scale};
-  std::array<double, AfppfFtc::kRules> basis{};
   const double* theta = x + AfppfFtc::kTheta;
+  double* theta_dot = x_dot + AfppfFtc::kTheta;
   double fuzzy = 0.0;
-  // NaN, infinite or huge inputs take the direct grid, whose uniform vector does not factorise
-  const bool tame = std::abs(x_fuzzy[0]) <= 1e100 && std::abs(x_fuzzy[1]) <= 1e100;
-  if (axis && tame) {
-    // the normalised grid basis factorises: exp(-(a - c_i)^2/w - (b - c_j)^2/w) over the sum of
-    // all products is S_i(a) S_j(b), rule index 5 i + j (the last input varies fastest)
-    std::array<double, kAxisSets> first{};
-    std::array<double, kAxisSets> second{};
-    EvaluateBasis(*axis, &x_fuzzy[0], first.data());
-    EvaluateBasis(*axis, &x_fuzzy[1], second.data());
-    for (std::size_t i = 0; i < kAxisSets; ++i) {
-      // theta^T S = sum_i S_i(a) (sum_j theta_5i+j S_j(b)): five short independent sums
-      // instead of one dependent chain of 25 additions
-      double row = 0.0;
-      for (std::size_t j = 0; j < kAxisSets; ++j) {
-        basis[kAxisSets * i + j] = first[i] * second[j];
-        row += theta[kAxisSets * i + j] * second[j];
-      }
-      fuzzy += first[i] * row;
-    }
-  } else {
-    EvaluateBasis(rules, x_fuzzy.data(), basis.data());
-    for (int j = 0; j < AfppfFtc::kRules; ++j) {
-      fuzzy += theta[j] * basis[static_cast<std::size_t>(j)];
-    }
+  // With gamma_f = 0 (the chosen design) theta_dot = -sigma_f theta keeps theta at 0 from the
+  // zero start, and then theta^T S = 0 for every S: the basis is not needed. The full path
+  // gives the same up to the sign of a zero (and a NaN theta_dot, 0 s S, if s is not finite).
+  // One pass writes that theta_dot and ORs the weights' bits without their sign, 0 exactly when
+  // every weight is +-0 (a NaN is not): integer ORs, which vectorise, unlike 25 compares.
+  std::uint64_t magnitude_bits = 0;
+  for (int j = 0; j < AfppfFtc::kRules; ++j) {
+    theta_dot[j] = -g.fuzzy_leakage * theta[j];
+    magnitude_bits |= std::bit_cast<std::uint64_t>(theta[j]) << 1;
+  }
+  if (g.fuzzy_rate != 0.0 || magnitude_bits != 0) {
+    FtcFuzzyTerm(axis, rules, g, s, te, theta, theta_dot, fuzzy);  // overwrites theta_dot
   }
 
   // 2. disturbance observer: d_hat = p + L v, p_dot = -L (d_hat + a_cmd), so that
@@ -117,12 +142,6 @@ ChannelLaw FtcChannel(const TransformedError& te, const FuzzyRuleBase& rules,
   x_dot[AfppfFtc::kMuDev] = mu_rate;
   x_dot[AfppfFtc::kPhiHat] = g.bias_rate * s * g.inv_inertia;
 
-  // fuzzy adaptation theta_dot = gamma_f s S - sigma_f theta (sigma_f: leakage rate, 1/s)
-  double* theta_dot = x_dot + AfppfFtc::kTheta;
-  for (int j = 0; j < AfppfFtc::kRules; ++j) {
-    theta_dot[j] =
-        g.fuzzy_rate * s * basis[static_cast<std::size_t>(j)] - g.fuzzy_leakage * theta[j];
-  }
   return {.command = command, .s = s, .d_hat = d_hat, .mu_hat = mu_hat, .fuzzy = fuzzy};
 }
 
@@ -149,6 +168,11 @@ FtcChannelConstants MakeChannel(const PerformanceEnvelope& env, double omega_b, 
           .inv_rate_scale = 1.0 / gains.fuzzy_rate_scale_per_s,
           .inertia = inertia,
           .inv_inertia = 1.0 / inertia};
+}
+
+std::optional<FiveRuleDiagonal> MakeFiveRule(const FuzzyRuleBase& axis) {
+  const std::optional<DiagonalRuleBase> diagonal = MakeDiagonalRuleBase(axis);
+  return diagonal ? MakeFiveRuleDiagonal(*diagonal) : std::nullopt;
 }
 
 FuzzyRuleBase FtcRuleBase() {
@@ -187,7 +211,7 @@ AfppfFtc::AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal)
     : gains_(gains),
       nominal_(nominal),
       rules_(FtcRuleBase()),
-      axis_(MakeDiagonalRuleBase(
+      axis_(MakeFiveRule(
           GridRuleBase(1, kCentres.data(), static_cast<int>(kCentres.size()), kWidthSq))) {
   Validate(gains_);
   Validate(nominal_);

@@ -135,6 +135,86 @@ TEST(AfppfFtcTest, ObserverAndAdaptationDerivativesMatchTheirFormulas) {
   }
 }
 
+TEST(AfppfFtcTest, FuzzyTermOffSkipsTheBasisWithTheSameResult) {
+  // gamma_f = 0 (the chosen design) and theta = 0: theta^T S = 0 for any S, so the basis is
+  // skipped. The full path is forced by theta = 1e-300 on every weight, whose term 1e-300 sum S
+  // = 1e-300 is far below the rounding of everything else: the commands, every other signal
+  // and the other derivatives must be equal exactly, and the full path's fuzzy output must be
+  // 1e-300 (it ran). Every other part is on, with non-trivial estimates.
+  Probe p;
+  p.gains.fuzzy_rate_heave_per_s2 = 0.0;
+  p.gains.fuzzy_rate_pitch_per_s2 = 0.0;
+  for (int ch = 0; ch < 2; ++ch) {
+    for (int j = 0; j < AfppfFtc::kRules; ++j) {
+      p.s[static_cast<std::size_t>(ch * AfppfFtc::kChannelStates + AfppfFtc::kTheta + j)] = 0.0;
+    }
+  }
+  const AfppfFtc law(p.gains, kNominal);
+  const double sigma = p.gains.fuzzy_leakage_per_s;
+  const std::array<Measurement, 3> ys{{
+      p.y,
+      {1.0, {0.002, 0.01, 0.01, -0.02, 0.001, 0.1, -0.001, 0.05}},  // the benchmark's
+      {6.0, {0.3, -1.5, 0.0, 0.0, 0.2, 3.0, 0.0, 0.0}},             // beyond the envelope
+  }};
+  for (const Measurement& y : ys) {
+    for (int ch = 0; ch < 2; ++ch) {
+      const int o = ch * AfppfFtc::kChannelStates;
+      AfppfFtc::State skipped_dot{};
+      skipped_dot.fill(42.0);  // every derivative must be written
+      const ControlOutput skipped = law.Compute(y, p.s, skipped_dot);
+      AfppfFtc::State s_full = p.s;
+      for (int j = 0; j < AfppfFtc::kRules; ++j) {
+        s_full[static_cast<std::size_t>(o + AfppfFtc::kTheta + j)] = 1e-300;
+      }
+      AfppfFtc::State full_dot{};
+      full_dot.fill(-42.0);
+      const ControlOutput full = law.Compute(y, s_full, full_dot);
+      const std::string where = fmt::format("t = {}, channel {}", y.t_s, ch + 1);
+      EXPECT_EQ(full.command.heave_N, skipped.command.heave_N) << where;
+      EXPECT_EQ(full.command.pitch_Nm, skipped.command.pitch_Nm) << where;
+      for (std::size_t i = 0; i < 10; ++i) {
+        if (i == static_cast<std::size_t>(8 + ch)) continue;
+        EXPECT_EQ(full.signals[i], skipped.signals[i]) << where << ", signal " << i;
+      }
+      EXPECT_EQ(skipped.signals[static_cast<std::size_t>(8 + ch)], 0.0) << where;
+      EXPECT_NEAR(full.signals[static_cast<std::size_t>(8 + ch)], 1e-300, 1e-314) << where;
+      for (int i = 0; i < 2 * AfppfFtc::kChannelStates; ++i) {
+        const std::size_t k = static_cast<std::size_t>(i);
+        if (i >= o + AfppfFtc::kTheta && i < o + AfppfFtc::kChannelStates) {
+          EXPECT_EQ(skipped_dot[k], 0.0) << where << ", state " << i;  // -sigma_f 0
+          EXPECT_EQ(full_dot[k], -sigma * 1e-300) << where << ", state " << i;
+        } else {
+          EXPECT_EQ(full_dot[k], skipped_dot[k]) << where << ", state " << i;
+        }
+      }
+    }
+  }
+
+  // gamma_f > 0 with theta = 0 is not skipped: theta_dot = gamma_f s S, not 0 (heave skips,
+  // pitch does not)
+  p.gains.fuzzy_rate_pitch_per_s2 = 2e5;
+  const AfppfFtc pitch_on(p.gains, kNominal);
+  AfppfFtc::State s_dot{};
+  const ControlOutput out = pitch_on.Compute(p.y, p.s, s_dot);
+  const double s2 = out.signals[3];
+  const TransformedError te =
+      TransformError(p.gains.pitch, p.y.t_s, p.y.x[kPitch], p.y.x[kPitchDot]);
+  const std::array<double, 2> x{te.eta / 0.98, te.eta_dot / p.gains.fuzzy_rate_scale_per_s};
+  constexpr std::array<double, 5> kCentres{-1.0, -0.5, 0.0, 0.5, 1.0};
+  FuzzyVector basis{};
+  EvaluateBasis(GridRuleBase(2, kCentres.data(), 5, 0.25), x.data(), basis.data());
+  for (int j = 0; j < AfppfFtc::kRules; ++j) {
+    const double expected = 2e5 * s2 * basis[static_cast<std::size_t>(j)];
+    ASSERT_NE(expected, 0.0);
+    EXPECT_NEAR(s_dot[static_cast<std::size_t>(AfppfFtc::kChannelStates + AfppfFtc::kTheta + j)],
+                expected, 1e-12 * std::abs(expected))
+        << j;
+    EXPECT_EQ(s_dot[static_cast<std::size_t>(AfppfFtc::kTheta + j)], 0.0) << j;
+  }
+  EXPECT_EQ(out.signals[8], 0.0);
+  EXPECT_EQ(out.signals[9], 0.0);  // theta = 0: no fuzzy force yet, only its adaptation
+}
+
 TEST(AfppfFtcTest, EffectivenessProjectionHoldsTheBounds) {
   Probe p;
   const AfppfFtc law(p.gains, kNominal);

@@ -4,8 +4,11 @@
 // at a time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -144,6 +147,212 @@ TEST(FuzzyRecurrenceTest, OneExponentialAlsoWhenTheRatioStepUnderflows) {
   ASSERT_EQ(diagonal.ratio_step, 0.0);
   for (double x = -3.0; x <= 3.0; x += 0.013) {
     EXPECT_LE(BasisDifference(grid, diagonal, &x), 1e-14) << x;
+  }
+}
+
+/// S(X) of eq. (7) in long double (64-bit mantissa on x86-64): the exact value, to compare both
+/// double forms with.
+std::array<long double, 5> ExactBasis(const FuzzyRuleBase& rules, const double* x) {
+  std::array<long double, 5> e{};
+  long double best = -std::numeric_limits<long double>::infinity();
+  for (int k = 0; k < 5; ++k) {
+    for (int i = 0; i < rules.num_inputs; ++i) {
+      const long double d = static_cast<long double>(x[i]) - rules.centre[k][i];
+      e[static_cast<std::size_t>(k)] -= d * d / rules.width_sq[i];
+    }
+    best = std::max(best, e[static_cast<std::size_t>(k)]);
+  }
+  long double sum = 0.0L;
+  for (long double& v : e) {
+    v = std::exp(v - best);
+    sum += v;
+  }
+  for (long double& v : e) v /= sum;
+  return e;
+}
+
+/// Inputs for the closed form: small, of the paper's states, moderate, and large ones on both
+/// sides of the |u| <= 300 bound (for the paper's 2 inputs u = (x_1 + x_2)/2, so x_1 = x_2 = 300
+/// is u = 300), huge, infinite and NaN.
+std::vector<double> WideInputs() {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> v{0.0,    1e-4,  -2e-4, 0.3,   -0.7,
+                        1.0,    1.5,   -2.0,  2.5,   -3.0,
+                        7.25,   -40.0, 75.0,  149.9, 150.0,
+                        -150.1, 299.9, 300.0, 300.1, -300.0,
+                        -300.1, 600.5, 1e3,   -1e5,  1e100,
+                        -1e101, 1e300, inf,   -inf,  std::numeric_limits<double>::quiet_NaN()};
+  return v;
+}
+
+TEST(FiveRuleClosedFormTest, EqualsTheDirectBasisToItsRounding) {
+  // vs EvaluateBasis(FuzzyRuleBase): every entry of at least 1e-290 (below, the absolute
+  // difference is <= 1e-300) to 1e-15 (1 + E) relative, E = sum_i (|x_i| + 2)^2/w_i the size of
+  // the direct form's largest exponent, whose cancellation is its own rounding (a few 1e-16 per
+  // unit of E; the closed form is the more accurate one, see the next test): 1.5e-15 at x = 0,
+  // <= 1.35e-14 for |x_i| <= 3 and 2 inputs. Past the bound both are the fallback, bit for bit
+  // the recurrence.
+  const std::vector<double> inputs = WideInputs();
+  for (int n = 1; n <= kMaxFuzzyInputs; ++n) {
+    const FuzzyRuleBase rules = PaperRuleBase(n);
+    const DiagonalRuleBase diagonal = MakeDiagonalRuleBase(rules).value();
+    const std::optional<FiveRuleDiagonal> five = MakeFiveRuleDiagonal(diagonal);
+    ASSERT_TRUE(five.has_value()) << n;
+    int closed_form = 0;
+    for (const double a : inputs) {
+      for (const double b : inputs) {
+        const double x[kMaxFuzzyInputs] = {a, b, 0.5 * a, -0.25 * b};
+        FuzzyVector direct{};
+        FuzzyVector recurrence{};
+        FuzzyVector fast{};
+        fast[5] = 42.0;
+        EvaluateBasis(rules, x, direct.data());
+        EvaluateBasis(diagonal, x, recurrence.data());
+        EvaluateBasis(*five, x, fast.data());
+        EXPECT_EQ(fast[5], 42.0);  // entries past the 5 rules are left untouched
+        double scale = 0.0;        // E
+        double u = 0.0;
+        bool tame = true;
+        for (int i = 0; i < n; ++i) {
+          scale += (std::abs(x[i]) + 2.0) * (std::abs(x[i]) + 2.0) / rules.width_sq[i];
+          u += x[i] / rules.width_sq[i];
+          tame = tame && std::abs(x[i]) <= 1e100;
+        }
+        u *= 2.0;  // 2 h (M - W c_2) with h = 1, c_2 = 0
+        const bool closed = tame && std::abs(u) <= kFiveRuleMaxExponent;
+        closed_form += closed ? 1 : 0;
+        double sum = 0.0;
+        for (int k = 0; k < 5; ++k) {
+          ASSERT_TRUE(std::isfinite(fast[k]) && fast[k] >= 0.0) << a << ", " << b;
+          sum += fast[k];
+          if (!closed) {
+            EXPECT_EQ(fast[k], recurrence[k]) << n << " inputs, x = " << a << ", " << b;
+          } else if (direct[k] >= 1e-290) {
+            EXPECT_LE(std::abs(fast[k] - direct[k]), 1e-15 * (1.0 + scale) * direct[k])
+                << n << " inputs, x = " << a << ", " << b << ", rule " << k;
+          } else {
+            EXPECT_LE(std::abs(fast[k] - direct[k]), 1e-300) << a << ", " << b << " rule " << k;
+          }
+        }
+        EXPECT_NEAR(sum, 1.0, 1e-15) << n << " inputs, x = " << a << ", " << b;
+      }
+    }
+    EXPECT_GT(closed_form, 300) << n;  // the closed form itself was tested, not just the fallback
+  }
+  // NaN, infinite and huge inputs: the uniform vector of EvaluateBasis where it has one
+  const FiveRuleDiagonal five =
+      MakeFiveRuleDiagonal(MakeDiagonalRuleBase(PaperRuleBase(2)).value()).value();
+  for (const double bad :
+       {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(), 1e200}) {
+    const double x[2] = {0.1, bad};
+    FuzzyVector s{};
+    EvaluateBasis(five, x, s.data());
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(s[k], 0.2) << bad;
+  }
+}
+
+TEST(FiveRuleClosedFormTest, WithinRoundingOfTheExactBasis) {
+  // vs the long double basis: 2e-15 (1 + U) relative for every normal entry, U = 2 h sum_i
+  // |x_i|/w_i (+ 2 h W |c_2|, 0 here): q^j carries the rounding of u = 2 h (M - W c_2), which is
+  // eps U per unit of j however much the sum cancels. At random inputs over the whole range.
+  std::mt19937_64 rng(7);
+  for (int n = 1; n <= kMaxFuzzyInputs; ++n) {
+    const FuzzyRuleBase rules = PaperRuleBase(n);
+    const FiveRuleDiagonal five = MakeFiveRuleDiagonal(MakeDiagonalRuleBase(rules).value()).value();
+    for (const double range : {3.0, 30.0, 150.0}) {
+      std::uniform_real_distribution<double> dist(-range, range);
+      double worst = 0.0;  // relative error over 1 + |u|
+      for (int draw = 0; draw < 20000; ++draw) {
+        double x[kMaxFuzzyInputs];
+        double u_scale = 0.0;  // U = 2 sum_i |x_i|/4
+        for (int i = 0; i < n; ++i) {
+          x[i] = dist(rng);
+          u_scale += 0.5 * std::abs(x[i]);
+        }
+        FuzzyVector s{};
+        EvaluateBasis(five, x, s.data());
+        const std::array<long double, 5> exact = ExactBasis(rules, x);
+        for (std::size_t k = 0; k < 5; ++k) {
+          if (exact[k] < 1e-290L) continue;
+          const double rel = static_cast<double>(std::abs(s[k] - exact[k]) / exact[k]);
+          worst = std::max(worst, rel / (1.0 + u_scale));
+        }
+      }
+      EXPECT_LE(worst, 2e-15) << n << " inputs, |x| <= " << range;
+    }
+  }
+}
+
+TEST(FiveRuleClosedFormTest, PairIsBitForBitTwoSingleEvaluations) {
+  // the pair goes through the same IEEE operations lane by lane (divpd rounds each lane as
+  // divsd does, and nothing is contracted to an FMA), so it is equal exactly, not to an ulp;
+  // also when one of the two falls back and the other does not
+  const std::vector<double> inputs = WideInputs();
+  for (int n : {1, 2}) {
+    const FiveRuleDiagonal five =
+        MakeFiveRuleDiagonal(MakeDiagonalRuleBase(PaperRuleBase(n)).value()).value();
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      for (std::size_t j = 0; j < inputs.size(); ++j) {
+        const double x_first[2] = {inputs[i], 0.5 * inputs[j]};
+        const double x_second[2] = {inputs[j], -0.3 * inputs[i]};
+        FuzzyVector first{};
+        FuzzyVector second{};
+        FuzzyVector pair_first{};
+        FuzzyVector pair_second{};
+        EvaluateBasis(five, x_first, first.data());
+        EvaluateBasis(five, x_second, second.data());
+        EvaluateBasisPair(five, x_first, x_second, pair_first.data(), pair_second.data());
+        for (int k = 0; k < 5; ++k) {
+          EXPECT_EQ(pair_first[k], first[k]) << inputs[i] << ", " << inputs[j] << " rule " << k;
+          EXPECT_EQ(pair_second[k], second[k]) << inputs[i] << ", " << inputs[j] << " rule " << k;
+        }
+        EXPECT_EQ(pair_first[5], 0.0);
+        EXPECT_EQ(pair_second[5], 0.0);
+      }
+    }
+  }
+}
+
+TEST(FiveRuleClosedFormTest, OnlyFiveRulesAndWidthsWhoseG2IsNormal) {
+  const double centres[7] = {-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0};
+  for (int n : {1, 3, 7}) {
+    const DiagonalRuleBase d = MakeDiagonalRuleBase(GridRuleBase(1, centres, n, 1.0)).value();
+    EXPECT_FALSE(MakeFiveRuleDiagonal(d).has_value()) << n;
+  }
+  // 4 W h^2 = 4 / 1e-3 > 700: g_2 = exp(-4000) would underflow
+  EXPECT_FALSE(
+      MakeFiveRuleDiagonal(MakeDiagonalRuleBase(GridRuleBase(1, centres, 5, 1e-3)).value()));
+  // afppf-ftc's axis: centres -1..1 step 0.5, width 0.25, W h^2 = 1; off-centre and uneven
+  // widths (u = 2 h (M - W c_2) with c_2 != 0)
+  const double axis[5] = {-1.0, -0.5, 0.0, 0.5, 1.0};
+  const double shifted[5] = {0.5, 0.75, 1.0, 1.25, 1.5};
+  for (const double* c : {axis, shifted}) {
+    const FuzzyRuleBase grid = GridRuleBase(1, c, 5, 0.25);
+    const FiveRuleDiagonal five = MakeFiveRuleDiagonal(MakeDiagonalRuleBase(grid).value()).value();
+    for (double x = -100.0; x <= 100.0; x += 0.173) {
+      FuzzyVector fast{};
+      EvaluateBasis(five, &x, fast.data());
+      const std::array<long double, 5> exact = ExactBasis(grid, &x);
+      const double u_scale = 2.0 * 0.25 * (std::abs(x) + std::abs(c[2])) / 0.25;  // U
+      for (std::size_t k = 0; k < 5; ++k) {
+        if (exact[k] < 1e-290L) continue;
+        EXPECT_LE(static_cast<double>(std::abs(fast[k] - exact[k]) / exact[k]),
+                  2e-15 * (1.0 + u_scale))
+            << "x = " << x << ", rule " << k;
+      }
+    }
+  }
+  FuzzyRuleBase uneven = PaperRuleBase(3);
+  uneven.width_sq = {0.5, 4.0, 9.0, 1.0};
+  const FiveRuleDiagonal five = MakeFiveRuleDiagonal(MakeDiagonalRuleBase(uneven).value()).value();
+  for (double a = -3.0; a <= 3.0; a += 0.37) {
+    const double x[3] = {a, -0.5 * a, 2.0 - a};
+    FuzzyVector fast{};
+    EvaluateBasis(five, x, fast.data());
+    const std::array<long double, 5> exact = ExactBasis(uneven, x);
+    for (std::size_t k = 0; k < 5; ++k) {
+      EXPECT_LE(static_cast<double>(std::abs(fast[k] - exact[k]) / exact[k]), 2e-14) << a;
+    }
   }
 }
 

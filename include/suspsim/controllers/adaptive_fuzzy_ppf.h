@@ -75,6 +75,8 @@ class AdaptiveFuzzyPpf {
   FuzzyRuleBase rules_;
   /// rules_ in diagonal form (always present for PaperRuleBase): 1 exponential per basis
   std::optional<DiagonalRuleBase> diagonal_;
+  /// and in the 5-rule closed form (also always present): both channels' bases as one pair
+  std::optional<FiveRuleDiagonal> five_;
 };
 
 }  // namespace suspsim

@@ -111,9 +111,9 @@ class AfppfFtc {
   AfppfFtcGains gains_;
   HalfCarParams nominal_;
   FuzzyRuleBase rules_;
-  /// The grid is the product of one 5-set axis per input: S = S_axis(x1) (x) S_axis(x2), each
-  /// factor by the diagonal recurrence (2 exponentials per channel instead of 25).
-  std::optional<DiagonalRuleBase> axis_;
+  /// The grid is the product of one 5-set axis per input: S = S_axis(x1) (x) S_axis(x2), both
+  /// factors as one pair in closed form (2 exponentials per channel instead of 25).
+  std::optional<FiveRuleDiagonal> axis_;
 
   detail::FtcChannelConstants heave_;
   detail::FtcChannelConstants pitch_;
