@@ -1,4 +1,5 @@
 #include "suspsim/controllers/adaptive_fuzzy_ppf.h"
+#include "../error_transform_lanes.h"
 #include "../require.h"
 
 #include <fmt/format.h>
@@ -22,46 +23,62 @@ constexpr std::array<std::string_view, std::size_t{2} * AdaptiveFuzzyPpf::kRules
 
 using Basis = std::array<double, AdaptiveFuzzyPpf::kRules>;
 
-/// One channel of the proposed law.
-struct ChannelLaw {
-  double command{};  ///< F_v* (N) or F_psi* (N m)
-  double h{};        ///< sliding variable, 1/s
-  double theta_norm{};
-  double fuzzy{};  ///< theta_hat^T S(X)
+using detail::Lanes;
+
+/// The proposed law of both channels (lane 0 heave, lane 1 pitch).
+struct ChannelLaws {
+  Lanes command;  ///< F_v* (N), F_psi* (N m)
+  Lanes h;        ///< sliding variable, 1/s
+  Lanes theta_norm;
+  Lanes fuzzy;  ///< theta_hat^T S(X)
 };
 
-/// `load` is the suspension term the channel cancels: SF (heave) or -M_s (pitch); `inertia` is
-/// the nominal m or I. basis is S(X) of the channel; theta and theta_dot point at its 5
-/// adaptive weights.
-ChannelLaw AfppfChannel(AfppfLaw law, const TransformedError& te, const Basis& basis,
-                        const double* theta, double* theta_dot, double load, double inertia,
-                        double k, double kappa, double adapt_rate, double sigma) noexcept {
-  double fuzzy = 0.0;
-  double norm_sq = 0.0;
-  for (int j = 0; j < AdaptiveFuzzyPpf::kRules; ++j) {
-    fuzzy += theta[j] * basis[j];
-    norm_sq += theta[j] * theta[j];
+/// Per channel gains and terms, as lanes: `load` is the suspension term each channel cancels,
+/// SF (heave) and -M_s (pitch); `inertia` the nominal m and I.
+struct ChannelTerms {
+  Lanes load, inertia, k, kappa, adapt_rate, sigma;
+};
+
+/// Both channels on the lanes, each lane the scalar law bit for bit. basis_v/basis_psi are
+/// S(X_v) and S(X_psi); theta and theta_dot point at the 2 x 5 adaptive weights (heave first).
+ChannelLaws AfppfChannels(AfppfLaw law, const detail::TransformedLanes& te, const Basis& basis_v,
+                          const Basis& basis_psi, const double* theta, double* theta_dot,
+                          const ChannelTerms& c) noexcept {
+  constexpr int n = AdaptiveFuzzyPpf::kRules;
+  Lanes fuzzy = {0.0, 0.0};
+  Lanes norm_sq = {0.0, 0.0};
+  for (int j = 0; j < n; ++j) {
+    const Lanes th = {theta[j], theta[n + j]};
+    fuzzy += th * Lanes{basis_v[j], basis_psi[j]};
+    norm_sq += th * th;
   }
 
   // eqs. (25)/(34) with E3: h = kappa z + z_dot, z_dot = zeta w
-  const double h = kappa * te.z + te.zeta * te.w;
+  const Lanes h = c.kappa * te.z + te.zeta * te.w;
 
-  double command = 0.0;
+  Lanes command;
   if (law == AfppfLaw::kPrinted) {
     // eqs. (30)/(39) as printed
-    command = (load - fuzzy - k * h) * te.zeta_inverse;
+    command = (c.load - fuzzy - c.k * h) * te.zeta_inverse;
   } else {
     // section C: h_dot = (kappa zeta + zeta_dot) w - zeta r + zeta e_ddot = -k h - theta^T S
     // on the nominal model
-    const double bracket = -(kappa * te.zeta + te.zeta_dot) * te.w + te.zeta * te.r - k * h - fuzzy;
-    command = load + inertia * te.zeta_inverse * bracket;
+    const Lanes bracket =
+        -(c.kappa * te.zeta + te.zeta_dot) * te.w + te.zeta * te.r - c.k * h - fuzzy;
+    command = c.load + c.inertia * te.zeta_inverse * bracket;
   }
 
   // eqs. (31)/(40): theta_dot = zeta (h S - rho theta)
-  for (int j = 0; j < AdaptiveFuzzyPpf::kRules; ++j) {
-    theta_dot[j] = adapt_rate * (h * basis[j] - sigma * theta[j]);
+  for (int j = 0; j < n; ++j) {
+    const Lanes rate = c.adapt_rate * (h * Lanes{basis_v[j], basis_psi[j]} -
+                                       c.sigma * Lanes{theta[j], theta[n + j]});
+    theta_dot[j] = rate[0];
+    theta_dot[n + j] = rate[1];
   }
-  return {.command = command, .h = h, .theta_norm = std::sqrt(norm_sq), .fuzzy = fuzzy};
+  return {.command = command,
+          .h = h,
+          .theta_norm = Lanes{std::sqrt(norm_sq[0]), std::sqrt(norm_sq[1])},
+          .fuzzy = fuzzy};
 }
 
 }  // namespace
@@ -98,11 +115,11 @@ AdaptiveFuzzyPpf::AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& ga
 ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
                                         State& s_dot) const noexcept {
   // both envelopes at once (one exponential when they decay at the same rate), both
-  // transforms in lockstep
-  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, y.x[kZs],
-                                                  y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
-  const TransformedError& heave = te.first;
-  const TransformedError& pitch = te.second;
+  // transforms and both laws in lockstep
+  const detail::TransformedLanes te =
+      detail::TransformLanes(gains_.heave, gains_.pitch,
+                             detail::EvaluateLanes(gains_.heave.delta, gains_.pitch.delta, y.t_s),
+                             y.x[kZs], y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
   const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
 
   // fuzzy inputs X_v = [x1, x2], X_psi = [x3, x4] (unscaled, as in the paper)
@@ -120,21 +137,22 @@ ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
     EvaluateBasis(rules_, x_v.data(), basis_v.data());
     EvaluateBasis(rules_, x_psi.data(), basis_psi.data());
   }
-  const ChannelLaw law1 = AfppfChannel(law_, heave, basis_v, s.data(), s_dot.data(), loads.heave_N,
-                                       nominal_.sprung_mass_kg, gains_.k1, gains_.kappa1_per_s,
-                                       gains_.zeta_v, gains_.rho_v);
-  const ChannelLaw law2 =
-      AfppfChannel(law_, pitch, basis_psi, s.data() + kRules, s_dot.data() + kRules,
-                   -loads.pitch_Nm, nominal_.pitch_inertia_kg_m2, gains_.k2, gains_.kappa2_per_s,
-                   gains_.zeta_psi, gains_.rho_psi);
+  const ChannelTerms terms{.load = {loads.heave_N, -loads.pitch_Nm},
+                           .inertia = {nominal_.sprung_mass_kg, nominal_.pitch_inertia_kg_m2},
+                           .k = {gains_.k1, gains_.k2},
+                           .kappa = {gains_.kappa1_per_s, gains_.kappa2_per_s},
+                           .adapt_rate = {gains_.zeta_v, gains_.zeta_psi},
+                           .sigma = {gains_.rho_v, gains_.rho_psi}};
+  const ChannelLaws law =
+      AfppfChannels(law_, te, basis_v, basis_psi, s.data(), s_dot.data(), terms);
 
   ControlOutput out;
-  out.command.heave_N = law1.command;
-  out.command.pitch_Nm = law2.command;
-  out.signals = {heave.z,   pitch.z,         law1.h,          law2.h,     heave.eta,
-                 pitch.eta, law1.theta_norm, law2.theta_norm, law1.fuzzy, law2.fuzzy};
-  out.clamped_heave = heave.clamped;
-  out.clamped_pitch = pitch.clamped;
+  out.command.heave_N = law.command[0];
+  out.command.pitch_Nm = law.command[1];
+  out.signals = {te.z[0],   te.z[1],           law.h[0],          law.h[1],     te.eta[0],
+                 te.eta[1], law.theta_norm[0], law.theta_norm[1], law.fuzzy[0], law.fuzzy[1]};
+  out.clamped_heave = te.clamped_first;
+  out.clamped_pitch = te.clamped_second;
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <span>
 #include <stdexcept>
@@ -440,6 +441,69 @@ TEST(AdaptiveFuzzyPpfTest, AdaptationLawMatchesEquations31And40) {
       EXPECT_NEAR(h1, 5.0 * te1.z + te1.zeta * te1.w, 1e-12 * (1 + std::abs(h1)));
       EXPECT_NEAR(h2, 3.0 * te2.z + te2.zeta * te2.w, 1e-12 * (1 + std::abs(h2)));
     }
+  }
+}
+
+TEST(AdaptiveFuzzyPpfTest, BothChannelsInLockstepAreTheScalarLawBitForBit) {
+  // the control step runs both channels (transform, law, adaptation) as the two lanes of SSE2
+  // registers; each lane must give exactly the scalar law of each channel, printed and
+  // consistent, inside and beyond the clamp. The basis is the closed form the controller uses
+  // (its pair equals two single evaluations bit for bit, formulas_speed_test.cc).
+  const std::optional<FiveRuleDiagonal> five =
+      MakeFiveRuleDiagonal(*MakeDiagonalRuleBase(PaperRuleBase(2)));
+  ASSERT_TRUE(five.has_value());
+  const AdaptiveFuzzyPpfGains gains;
+  struct Channel {
+    const PerformanceEnvelope& env;
+    int e, e_dot;
+    double k, kappa, adapt_rate, sigma, inertia;
+    int offset;  // of the channel's weights in the state
+  };
+  const std::array<Channel, 2> channels{
+      Channel{gains.heave, kZs, kZsDot, gains.k1, gains.kappa1_per_s, gains.zeta_v, gains.rho_v,
+              kNominal.sprung_mass_kg, 0},
+      Channel{gains.pitch, kPitch, kPitchDot, gains.k2, gains.kappa2_per_s, gains.zeta_psi,
+              gains.rho_psi, kNominal.pitch_inertia_kg_m2, AdaptiveFuzzyPpf::kRules}};
+  for (const AfppfLaw kind : {AfppfLaw::kPrinted, AfppfLaw::kConsistent}) {
+    Uniform u(11);
+    const AdaptiveFuzzyPpf law(kind, gains, kNominal);
+    int clamped = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      const double t = 0.3 * trial;
+      HalfCarState x = RandomStateInside(u, t);
+      if (trial % 4 == 1) x[kZs] *= 3.0;
+      if (trial % 4 == 2) x[kPitch] *= -3.0;
+      const AdaptiveFuzzyPpf::State theta = RandomTheta(u, 100.0);
+      AdaptiveFuzzyPpf::State theta_dot{};
+      const ControlOutput out = law.Compute(Measurement{t, x}, theta, theta_dot);
+      clamped += out.clamped_heave || out.clamped_pitch ? 1 : 0;
+      const BodyLoads loads = CalcSuspensionBodyLoads(kNominal, x);
+      const std::array<double, 2> load{loads.heave_N, -loads.pitch_Nm};
+      const std::array<double, 2> command{out.command.heave_N, out.command.pitch_Nm};
+      for (int c = 0; c < 2; ++c) {
+        const Channel& ch = channels[static_cast<std::size_t>(c)];
+        const TransformedError te = TransformError(ch.env, t, x[ch.e], x[ch.e_dot]);
+        const std::array<double, 2> xf{x[ch.e], x[ch.e_dot]};
+        std::array<double, 5> basis{};
+        EvaluateBasis(*five, xf.data(), basis.data());
+        double fuzzy = 0.0;
+        for (int j = 0; j < 5; ++j) fuzzy += theta[ch.offset + j] * basis[j];
+        const double h = ch.kappa * te.z + te.zeta * te.w;
+        const double expected = kind == AfppfLaw::kPrinted
+                                    ? (load[c] - fuzzy - ch.k * h) * te.zeta_inverse
+                                    : load[c] + ch.inertia * te.zeta_inverse *
+                                                    (-(ch.kappa * te.zeta + te.zeta_dot) * te.w +
+                                                     te.zeta * te.r - ch.k * h - fuzzy);
+        EXPECT_EQ(command[c], expected) << "t = " << t << ", channel " << c + 1;
+        EXPECT_EQ(out.signals[2 + c], h);
+        EXPECT_EQ(out.signals[8 + c], fuzzy);
+        for (int j = 0; j < 5; ++j) {
+          EXPECT_EQ(theta_dot[ch.offset + j],
+                    ch.adapt_rate * (h * basis[j] - ch.sigma * theta[ch.offset + j]));
+        }
+      }
+    }
+    EXPECT_GE(clamped, 10);  // the clamp branch was exercised
   }
 }
 
