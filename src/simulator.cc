@@ -1,4 +1,5 @@
 #include "suspsim/simulator.h"
+#include "half_car_inline.h"
 
 #include <algorithm>
 #include <chrono>
@@ -145,7 +146,7 @@ class ClosedLoop {
         e->applied = CombineForces(wheels, c, d);
       }
     }
-    const HalfCarState plant_dx = CalcDerivatives(plant_.truth, plant_.arms, x, road, wheels);
+    const HalfCarState plant_dx = detail::DerivativesOf(plant_.truth, plant_.arms, x, road, wheels);
     std::copy(plant_dx.begin(), plant_dx.end(), dx.begin());
     std::copy(cs_dot.begin(), cs_dot.end(), dx.begin() + kControllerOffset);
     if (e != nullptr) {

@@ -1,5 +1,6 @@
 #include "suspsim/controllers/adaptive_fuzzy_ppf.h"
 #include "../error_transform_lanes.h"
+#include "../half_car_inline.h"
 #include "../require.h"
 
 #include <fmt/format.h>
@@ -120,7 +121,7 @@ ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
       detail::TransformLanes(gains_.heave, gains_.pitch,
                              detail::EvaluateLanes(gains_.heave.delta, gains_.pitch.delta, y.t_s),
                              y.x[kZs], y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
-  const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
+  const BodyLoads loads = detail::SuspensionBodyLoadsOf(nominal_, y.x);
 
   // fuzzy inputs X_v = [x1, x2], X_psi = [x3, x4] (unscaled, as in the paper)
   const std::array<double, 2> x_v{y.x[kZs], y.x[kZsDot]};

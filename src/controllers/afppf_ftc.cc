@@ -1,4 +1,5 @@
 #include "suspsim/controllers/afppf_ftc.h"
+#include "../half_car_inline.h"
 #include "../require.h"
 
 #include <fmt/format.h>
@@ -232,7 +233,7 @@ ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s, State& s_d
                                                   y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
   const TransformedError& heave = te.first;
   const TransformedError& pitch = te.second;
-  const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
+  const BodyLoads loads = detail::SuspensionBodyLoadsOf(nominal_, y.x);
 
   const ChannelLaw law1 =
       FtcChannel(heave, rules_, axis_, heave_, y.x[kZsDot], loads.heave_N, s.data(), s_dot.data());

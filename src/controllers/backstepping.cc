@@ -1,4 +1,5 @@
 #include "suspsim/controllers/backstepping.h"
+#include "../half_car_inline.h"
 #include "../require.h"
 
 #include <fmt/format.h>
@@ -29,7 +30,7 @@ Backstepping::Backstepping(const BacksteppingGains& gains, const HalfCarParams& 
 ControlOutput Backstepping::Compute(const Measurement& y, const State&, State&) const noexcept {
   const double k1 = gains_.k1_per_s;
   const double k2 = gains_.k2_per_s;
-  const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
+  const BodyLoads loads = detail::SuspensionBodyLoadsOf(nominal_, y.x);
 
   // per channel: alpha = -k1 e, s = e_dot - alpha, and the error acceleration that gives
   // V_dot = -k1 e^2 - k2 s^2 for V = (e^2 + s^2)/2: e_ddot = -e - k1 e_dot - k2 s

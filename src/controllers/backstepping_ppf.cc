@@ -1,5 +1,6 @@
 #include "suspsim/controllers/backstepping_ppf.h"
 #include "../error_transform_lanes.h"
+#include "../half_car_inline.h"
 #include "../require.h"
 
 #include <fmt/format.h>
@@ -61,7 +62,7 @@ ControlOutput BacksteppingPpf::Compute(const Measurement& y, const State&, State
                              detail::EvaluateLanes(gains_.heave.delta, gains_.pitch.delta, y.t_s),
                              y.x[kZs], y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
   const ChannelLaws law = BackPpfChannels(te, gains_.k1_per_s, gains_.k2_per_s);
-  const BodyLoads loads = CalcSuspensionBodyLoads(nominal_, y.x);
+  const BodyLoads loads = detail::SuspensionBodyLoadsOf(nominal_, y.x);
 
   ControlOutput out;
   out.command.heave_N = loads.heave_N + nominal_.sprung_mass_kg * law.e_ddot[0];
