@@ -29,7 +29,7 @@ inline double RoundToInteger(double x) noexcept {
 }
 
 /// sin and cos for |x| <= pi/4 (fdlibm __kernel_sin / __kernel_cos with a zero tail).
-inline SinCosValue SinCosKernel(double x) noexcept {
+[[gnu::always_inline]] inline SinCosValue SinCosKernel(double x) noexcept {
   constexpr double kS1 = -1.66666666666666324348e-01;
   constexpr double kS2 = 8.33333333332248946124e-03;
   constexpr double kS3 = -1.98412698298579493134e-04;
@@ -54,7 +54,7 @@ inline SinCosValue SinCosKernel(double x) noexcept {
 }
 
 /// sin and cos of any x: the kernel for |x| <= pi/4 (a pitch angle always is), libm otherwise.
-inline SinCosValue SinCos(double x) noexcept {
+[[gnu::always_inline]] inline SinCosValue SinCos(double x) noexcept {
   if (std::abs(x) <= kQuarterPi) return SinCosKernel(x);
   return {std::sin(x), std::cos(x)};
 }
