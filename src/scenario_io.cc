@@ -5,6 +5,7 @@
 /// includes toml++.
 
 #include "suspsim/scenario_io.h"
+#include "toml_type_name.h"
 
 #include <algorithm>
 #include <cctype>
@@ -138,20 +139,7 @@ long LineOf(const toml::source_region& source, long fallback) {
   return source.begin.line > 0 ? static_cast<long>(source.begin.line) : fallback;
 }
 
-std::string_view TypeName(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
-  }
-}
+using detail::TypeName;
 
 constexpr std::string_view kNumberAllowed =
     "allowed: a number, or { value = NUMBER, source = \"paper\"|\"assumed\"|\"measured\" }";

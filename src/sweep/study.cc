@@ -4,6 +4,7 @@
 /// and distribution bound is one the scenario accepts, all checked before any run.
 
 #include "suspsim/sweep/study.h"
+#include "../toml_type_name.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,17 +50,7 @@ std::string FormatValue(const ScenarioValue& v) {
   return fmt::format("\"{}\"", std::get<std::string>(v));
 }
 
-std::string_view TypeName(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    default: return "a date or time";
-  }
-}
+using detail::TypeName;
 
 constexpr std::string_view kTopKeys[] = {
     "name", "description", "scenario", "controllers", "faults", "draws", "seed", "set", "vary"};
