@@ -1,7 +1,7 @@
 # libFuzzer targets (clang only): cmake --preset fuzz && cmake --build --preset fuzz.
 # The library itself is instrumented by cmake/SuspsimWarnings.cmake when SUSPSIM_BUILD_FUZZERS
 # is on (-fsanitize=fuzzer-no-link,address,undefined); here only the drivers link libFuzzer.
-# scripts/test.sh runs each for 60 s on the seed corpus; docs/reliability.md has the numbers.
+# scripts/test.sh runs them side by side for 60 s on the seed corpus; docs/reliability.md has the numbers.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "SUSPSIM_BUILD_FUZZERS needs clang (libFuzzer); use the fuzz preset")
 endif()
@@ -16,3 +16,4 @@ endfunction()
 
 suspsim_add_fuzzer(fuzz_scenario)
 suspsim_add_fuzzer(fuzz_road)
+suspsim_add_fuzzer(fuzz_study)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs both libFuzzer targets of BUILD_DIR for SECONDS each, side by side (one per core).
+# Runs the libFuzzer targets of BUILD_DIR for SECONDS, side by side (three on the 2 cores).
 # Usage: fuzz/run.sh [BUILD_DIR] [SECONDS]   (defaults build/fuzz, 60)
 # Each target mutates a working corpus BUILD_DIR/corpus/NAME (kept between runs, so repeated
 # runs go deeper), seeded read-only from the shipped files; a crash, leak, sanitizer report,
@@ -27,18 +27,21 @@ run fuzz_scenario fuzz/scenario.dict scenarios tests/scenarios_bad tests/fuzz_re
 scenario_pid=$!
 run fuzz_road fuzz/road.dict scenarios/roads tests/fuzz_regressions/road &
 road_pid=$!
+run fuzz_study fuzz/study.dict studies tests/studies_bad tests/fuzz_regressions/study &
+study_pid=$!
 status=0
 wait $scenario_pid || status=1
 wait $road_pid || status=1
+wait $study_pid || status=1
 
-for name in fuzz_scenario fuzz_road; do
+for name in fuzz_scenario fuzz_road fuzz_study; do
   log="$build_dir/$name.log"
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
   corpus=$(find "$build_dir/corpus/$name" -type f | wc -l)
   echo "fuzz: $name: ${execs:-?} inputs in $seconds s, working corpus $corpus files"
 done
 if [ $status -ne 0 ]; then
-  for name in fuzz_scenario fuzz_road; do
+  for name in fuzz_scenario fuzz_road fuzz_study; do
     grep -E 'ERROR|SUMMARY|Test unit written' "$build_dir/$name.log" >&2 || true
   done
   echo "fuzz: a target failed; logs in $build_dir/*.log, inputs in $build_dir/artifacts/" >&2
