@@ -54,8 +54,8 @@ struct ClampedError {
   double e;
   bool clamped;
 };
-inline ClampedError Clamp(const PerformanceEnvelope& env, double eta, double e,
-                          double delta) noexcept {
+inline ClampedError ClampToEnvelope(const PerformanceEnvelope& env, double eta, double e,
+                                    double delta) noexcept {
   const double eta_high = env.eta_clamp_fraction * env.beta_upper;
   const double eta_low = -env.eta_clamp_fraction * env.beta_lower;
   if (!(eta < eta_high)) return {eta_high, eta_high * delta, true};
@@ -82,8 +82,8 @@ inline TransformedLanes TransformLanes(const PerformanceEnvelope& first,
   const Lanes eta_raw = Lanes{e_first, e_second} * inv_delta;
 
   // at or beyond the clamp the error is moved onto it and eta_dot = 0: e_dot = e delta_dot/delta
-  const ClampedError c0 = Clamp(first, eta_raw[0], e_first, delta[0]);
-  const ClampedError c1 = Clamp(second, eta_raw[1], e_second, delta[1]);
+  const ClampedError c0 = ClampToEnvelope(first, eta_raw[0], e_first, delta[0]);
+  const ClampedError c1 = ClampToEnvelope(second, eta_raw[1], e_second, delta[1]);
   const Lanes eta = {c0.eta, c1.eta};
   const Lanes e = {c0.e, c1.e};
   const Lanes e_rate = e * rate;
