@@ -2,7 +2,7 @@
 # Sets up, then checks everything docs/reliability.md describes, stopping at the first failure:
 #   1. ci       Release, warnings are errors: build, whole test suite
 #   2. ci-asan  ASan + UBSan (leaks on), warnings are errors: build, whole test suite
-#   3. fuzz     libFuzzer (clang): both targets for SUSPSIM_FUZZ_SECONDS (60) each, in parallel
+#   3. fuzz     libFuzzer (clang): the three targets for SUSPSIM_FUZZ_SECONDS (60), in parallel
 #   4. lint     clang-tidy on the ci build's compile_commands.json, clang-format check (last, so
 #               that a formatting slip does not hide a failing test or fuzz run)
 # and prints the duration of each stage.
