@@ -2,8 +2,10 @@
 #
 # Exit codes (apps/suspsim/main.cc): 0 ok, 1 usage, 2 bad input, 3 stopped early, 4 cannot write.
 # expect_exit.sh CODE REGEX... -- COMMAND checks the exact exit code and that every regex
-# matches the combined stdout + stderr; the plain PASS_REGULAR_EXPRESSION / WILL_FAIL cases
-# below are the CLI11-style equivalents for when only "zero or not" matters.
+# matches the combined stdout + stderr. The bash scripts below exit non-zero at the first failed
+# check and the exit code alone decides: no test here sets PASS_REGULAR_EXPRESSION, because
+# CTest then ignores the exit code and a script that printed a matching line before failing
+# would pass.
 
 find_program(SUSPSIM_BASH bash REQUIRED)
 set(SUSPSIM_CLI $<TARGET_FILE:suspsim_cli>)
@@ -26,10 +28,6 @@ suspsim_cli_test(list_controllers 0 "(^|\n)passive " "(^|\n)backstepping " "(^|\
                  -- ${SUSPSIM_CLI} list controllers)
 suspsim_cli_test(list_scenarios 0 "(^|\n)paper " -- ${SUSPSIM_CLI} list scenarios)
 suspsim_cli_test(version 0 "suspsim 0\\.1\\.0" -- ${SUSPSIM_CLI} --version)
-
-# CLI11 style: a regex on the output only.
-add_test(NAME cli.help_regex COMMAND ${SUSPSIM_CLI} --help)
-set_tests_properties(cli.help_regex PROPERTIES PASS_REGULAR_EXPRESSION "paper" LABELS cli)
 
 # ---- a run -------------------------------------------------------------------------------------
 suspsim_cli_test(run_passive 0 "reached_end" "paper / passive / fault off" "rms_zs_m"
@@ -80,7 +78,7 @@ add_test(NAME cli.out_dir
     if ls "$dir" | grep -q '\.tmp'; then echo "temporary file left: $(ls "$dir")"; exit 1; fi
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${CLI_WORK_DIR})
-set_tests_properties(cli.out_dir PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60
+set_tests_properties(cli.out_dir PROPERTIES TIMEOUT 60
                                            LABELS cli)
 
 # A run that cannot write its output (the out dir is an existing regular file) exits 4 naming the
@@ -98,8 +96,7 @@ add_test(NAME cli.out_dir_unwritable
     [ "$left" = "out" ] || { echo "partial files left: $left"; exit 1; }
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${CLI_WORK_DIR})
-set_tests_properties(cli.out_dir_unwritable PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                                                       TIMEOUT 60 LABELS cli)
+set_tests_properties(cli.out_dir_unwritable PROPERTIES TIMEOUT 60 LABELS cli)
 
 # A file that cannot be written inside an existing directory (summary.json is a directory):
 # exit 4, and no temporary file is left behind.
@@ -113,8 +110,17 @@ add_test(NAME cli.out_file_unwritable
     if ls -A "$dir" | grep -q '\.tmp'; then echo "temporary file left: $(ls -A "$dir")"; exit 1; fi
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${CLI_WORK_DIR})
-set_tests_properties(cli.out_file_unwritable PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                                                        TIMEOUT 60 LABELS cli)
+set_tests_properties(cli.out_file_unwritable PROPERTIES TIMEOUT 60 LABELS cli)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
+
+# No test of the project may decide by a regex on its output (see the top of this file).
+add_test(NAME cli.no_test_sets_a_pass_regex
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    found=$(grep -rnE '^[^#]*PASS_REGULAR''_EXPRESSION' --include=CMakeLists.txt --include='*.cmake' \
+              tests examples CMakeLists.txt)
+    [ -z "$found" ] || { echo "a pass regex ignores the exit code: $found"; exit 1; }
+  ]=])
+set_tests_properties(cli.no_test_sets_a_pass_regex PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                                                               TIMEOUT 30 LABELS cli)

@@ -11,6 +11,9 @@ set(SUSPSIM_BAD_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/tests/scenarios_bad)
 
 # ---- shipped scenarios ----------------------------------------------------------------------
 file(GLOB SUSPSIM_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${SUSPSIM_SCENARIO_DIR}/*.toml)
+if(NOT SUSPSIM_SHIPPED_SCENARIOS)
+  message(FATAL_ERROR "no shipped scenarios (scenarios/*.toml) found: the loop below would add no test")
+endif()
 foreach(scenario IN LISTS SUSPSIM_SHIPPED_SCENARIOS)
   get_filename_component(stem ${scenario} NAME_WE)
   add_test(NAME cli.scenario.run.${stem}
@@ -27,8 +30,7 @@ foreach(scenario IN LISTS SUSPSIM_SHIPPED_SCENARIOS)
       cmp "$dir/expected.toml" "$dir/again.toml" || { echo "scenario.toml differs"; exit 1; }
       echo ok
     ]=] _ ${SUSPSIM_CLI} ${scenario} ${CLI_WORK_DIR}/scenario_run_${stem})
-  set_tests_properties(cli.scenario.run.${stem} PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                                                         TIMEOUT 120 LABELS cli)
+  set_tests_properties(cli.scenario.run.${stem} PROPERTIES TIMEOUT 120 LABELS cli)
 endforeach()
 
 add_test(NAME cli.scenario.dump_paper_is_paper_toml
@@ -40,7 +42,7 @@ add_test(NAME cli.scenario.dump_paper_is_paper_toml
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_SCENARIO_DIR}/paper.toml ${CLI_WORK_DIR}/dump_paper.toml)
 set_tests_properties(cli.scenario.dump_paper_is_paper_toml PROPERTIES
-                     PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60 LABELS cli)
+                     TIMEOUT 60 LABELS cli)
 
 add_test(NAME cli.scenario.dump_paper_toml_is_stable
   COMMAND ${SUSPSIM_BASH} -c [=[
@@ -51,7 +53,7 @@ add_test(NAME cli.scenario.dump_paper_toml_is_stable
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_SCENARIO_DIR}/paper.toml ${CLI_WORK_DIR}/dump_paper_file.toml)
 set_tests_properties(cli.scenario.dump_paper_toml_is_stable PROPERTIES
-                     PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60 LABELS cli)
+                     TIMEOUT 60 LABELS cli)
 
 # The options of `run` override the file's values, and the written scenario says so.
 add_test(NAME cli.scenario.options_override_file
@@ -71,7 +73,7 @@ add_test(NAME cli.scenario.options_override_file
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_SCENARIO_DIR}/bump.toml ${CLI_WORK_DIR}/scenario_override)
 set_tests_properties(cli.scenario.options_override_file PROPERTIES
-                     PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60 LABELS cli)
+                     TIMEOUT 60 LABELS cli)
 
 suspsim_cli_test(scenario.run_builtin_name_positional 0 "paper / passive / fault off"
                  -- ${SUSPSIM_CLI} run paper --controller passive --fault off --duration 0.2)
@@ -90,6 +92,9 @@ suspsim_cli_test(scenario.help_lists_dump 0 "\n  dump " -- ${SUSPSIM_CLI} --help
 
 # ---- broken scenarios -----------------------------------------------------------------------
 file(GLOB SUSPSIM_BAD_SCENARIOS CONFIGURE_DEPENDS ${SUSPSIM_BAD_SCENARIO_DIR}/*.toml)
+if(NOT SUSPSIM_BAD_SCENARIOS)
+  message(FATAL_ERROR "no bad scenarios (tests/scenarios_bad/*.toml) found: the loop below would add no test")
+endif()
 foreach(scenario IN LISTS SUSPSIM_BAD_SCENARIOS)
   get_filename_component(stem ${scenario} NAME_WE)
   add_test(NAME cli.scenario.bad.${stem}
@@ -113,6 +118,5 @@ foreach(scenario IN LISTS SUSPSIM_BAD_SCENARIOS)
       [[ ! -e "$dir" ]] || { echo "output written: $(ls -R "$dir")"; exit 1; }
       echo ok
     ]=] _ ${SUSPSIM_CLI} ${scenario} ${CLI_WORK_DIR}/scenario_bad_${stem})
-  set_tests_properties(cli.scenario.bad.${stem} PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                                                         TIMEOUT 60 LABELS cli)
+  set_tests_properties(cli.scenario.bad.${stem} PROPERTIES TIMEOUT 60 LABELS cli)
 endforeach()

@@ -39,8 +39,7 @@ add_test(NAME cli.sweep.reference
     if find "$dir" -name '*.tmp*' | grep -q .; then echo "temporary file left"; exit 1; fi
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_QUICK_STUDY} ${CLI_WORK_DIR})
-set_tests_properties(cli.sweep.reference PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                     TIMEOUT 120 LABELS "cli;sweep" FIXTURES_SETUP sweep_ref)
+set_tests_properties(cli.sweep.reference PROPERTIES TIMEOUT 120 LABELS "cli;sweep" FIXTURES_SETUP sweep_ref)
 
 add_test(NAME cli.sweep.threads_1_equals_2
   COMMAND ${SUSPSIM_BASH} -c [=[
@@ -52,8 +51,7 @@ add_test(NAME cli.sweep.threads_1_equals_2
     cmp "$dir/summary.json" "$3/sweep_ref/summary.json" || { echo "summary differs"; exit 1; }
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_QUICK_STUDY} ${CLI_WORK_DIR})
-set_tests_properties(cli.sweep.threads_1_equals_2 PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                     TIMEOUT 120 LABELS "cli;sweep" FIXTURES_REQUIRED sweep_ref)
+set_tests_properties(cli.sweep.threads_1_equals_2 PROPERTIES TIMEOUT 120 LABELS "cli;sweep" FIXTURES_REQUIRED sweep_ref)
 
 find_program(SUSPSIM_MPIRUN NAMES mpirun mpiexec)
 if(SUSPSIM_MPIRUN AND MPI_CXX_FOUND)
@@ -72,8 +70,7 @@ if(SUSPSIM_MPIRUN AND MPI_CXX_FOUND)
       grep -q "1 thread x 2 processes" "$work/sweep_mpi2.log" || { cat "$work/sweep_mpi2.log"; echo "not 2 ranks"; exit 1; }
       echo ok
     ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_QUICK_STUDY} ${CLI_WORK_DIR} ${SUSPSIM_MPIRUN})
-  set_tests_properties(cli.sweep.mpi_1_equals_2 PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                       TIMEOUT 120 LABELS "cli;sweep" FIXTURES_REQUIRED sweep_ref)
+  set_tests_properties(cli.sweep.mpi_1_equals_2 PROPERTIES TIMEOUT 120 LABELS "cli;sweep" FIXTURES_REQUIRED sweep_ref)
   if(SUSPSIM_SANITIZE)
     # Open MPI's dlopen()ed components leave allocations at exit that LeakSanitizer cannot
     # even name (<unknown module>), so no suppression file matches them. Leaks stay checked
@@ -106,8 +103,7 @@ add_test(NAME cli.sweep.resume_after_stop
     cmp "$dir/runs.csv" "$3/sweep_ref/runs.csv" || { echo "changed by a second resume"; exit 1; }
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_QUICK_STUDY} ${CLI_WORK_DIR})
-set_tests_properties(cli.sweep.resume_after_stop PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                     TIMEOUT 120 LABELS "cli;sweep" FIXTURES_REQUIRED sweep_ref)
+set_tests_properties(cli.sweep.resume_after_stop PROPERTIES TIMEOUT 120 LABELS "cli;sweep" FIXTURES_REQUIRED sweep_ref)
 
 # Killed by SIGKILL once some rows exist (40 draws x 2 amplitudes, one thread), then resumed:
 # the same runs.csv as an uninterrupted study of 40 draws.
@@ -133,8 +129,7 @@ add_test(NAME cli.sweep.resume_after_kill
     cmp "$dir/runs.csv" "$full/runs.csv" || { echo "resumed runs.csv differs"; exit 1; }
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_QUICK_STUDY} ${CLI_WORK_DIR})
-set_tests_properties(cli.sweep.resume_after_kill PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                     TIMEOUT 180 LABELS "cli;sweep")
+set_tests_properties(cli.sweep.resume_after_kill PROPERTIES TIMEOUT 180 LABELS "cli;sweep")
 
 add_test(NAME cli.sweep.existing_out_needs_resume
   COMMAND ${SUSPSIM_BASH} -c [=[
@@ -148,9 +143,12 @@ add_test(NAME cli.sweep.existing_out_needs_resume
   ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${SUSPSIM_QUICK_STUDY}
        ${CLI_WORK_DIR})
 set_tests_properties(cli.sweep.existing_out_needs_resume PROPERTIES
-                     PASS_REGULAR_EXPRESSION "(^|\n)ok" TIMEOUT 60 LABELS "cli;sweep")
+                     TIMEOUT 60 LABELS "cli;sweep")
 
 file(GLOB SUSPSIM_BAD_STUDIES CONFIGURE_DEPENDS ${SUSPSIM_BAD_STUDY_DIR}/*.toml)
+if(NOT SUSPSIM_BAD_STUDIES)
+  message(FATAL_ERROR "no bad studies (tests/studies_bad/*.toml) found: the loop below would add no test")
+endif()
 foreach(study IN LISTS SUSPSIM_BAD_STUDIES)
   get_filename_component(stem ${study} NAME_WE)
   add_test(NAME cli.sweep.bad.${stem}
@@ -165,6 +163,5 @@ foreach(study IN LISTS SUSPSIM_BAD_STUDIES)
       test -e "$dir" && { echo "created $dir"; exit 1; }
       echo ok
     ]=] _ ${SUSPSIM_CLI} ${study} ${CLI_WORK_DIR}/sweep_bad_${stem})
-  set_tests_properties(cli.sweep.bad.${stem} PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)ok"
-                       TIMEOUT 60 LABELS "cli;sweep")
+  set_tests_properties(cli.sweep.bad.${stem} PROPERTIES TIMEOUT 60 LABELS "cli;sweep")
 endforeach()

@@ -5,6 +5,17 @@ import subprocess
 
 import pytest
 
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """Under ctest (SUSPSIM_FAIL_ON_SKIP=1) a skipped test is a failure: every dependency is
+    installed by scripts/setup.sh, so a skip there means a test that silently checked nothing."""
+    outcome = yield
+    report = outcome.get_result()
+    if report.skipped and os.environ.get("SUSPSIM_FAIL_ON_SKIP") == "1":
+        report.outcome = "failed"
+        report.longrepr = f"skipped under ctest, which must not happen: {report.longrepr}"
+
 SOURCE_DIR = pathlib.Path(os.environ.get("SUSPSIM_SOURCE_DIR",
                                          pathlib.Path(__file__).resolve().parents[2]))
 

@@ -35,11 +35,13 @@ def test_bad_study_raises_with_the_loader_message():
 def test_sweep_values_equal_cli_runs_csv(cli, tmp_path):
     code, _, err = run_cli(cli, "sweep", QUICK, "--draws", "2", "--out", tmp_path / "cli",
                            "--no-figures", "--quiet")
-    if code != 0:
-        pytest.skip(f"suspsim sweep not usable here ({code}): {err[:200]}")
+    assert code == 0, f"suspsim sweep exited {code}: {err[:400]}"
     cli_csv = (tmp_path / "cli" / "runs.csv").read_text()
     mine = suspsim.sweep(QUICK, threads=2, draws=2).runs_csv
-    cli_rows = sorted(cli_csv.splitlines()[1:])
-    my_rows = sorted(mine.splitlines()[1:])
-    assert mine.splitlines()[0] == cli_csv.splitlines()[0]
-    assert len(my_rows) == len(cli_rows)
+    # Rows are appended as runs finish, so their order depends on the threads; their values
+    # depend only on the study seed and the run index, so the sorted rows are equal text.
+    cli_lines = cli_csv.splitlines()
+    my_lines = mine.splitlines()
+    assert my_lines[0] == cli_lines[0]
+    assert len(cli_lines) == 1 + 2 * 2 * 6  # header + (2 amplitudes x 2 draws) x 6 cases
+    assert sorted(my_lines[1:]) == sorted(cli_lines[1:])

@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "suspsim/comfort.h"
 #include "suspsim/fuzzy_basis.h"
 #include "suspsim/metrics.h"
 #include "suspsim/prescribed_performance.h"
@@ -356,15 +357,84 @@ TEST(FiveRuleClosedFormTest, OnlyFiveRulesAndWidthsWhoseG2IsNormal) {
   }
 }
 
-TEST(ErrorTransformSpeedTest, PairIsBitForBitEachChannel) {
-  // TransformErrors in lockstep against TransformError of each channel, inside, on and beyond
-  // the clamp, at NaN and infinite errors, with unequal envelopes and decay rates
+/// The error transform of one channel written out plainly from its documented formulas (the
+/// model document, section 6), with none of the library's lanes, reciprocals or log1p pairing:
+/// the reference the two-lane TransformErrors is checked against.
+TransformedError PlainTransform(const PerformanceEnvelope& env, double t, double e, double e_dot) {
+  const PerformanceFunction& f = env.delta;
+  const double decay = std::exp(-f.rate_per_s * t);
+  const double delta = (f.delta_0 - f.delta_inf) * decay + f.delta_inf;
+  const double delta_dot = -f.rate_per_s * (f.delta_0 - f.delta_inf) * decay;
+  const double delta_ddot = f.rate_per_s * f.rate_per_s * (f.delta_0 - f.delta_inf) * decay;
+  const double bl = env.beta_lower;
+  const double bu = env.beta_upper;
+  TransformedError te;
+  te.delta = {delta, delta_dot, delta_ddot};
+  te.e = e;
+  te.e_dot = e_dot;
+  te.eta = e / delta;
+  const double upper = env.eta_clamp_fraction * bu;
+  const double lower = -env.eta_clamp_fraction * bl;
+  if (std::isnan(te.eta) || te.eta >= upper || te.eta <= lower) {
+    te.eta = (std::isnan(te.eta) || te.eta >= upper) ? upper : lower;
+    te.e = te.eta * delta;
+    te.e_dot = te.e * delta_dot / delta;
+    te.clamped = true;
+  }
+  te.z = 0.5 * (std::log1p(te.eta / bl) - std::log1p(-te.eta / bu));  // ln(1 + x), accurately
+  const double g = 1.0 / (te.eta + bl) + 1.0 / (bu - te.eta);
+  const double g_prime =
+      1.0 / ((bu - te.eta) * (bu - te.eta)) - 1.0 / ((te.eta + bl) * (te.eta + bl));
+  te.zeta = g / (2.0 * delta);
+  te.w = te.clamped ? 0.0 : te.e_dot - te.e * delta_dot / delta;
+  te.eta_dot = te.w / delta;
+  te.r = te.e_dot * delta_dot / delta +
+         te.e * (delta_ddot / delta - (delta_dot / delta) * (delta_dot / delta));
+  te.zeta_dot = -(delta_dot / delta) * te.zeta + g_prime * te.eta_dot / (2.0 * delta);
+  te.zeta_inverse = 1.0 / te.zeta;
+  te.rate = delta_dot / delta;
+  return te;
+}
+
+void ExpectCloseTo(const TransformedError& got, const TransformedError& want,
+                   const PerformanceEnvelope& env, double rel) {
+  const auto near = [rel](double a, double b, const char* what) {
+    EXPECT_NEAR(a, b, rel * std::max(std::abs(b), 1e-300)) << what;
+  };
+  near(got.delta.delta, want.delta.delta, "delta");
+  near(got.delta.delta_dot, want.delta.delta_dot, "delta_dot");
+  near(got.e, want.e, "e");
+  near(got.e_dot, want.e_dot, "e_dot");
+  near(got.eta, want.eta, "eta");
+  near(got.z, want.z, "z");
+  near(got.zeta, want.zeta, "zeta");
+  near(got.zeta_inverse, want.zeta_inverse, "zeta_inverse");
+  near(got.rate, want.rate, "rate");
+  near(got.r, want.r, "r");
+  // w and what follows from it are differences of nearly equal terms: compare them on the
+  // scale of the terms, e_dot and e delta_dot/delta
+  const double w_scale = std::abs(want.e_dot) + std::abs(want.e * want.rate) + 1e-300;
+  EXPECT_NEAR(got.w, want.w, rel * w_scale) << "w";
+  EXPECT_NEAR(got.eta_dot, want.eta_dot, rel * w_scale / want.delta.delta) << "eta_dot";
+  // zeta_dot = -rate zeta + g' eta_dot / (2 delta): on the scale of its two terms
+  const double g_prime_scale = 1.0 / ((env.beta_upper - want.eta) * (env.beta_upper - want.eta)) +
+                               1.0 / ((want.eta + env.beta_lower) * (want.eta + env.beta_lower));
+  EXPECT_NEAR(got.zeta_dot, want.zeta_dot,
+              rel * (std::abs(want.rate * want.zeta) +
+                     g_prime_scale * w_scale / (2.0 * want.delta.delta * want.delta.delta)))
+      << "zeta_dot";
+  EXPECT_EQ(got.clamped, want.clamped);
+}
+
+TEST(ErrorTransformSpeedTest, PairEqualsThePlainFormulasAndItsLanesAreIndependent) {
+  // inside, on and beyond the clamp, at NaN and infinite errors, with unequal envelopes and
+  // decay rates
   const PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.7, 0.999};
   const PerformanceEnvelope pitch{{0.3, 0.03, 0.7}, 0.5, 1.3, 0.99};
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<double> errors{0.0, 1e-12, -3e-4, 0.004, -0.05, 0.2, -1.0, nan, inf, -inf};
-  const auto same = [](const TransformedError& a, const TransformedError& b) {
+  const auto bits_equal = [](const TransformedError& a, const TransformedError& b) {
     EXPECT_EQ(a.e, b.e);
     EXPECT_EQ(a.e_dot, b.e_dot);
     EXPECT_EQ(a.eta, b.eta);
@@ -378,19 +448,23 @@ TEST(ErrorTransformSpeedTest, PairIsBitForBitEachChannel) {
     EXPECT_EQ(a.eta_dot, b.eta_dot);
     EXPECT_EQ(a.clamped, b.clamped);
   };
+  int compared = 0;
   for (const double t : {0.0, 0.9, 6.0}) {
     for (std::size_t i = 0; i < errors.size(); ++i) {
       const double e1 = errors[i];
       const double e2 = errors[errors.size() - 1 - i];
+      SCOPED_TRACE(testing::Message() << "t = " << t << ", e1 = " << e1 << ", e2 = " << e2);
       const TransformedErrorPair pair = TransformErrors(heave, pitch, t, e1, 0.3, e2, -0.7);
-      same(pair.first, TransformError(heave, t, e1, 0.3));
-      same(pair.second, TransformError(pitch, t, e2, -0.7));
-      // the by-products are what the laws used to divide for
+      ExpectCloseTo(pair.first, PlainTransform(heave, t, e1, 0.3), heave, 1e-13);
+      ExpectCloseTo(pair.second, PlainTransform(pitch, t, e2, -0.7), pitch, 1e-13);
+      ++compared;
+      // one lane never sees the other: another second channel leaves the first bit for bit
+      for (const double other : {0.0, 0.01, nan, -inf}) {
+        bits_equal(TransformErrors(heave, pitch, t, e1, 0.3, other, 5.0).first, pair.first);
+        bits_equal(TransformErrors(heave, pitch, t, other, -2.0, e2, -0.7).second, pair.second);
+      }
       for (const TransformedError* te : {&pair.first, &pair.second}) {
         EXPECT_TRUE(std::isfinite(te->z) && std::isfinite(te->zeta_dot) && std::isfinite(te->r));
-        EXPECT_NEAR(te->zeta_inverse * te->zeta, 1.0, 1e-15);
-        EXPECT_NEAR(te->rate, te->delta.delta_dot / te->delta.delta, 5e-16 * std::abs(te->rate));
-        EXPECT_NEAR(te->eta_dot, te->w / te->delta.delta, 5e-16 * std::abs(te->eta_dot));
         if (te->clamped) {
           EXPECT_EQ(te->w, 0.0);
           EXPECT_EQ(te->eta_dot, 0.0);
@@ -398,6 +472,7 @@ TEST(ErrorTransformSpeedTest, PairIsBitForBitEachChannel) {
       }
     }
   }
+  EXPECT_EQ(compared, 30);
 }
 
 TEST(ErrorTransformSpeedTest, OneLog1pEqualsTheTwoLog1pForm) {
@@ -448,36 +523,125 @@ TEST(ErrorTransformSpeedTest, SharedExponentialIsExactlyEachEvaluation) {
   }
 }
 
-TEST(MetricsSpeedTest, AllWindowsAtOnceEqualOneWindowAtATime) {
+/// RMS and peak of |v| over the samples k in [first, last] of a signal: the reference.
+struct PlainStats {
+  double rms;
+  double peak;
+};
+template <class Get>
+PlainStats StatsOf(const Trajectory& tr, std::size_t first, std::size_t last, Get get) {
+  double sum_sq = 0.0, peak = 0.0;
+  for (std::size_t k = first; k <= last; ++k) {
+    const double v = get(tr.samples[k]);
+    sum_sq += v * v;
+    peak = std::max(peak, std::abs(v));
+  }
+  return {std::sqrt(sum_sq / static_cast<double>(last - first + 1)), peak};
+}
+
+TEST(MetricsSpeedTest, WindowMetricsEqualAPlainLoopOverTheWindowsSamples) {
+  // 15 s at 1 ms; the windows are selected here by sample index: [start/T, end/T), and the
+  // horizon's last sample when the window ends at the horizon
+  constexpr double kT = 1e-3;
   Trajectory tr;
   for (int k = 0; k <= 15000; ++k) {
     Sample s;
-    s.t_s = 1e-3 * k;
+    s.t_s = kT * k;
     s.x[kZs] = 0.01 * std::sin(7.0 * s.t_s);
     s.x[kPitch] = 0.002 * std::cos(3.0 * s.t_s);
     s.zs_ddot_m_per_s2 = std::sin(31.0 * s.t_s) + 0.2 * std::cos(90.0 * s.t_s);
     s.pitch_ddot_rad_per_s2 = 0.3 * std::sin(11.0 * s.t_s);
-    s.applied = {100.0 * std::sin(s.t_s), -20.0};
-    s.wheels = {30.0, -40.0 * std::cos(s.t_s)};
+    s.applied = {100.0 * std::sin(s.t_s), -20.0 + s.t_s};
+    s.wheels = {30.0 * std::cos(5.0 * s.t_s), -40.0 * std::cos(s.t_s)};
+    s.out.rsd_front = 0.5 * std::sin(4.0 * s.t_s);
+    s.out.rsd_rear = -0.25 * std::cos(4.0 * s.t_s);
     s.out.rtf_front = 1.1 * std::sin(2.0 * s.t_s);
+    s.out.rtf_rear = 1.3 * std::cos(2.5 * s.t_s);
+    s.out.rtf_sum = s.out.rtf_front + s.out.rtf_rear;
+    s.saturated_front = (k % 7) == 0;
+    s.saturated_rear = (k % 3) == 1;
     tr.samples.push_back(s);
   }
-  const std::vector<TimeWindow> windows{
-      {"0-15s", 0.0, 15.0}, {"2-15s", 2.0, 15.0}, {"5-10s", 5.0, 10.0}, {"5.5-10s", 5.5, 10.0}};
-  const std::vector<WindowMetrics> all = ComputeAllWindowMetrics(tr, windows);
+  struct Window {
+    TimeWindow window;
+    std::size_t first, last;  // sample indices, inclusive
+  };
+  const std::vector<Window> windows{{{"0-15s", 0.0, 15.0}, 0, 15000},
+                                    {{"2-15s", 2.0, 15.0}, 2000, 15000},
+                                    {{"5-10s", 5.0, 10.0}, 5000, 9999},
+                                    {{"5.5-10s", 5.5, 10.0}, 5500, 9999},
+                                    {{"0-0.5s", 0.0, 0.5}, 0, 499}};
+  std::vector<TimeWindow> time_windows;
+  for (const Window& w : windows) time_windows.push_back(w.window);
+  std::vector<double> heave_acc, pitch_acc;
+  for (const Sample& s : tr.samples) {
+    heave_acc.push_back(s.zs_ddot_m_per_s2);
+    pitch_acc.push_back(s.pitch_ddot_rad_per_s2);
+  }
+  const std::vector<double> wk = ApplyWeighting(Iso2631Weighting::kWk, kT, heave_acc);
+  const std::vector<double> we = ApplyWeighting(Iso2631Weighting::kWe, kT, pitch_acc);
+
+  const std::vector<WindowMetrics> all = ComputeAllWindowMetrics(tr, time_windows);
   ASSERT_EQ(all.size(), windows.size());
+  constexpr double kRel = 1e-12;
+  const auto expect_stats = [&](double rms, double peak, PlainStats want, const char* what) {
+    EXPECT_NEAR(rms, want.rms, kRel * want.rms) << what;
+    EXPECT_EQ(peak, want.peak) << what;
+  };
   for (std::size_t i = 0; i < windows.size(); ++i) {
-    const WindowMetrics one = ComputeWindowMetrics(tr, windows[i]);
-    EXPECT_EQ(all[i].window, one.window);
-    EXPECT_EQ(all[i].num_samples, one.num_samples);
-    EXPECT_EQ(all[i].rms_zs_ddot_m_per_s2, one.rms_zs_ddot_m_per_s2);
-    EXPECT_EQ(all[i].peak_pitch_rad, one.peak_pitch_rad);
-    EXPECT_EQ(all[i].rms_front_force_N, one.rms_front_force_N);
-    EXPECT_EQ(all[i].liftoff_time_front_s, one.liftoff_time_front_s);
-    EXPECT_EQ(all[i].wk_rms_zs_ddot_m_per_s2, one.wk_rms_zs_ddot_m_per_s2);
-    EXPECT_EQ(all[i].vdv_zs_ddot_m_per_s175, one.vdv_zs_ddot_m_per_s175);
-    EXPECT_EQ(all[i].we_rms_pitch_ddot_rad_per_s2, one.we_rms_pitch_ddot_rad_per_s2);
-    EXPECT_GT(one.wk_rms_zs_ddot_m_per_s2, 0.0);
+    const Window& w = windows[i];
+    SCOPED_TRACE(w.window.name);
+    for (const WindowMetrics& m : {all[i], ComputeWindowMetrics(tr, w.window)}) {
+      EXPECT_EQ(m.window, w.window);
+      EXPECT_EQ(m.num_samples, static_cast<int>(w.last - w.first + 1));
+      const auto stats = [&](auto get) { return StatsOf(tr, w.first, w.last, get); };
+      expect_stats(m.rms_zs_m, m.peak_zs_m, stats([](const Sample& s) { return s.x[kZs]; }), "zs");
+      expect_stats(m.rms_pitch_rad, m.peak_pitch_rad,
+                   stats([](const Sample& s) { return s.x[kPitch]; }), "pitch");
+      expect_stats(m.rms_zs_ddot_m_per_s2, m.peak_zs_ddot_m_per_s2,
+                   stats([](const Sample& s) { return s.zs_ddot_m_per_s2; }), "zs_ddot");
+      expect_stats(m.rms_pitch_ddot_rad_per_s2, m.peak_pitch_ddot_rad_per_s2,
+                   stats([](const Sample& s) { return s.pitch_ddot_rad_per_s2; }), "pitch_ddot");
+      EXPECT_EQ(m.peak_abs_rsd_front, stats([](const Sample& s) { return s.out.rsd_front; }).peak);
+      EXPECT_EQ(m.peak_abs_rsd_rear, stats([](const Sample& s) { return s.out.rsd_rear; }).peak);
+      EXPECT_EQ(m.peak_abs_rtf_sum, stats([](const Sample& s) { return s.out.rtf_sum; }).peak);
+      EXPECT_EQ(m.peak_abs_rtf_front, stats([](const Sample& s) { return s.out.rtf_front; }).peak);
+      EXPECT_EQ(m.peak_abs_rtf_rear, stats([](const Sample& s) { return s.out.rtf_rear; }).peak);
+      const auto rms = [&](auto get) { return stats(get).rms; };
+      EXPECT_NEAR(m.rms_heave_force_N, rms([](const Sample& s) { return s.applied.heave_N; }),
+                  kRel * 100.0);
+      EXPECT_NEAR(m.rms_pitch_moment_Nm, rms([](const Sample& s) { return s.applied.pitch_Nm; }),
+                  kRel * 100.0);
+      EXPECT_NEAR(m.rms_front_force_N, rms([](const Sample& s) { return s.wheels.front_N; }),
+                  kRel * 100.0);
+      EXPECT_NEAR(m.rms_rear_force_N, rms([](const Sample& s) { return s.wheels.rear_N; }),
+                  kRel * 100.0);
+      // times: the sample period for every sample in the condition
+      std::size_t lift_f = 0, lift_r = 0, sat_f = 0, sat_r = 0;
+      double wk2 = 0.0, wk4 = 0.0, we2 = 0.0;
+      for (std::size_t k = w.first; k <= w.last; ++k) {
+        const Sample& s = tr.samples[k];
+        lift_f += s.out.rtf_front >= 1.0 ? 1 : 0;
+        lift_r += s.out.rtf_rear >= 1.0 ? 1 : 0;
+        sat_f += s.saturated_front ? 1 : 0;
+        sat_r += s.saturated_rear ? 1 : 0;
+        wk2 += wk[k] * wk[k];
+        wk4 += wk[k] * wk[k] * wk[k] * wk[k];
+        we2 += we[k] * we[k];
+      }
+      if (w.window.name == "0-15s") {
+        EXPECT_GT(lift_f, 0U);  // the condition occurs
+      }
+      EXPECT_NEAR(m.liftoff_time_front_s, kT * static_cast<double>(lift_f), 1e-9);
+      EXPECT_NEAR(m.liftoff_time_rear_s, kT * static_cast<double>(lift_r), 1e-9);
+      EXPECT_NEAR(m.saturation_time_front_s, kT * static_cast<double>(sat_f), 1e-9);
+      EXPECT_NEAR(m.saturation_time_rear_s, kT * static_cast<double>(sat_r), 1e-9);
+      const double n = static_cast<double>(w.last - w.first + 1);
+      EXPECT_NEAR(m.wk_rms_zs_ddot_m_per_s2, std::sqrt(wk2 / n), kRel * std::sqrt(wk2 / n));
+      EXPECT_NEAR(m.we_rms_pitch_ddot_rad_per_s2, std::sqrt(we2 / n), kRel * std::sqrt(we2 / n));
+      EXPECT_NEAR(m.vdv_zs_ddot_m_per_s175, std::pow(wk4 * kT, 0.25),
+                  kRel * std::pow(wk4 * kT, 0.25));
+    }
   }
   EXPECT_TRUE(ComputeAllWindowMetrics(tr, {}).empty());
 }

@@ -1,7 +1,10 @@
-// Replays every input the fuzzers (fuzz/) ever crashed on, saved in tests/fuzz_regressions/
-// scenario/ and road/: each must now load or be rejected with the documented exception, under
-// the same checks as the fuzz drivers (a loaded scenario saves and reloads to itself). Run in
-// the ASan + UBSan build too, so a memory error on one of them fails there.
+// Replays every input the fuzzers (fuzz/) are seeded with and every input kept in
+// tests/fuzz_regressions/{scenario,road,study}/ (inputs that once crashed or hung a target, and
+// hand-written adversarial ones): each must load or be rejected with the documented exception,
+// under the same checks as the fuzz drivers (a loaded scenario saves and reloads to itself; a
+// loaded study draws and builds its first and last runs). Run in the ASan + UBSan build too, so
+// a memory error on one of them fails there. Every folder must exist and hold inputs: a loop over
+// nothing would pass silently.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -14,23 +17,38 @@
 
 #include "suspsim/road.h"
 #include "suspsim/scenario_io.h"
+#include "suspsim/sweep/draws.h"
+#include "suspsim/sweep/study.h"
 
 namespace suspsim {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> Inputs(const char* kind) {
-  const fs::path dir = fs::path(SUSPSIM_SOURCE_DIR) / "tests" / "fuzz_regressions" / kind;
+const fs::path kSourceDir = SUSPSIM_SOURCE_DIR;
+
+/// The regular files of `dir` with the extension `ext` (README.md excluded), sorted. Fails the
+/// test if the folder is missing.
+std::vector<fs::path> FilesIn(const fs::path& dir, const std::string& ext) {
   std::vector<fs::path> files;
-  if (fs::is_directory(dir)) {
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (entry.is_regular_file() && entry.path().filename() != "README.md") {
-        files.push_back(entry.path());
-      }
-    }
+  EXPECT_TRUE(fs::is_directory(dir)) << dir << " is missing";
+  if (!fs::is_directory(dir)) return files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.is_regular_file() && entry.path().extension() == ext) files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
+  EXPECT_FALSE(files.empty()) << "no *" << ext << " input in " << dir;
+  return files;
+}
+
+/// The kept regression inputs of one target plus its seed folders.
+std::vector<fs::path> Inputs(const std::string& kind, const std::string& ext,
+                             const std::vector<fs::path>& seed_dirs) {
+  std::vector<fs::path> files = FilesIn(kSourceDir / "tests" / "fuzz_regressions" / kind, ext);
+  for (const fs::path& dir : seed_dirs) {
+    const std::vector<fs::path> seeds = FilesIn(kSourceDir / dir, ext);
+    files.insert(files.end(), seeds.begin(), seeds.end());
+  }
   return files;
 }
 
@@ -66,17 +84,53 @@ void CheckRoadInput(const std::string& text) {
   for (double t_s = -1.0; t_s < 10.0; t_s += 0.25) (void)EvaluateRoad(profile, t_s);
 }
 
+// What fuzz/fuzz_study.cc checks.
+void CheckStudyInput(const std::string& text) {
+  const std::string source = std::string(SUSPSIM_SOURCE_DIR) + "/studies/fuzz-input.toml";
+  sweep::Study study;
+  try {
+    study = sweep::LoadStudyString(text, source);
+  } catch (const ScenarioError&) {
+    return;
+  }
+  const long runs = study.NumRuns();
+  ASSERT_GE(runs, 1);
+  for (const long run : {0L, runs - 1}) {
+    const sweep::RunPoint point = sweep::DrawRun(study, run);
+    try {
+      (void)sweep::BuildRunScenario(study, point);
+    } catch (const ScenarioError&) {
+      // a combination of values the scenario rejects: an invalid run, as the sweep reports it
+    } catch (const std::invalid_argument&) {
+      // the same, from a value's own check
+    }
+  }
+}
+
 TEST(FuzzRegressionTest, ScenarioInputsLoadOrAreRejected) {
-  for (const fs::path& file : Inputs("scenario")) {
+  const auto files = Inputs("scenario", ".toml", {"scenarios", "tests/scenarios_bad"});
+  EXPECT_GE(files.size(), 50U);  // 5 shipped, 50 bad, the kept regressions
+  for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     EXPECT_NO_THROW(CheckScenarioInput(Read(file)));
   }
 }
 
 TEST(FuzzRegressionTest, RoadInputsLoadOrAreRejected) {
-  for (const fs::path& file : Inputs("road")) {
+  const auto files = Inputs("road", ".csv", {"scenarios/roads"});
+  EXPECT_GE(files.size(), 2U);
+  for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     EXPECT_NO_THROW(CheckRoadInput(Read(file)));
+  }
+}
+
+TEST(FuzzRegressionTest, StudyInputsLoadOrAreRejected) {
+  const auto files = Inputs("study", ".toml", {"studies", "tests/studies_bad"});
+  EXPECT_GE(files.size(), 20U);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.string());
+    EXPECT_NO_THROW(CheckStudyInput(Read(file)));
   }
 }
 
