@@ -18,10 +18,8 @@ namespace odeint = boost::numeric::odeint;
 
 inline constexpr std::size_t kNumActuatorStates = 2;  // lagged F_uf, F_ur (N)
 
-// A sample is about 360 bytes: 1e7 of them (2.8 h at the paper's 1 kHz) are 3.6 GB of trajectory,
-// the most a run may log; the vector grows from at most kReservedSamples, so that a run that
-// stops early does not hold the whole reservation.
-constexpr double kMaxLoggedSamples = 1e7;
+// The trajectory vector grows from at most kReservedSamples, so that a run that stops early does
+// not hold the whole reservation (the cap on the samples a run may log is in Validate).
 constexpr long long kReservedSamples = 1 << 20;
 
 /// odeint's step adjuster without its two `pow` calls for a step at the maximum already: an
@@ -554,13 +552,6 @@ class Run {
   SimulationResult result_;
 };
 
-void RequirePositive(double v, const char* field) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    throw std::invalid_argument(
-        fmt::format("simulation.{} = {}: must be finite and > 0", field, v));
-  }
-}
-
 }  // namespace
 
 std::string_view TerminationName(Termination t) noexcept {
@@ -571,66 +562,6 @@ std::string_view TerminationName(Termination t) noexcept {
     case Termination::kWallTimeBudget: return "wall_time_budget";
   }
   return "unknown";
-}
-
-void Validate(const SimulationConfig& c) {
-  RequirePositive(c.duration_s, "duration_s");
-  RequirePositive(c.fixed_step_s, "fixed_step_s");
-  RequirePositive(c.relative_tolerance, "relative_tolerance");
-  RequirePositive(c.absolute_tolerance, "absolute_tolerance");
-  RequirePositive(c.max_step_s, "max_step_s");
-  RequirePositive(c.min_step_s, "min_step_s");
-  RequirePositive(c.log_period_s, "log_period_s");
-  if (c.log_period_s > c.duration_s) {
-    throw std::invalid_argument(
-        fmt::format("simulation.log_period_s = {}: must not exceed duration_s = {}", c.log_period_s,
-                    c.duration_s));
-  }
-  if (c.duration_s / c.log_period_s > kMaxLoggedSamples) {
-    throw std::invalid_argument(fmt::format(
-        "simulation.log_period_s = {}: {:.3g} samples over duration_s = {} would take {:.3g} GB; "
-        "allowed: at most {:.0e} samples (a longer log period or a shorter run)",
-        c.log_period_s, c.duration_s / c.log_period_s, c.duration_s,
-        c.duration_s / c.log_period_s * static_cast<double>(sizeof(Sample)) * 1e-9,
-        kMaxLoggedSamples));
-  }
-  if (!std::isfinite(c.wall_time_budget_s) || c.wall_time_budget_s < 0.0) {
-    throw std::invalid_argument(
-        fmt::format("simulation.wall_time_budget_s = {}: must be finite and >= 0 (0: no budget)",
-                    c.wall_time_budget_s));
-  }
-  if (!std::isfinite(c.control_period_s) || c.control_period_s < 0.0 ||
-      c.control_period_s > c.duration_s) {
-    throw std::invalid_argument(fmt::format(
-        "simulation.control_period_s = {}: must be in [0, duration_s = {}] (0: continuous)",
-        c.control_period_s, c.duration_s));
-  }
-  if (c.control_period_s > 0.0 && c.duration_s / c.control_period_s > 1e8) {
-    throw std::invalid_argument(fmt::format(
-        "simulation.control_period_s = {}: more than 1e8 control instants", c.control_period_s));
-  }
-}
-
-void Validate(const Plant& plant, const SimulationConfig& config) {
-  Validate(config);
-  Validate(plant.truth);
-  Validate(plant.faults);
-  Validate(plant.actuators);
-  Validate(plant.sensors);
-  const bool sampled = config.control_period_s > 0.0;
-  if (!sampled && (plant.sensors.has_noise() || plant.sensors.delay_s > 0.0)) {
-    throw std::invalid_argument(
-        "sensors: noise and delay act on sampled measurements; set simulation.control_period_s "
-        "> 0");
-  }
-  if (sampled && plant.sensors.delay_s > 0.0) {
-    const double steps = plant.sensors.delay_s / config.control_period_s;
-    if (std::abs(steps - std::round(steps)) > 1e-6) {
-      throw std::invalid_argument(fmt::format(
-          "sensors.delay_s = {}: must be a multiple of simulation.control_period_s = {}",
-          plant.sensors.delay_s, config.control_period_s));
-    }
-  }
 }
 
 SimulationResult Simulate(const Plant& plant, const AnyController& controller,
