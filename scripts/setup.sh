@@ -9,7 +9,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev libopenmpi-dev openmpi-bin
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-scipy
   gnuplot-nox
   clang-14 clang-tidy-14 clang-format-14 libclang-rt-14-dev  # scripts/lint.sh, fuzz/
 )
