@@ -1,6 +1,6 @@
 #include "suspsim/half_car.h"
-#include "fast_sincos.h"
-#include "half_car_inline.h"
+#include "suspsim/detail/fast_sincos.h"
+#include "suspsim/detail/half_car_inline.h"
 #include "require.h"
 
 #include <cmath>

@@ -2,184 +2,169 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "suspsim/comfort.h"
 
 namespace suspsim {
-namespace {
 
-/// Running RMS and peak of |v|.
-struct Accumulator {
-  double sum_sq{0.0};
-  double peak{0.0};
-  void Add(double v) noexcept {
-    sum_sq += v * v;
-    peak = std::max(peak, std::abs(v));
-  }
-  double Rms(int n) const noexcept { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
-};
-
-/// The Wk-weighted heave and We-weighted pitch accelerations of the whole trajectory (filters
-/// from t = 0), or empty when the sample rate is too low for the weighting.
-struct WeightedSignals {
-  std::vector<double> wk;
-  std::vector<double> we;
-};
-
-double SamplePeriod(const Trajectory& trajectory) noexcept {
-  const auto& samples = trajectory.samples;
-  return samples.size() > 1 ? samples[1].t_s - samples[0].t_s : 0.0;
-}
-
-WeightedSignals WeightAccelerations(const Trajectory& trajectory) {
-  WeightedSignals w;
-  const auto& samples = trajectory.samples;
-  const double dt = SamplePeriod(trajectory);
-  // Comfort weighting needs a uniform sample rate of at least 250 Hz (ISO 2631-1).
-  if (samples.size() > 1 && dt > 0.0 && dt <= 1.0 / kMinWeightingSampleRate_Hz) {
-    std::vector<double> heave(samples.size()), pitch_acc_raw(samples.size());
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      heave[i] = samples[i].zs_ddot_m_per_s2;
-      pitch_acc_raw[i] = samples[i].pitch_ddot_rad_per_s2;
-    }
-    w.wk = ApplyWeighting(Iso2631Weighting::kWk, dt, heave);
-    w.we = ApplyWeighting(Iso2631Weighting::kWe, dt, pitch_acc_raw);
-  }
-  return w;
-}
-
-WindowMetrics MetricsOfWindow(const Trajectory& trajectory, const TimeWindow& window,
-                              const WeightedSignals& weighted) {
-  WindowMetrics m;
-  m.window = window;
-  Accumulator zs, pitch, zs_acc, pitch_acc, rsd_f, rsd_r, rtf, rtf_f, rtf_r, fv, fpsi, fuf, fur;
+bool InWindow(const TimeWindow& window, double t_s, bool is_last) noexcept {
   const double tol = 1e-9 * std::max(1.0, std::abs(window.end_s));
-  const double dt = SamplePeriod(trajectory);
-  const auto& samples = trajectory.samples;
-  // Half-open [start, end), like the fault windows: a window ending where a fault ends must not
-  // take the first post-fault sample (its force step) into the fault's statistics. The horizon's
-  // last sample is included when the window ends there.
-  const double last_t = samples.empty() ? 0.0 : samples.back().t_s;
-  const auto inside = [&](double t) {
-    if (t < window.start_s - tol) return false;
-    if (t < window.end_s - tol) return true;
-    return std::abs(t - window.end_s) <= tol && std::abs(t - last_t) <= tol;
-  };
-  for (const Sample& s : samples) {
-    if (!inside(s.t_s)) continue;
-    ++m.num_samples;
-    zs.Add(s.x[kZs]);
-    pitch.Add(s.x[kPitch]);
-    zs_acc.Add(s.zs_ddot_m_per_s2);
-    pitch_acc.Add(s.pitch_ddot_rad_per_s2);
-    rsd_f.Add(s.out.rsd_front);
-    rsd_r.Add(s.out.rsd_rear);
-    rtf.Add(s.out.rtf_sum);
-    rtf_f.Add(s.out.rtf_front);
-    rtf_r.Add(s.out.rtf_rear);
-    fv.Add(s.applied.heave_N);
-    fpsi.Add(s.applied.pitch_Nm);
-    fuf.Add(s.wheels.front_N);
-    fur.Add(s.wheels.rear_N);
-    // Positive tire force = load taken off the tire: at RTF >= 1 the wheel would lift off.
-    if (s.out.rtf_front >= 1.0) m.liftoff_time_front_s += dt;
-    if (s.out.rtf_rear >= 1.0) m.liftoff_time_rear_s += dt;
-    if (s.saturated_front) m.saturation_time_front_s += dt;
-    if (s.saturated_rear) m.saturation_time_rear_s += dt;
-  }
-  const int n = m.num_samples;
-  if (!weighted.wk.empty()) {
-    const std::vector<double>& wk = weighted.wk;
-    const std::vector<double>& we = weighted.we;
-    double sum_wk2 = 0.0, sum_wk4 = 0.0, sum_we2 = 0.0;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      if (!inside(samples[i].t_s)) continue;
-      sum_wk2 += wk[i] * wk[i];
-      sum_wk4 += wk[i] * wk[i] * wk[i] * wk[i];
-      sum_we2 += we[i] * we[i];
-    }
-    if (n > 0) {
-      m.wk_rms_zs_ddot_m_per_s2 = std::sqrt(sum_wk2 / n);
-      m.we_rms_pitch_ddot_rad_per_s2 = std::sqrt(sum_we2 / n);
-      m.vdv_zs_ddot_m_per_s175 = std::pow(sum_wk4 * dt, 0.25);
-    }
-  }
-  m.rms_zs_m = zs.Rms(n);
-  m.peak_zs_m = zs.peak;
-  m.rms_pitch_rad = pitch.Rms(n);
-  m.peak_pitch_rad = pitch.peak;
-  m.rms_zs_ddot_m_per_s2 = zs_acc.Rms(n);
-  m.peak_zs_ddot_m_per_s2 = zs_acc.peak;
-  m.rms_pitch_ddot_rad_per_s2 = pitch_acc.Rms(n);
-  m.peak_pitch_ddot_rad_per_s2 = pitch_acc.peak;
-  m.peak_abs_rsd_front = rsd_f.peak;
-  m.peak_abs_rsd_rear = rsd_r.peak;
-  m.peak_abs_rtf_sum = rtf.peak;
-  m.peak_abs_rtf_front = rtf_f.peak;
-  m.peak_abs_rtf_rear = rtf_r.peak;
-  m.rms_heave_force_N = fv.Rms(n);
-  m.rms_pitch_moment_Nm = fpsi.Rms(n);
-  m.rms_front_force_N = fuf.Rms(n);
-  m.rms_rear_force_N = fur.Rms(n);
-  return m;
+  if (t_s < window.start_s - tol) return false;
+  if (t_s < window.end_s - tol) return true;
+  return is_last && std::abs(t_s - window.end_s) <= tol;
 }
 
-}  // namespace
+WindowMetricsSink::WindowMetricsSink(std::vector<TimeWindow> windows)
+    : windows_(std::move(windows)), acc_(windows_.size()) {}
+
+void WindowMetricsSink::Begin(const StreamInfo&) {}
+
+void WindowMetricsSink::Consume(const Sample& s) {
+  lookahead_.Push(s, [this](const Sample& x, const Sample* next) { Process(x, next); });
+}
+
+void WindowMetricsSink::Process(const Sample& s, const Sample* next) {
+  if (!started_) {
+    // The sample period, from the first two samples (0 for a run of one sample); comfort
+    // weighting needs a uniform rate of at least 250 Hz (ISO 2631-1).
+    started_ = true;
+    dt_ = next != nullptr ? next->t_s - s.t_s : 0.0;
+    if (next != nullptr && dt_ > 0.0 && dt_ <= 1.0 / kMinWeightingSampleRate_Hz) {
+      wk_.emplace(Iso2631Weighting::kWk, dt_);
+      we_.emplace(Iso2631Weighting::kWe, dt_);
+    }
+  }
+  const bool weighted = wk_.has_value();
+  const double wk = weighted ? wk_->Step(s.zs_ddot_m_per_s2) : 0.0;
+  const double we = weighted ? we_->Step(s.pitch_ddot_rad_per_s2) : 0.0;
+  for (std::size_t i = 0; i < windows_.size(); ++i) {
+    // Half-open [start, end), like the fault windows: a window ending where a fault ends must
+    // not take the first post-fault sample (its force step) into the fault's statistics.
+    if (!InWindow(windows_[i], s.t_s, next == nullptr)) continue;
+    Accumulators& a = acc_[i];
+    ++a.n;
+    a.zs.Add(s.x[kZs]);
+    a.pitch.Add(s.x[kPitch]);
+    a.zs_acc.Add(s.zs_ddot_m_per_s2);
+    a.pitch_acc.Add(s.pitch_ddot_rad_per_s2);
+    a.rsd_f.Add(s.out.rsd_front);
+    a.rsd_r.Add(s.out.rsd_rear);
+    a.rtf.Add(s.out.rtf_sum);
+    a.rtf_f.Add(s.out.rtf_front);
+    a.rtf_r.Add(s.out.rtf_rear);
+    a.fv.Add(s.applied.heave_N);
+    a.fpsi.Add(s.applied.pitch_Nm);
+    a.fuf.Add(s.wheels.front_N);
+    a.fur.Add(s.wheels.rear_N);
+    // Positive tire force = load taken off the tire: at RTF >= 1 the wheel would lift off.
+    if (s.out.rtf_front >= 1.0) a.liftoff_front_s += dt_;
+    if (s.out.rtf_rear >= 1.0) a.liftoff_rear_s += dt_;
+    if (s.saturated_front) a.saturation_front_s += dt_;
+    if (s.saturated_rear) a.saturation_rear_s += dt_;
+    if (weighted) {
+      a.sum_wk2 += wk * wk;
+      a.sum_wk4 += wk * wk * wk * wk;
+      a.sum_we2 += we * we;
+    }
+  }
+}
+
+std::vector<WindowMetrics> WindowMetricsSink::Finish() {
+  lookahead_.Flush([this](const Sample& x, const Sample* next) { Process(x, next); });
+  std::vector<WindowMetrics> out;
+  out.reserve(windows_.size());
+  for (std::size_t i = 0; i < windows_.size(); ++i) {
+    const Accumulators& a = acc_[i];
+    WindowMetrics m;
+    m.window = windows_[i];
+    const int n = m.num_samples = a.n;
+    m.rms_zs_m = a.zs.Rms(n);
+    m.peak_zs_m = a.zs.peak;
+    m.rms_pitch_rad = a.pitch.Rms(n);
+    m.peak_pitch_rad = a.pitch.peak;
+    m.rms_zs_ddot_m_per_s2 = a.zs_acc.Rms(n);
+    m.peak_zs_ddot_m_per_s2 = a.zs_acc.peak;
+    m.rms_pitch_ddot_rad_per_s2 = a.pitch_acc.Rms(n);
+    m.peak_pitch_ddot_rad_per_s2 = a.pitch_acc.peak;
+    m.peak_abs_rsd_front = a.rsd_f.peak;
+    m.peak_abs_rsd_rear = a.rsd_r.peak;
+    m.peak_abs_rtf_sum = a.rtf.peak;
+    m.peak_abs_rtf_front = a.rtf_f.peak;
+    m.peak_abs_rtf_rear = a.rtf_r.peak;
+    m.liftoff_time_front_s = a.liftoff_front_s;
+    m.liftoff_time_rear_s = a.liftoff_rear_s;
+    m.rms_heave_force_N = a.fv.Rms(n);
+    m.rms_pitch_moment_Nm = a.fpsi.Rms(n);
+    m.rms_front_force_N = a.fuf.Rms(n);
+    m.rms_rear_force_N = a.fur.Rms(n);
+    m.saturation_time_front_s = a.saturation_front_s;
+    m.saturation_time_rear_s = a.saturation_rear_s;
+    if (wk_.has_value() && n > 0) {
+      m.wk_rms_zs_ddot_m_per_s2 = std::sqrt(a.sum_wk2 / n);
+      m.we_rms_pitch_ddot_rad_per_s2 = std::sqrt(a.sum_we2 / n);
+      m.vdv_zs_ddot_m_per_s175 = std::pow(a.sum_wk4 * dt_, 0.25);
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
+}
 
 WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindow& window) {
-  return MetricsOfWindow(trajectory, window, WeightAccelerations(trajectory));
+  return ComputeAllWindowMetrics(trajectory, {&window, 1}).front();
 }
 
 std::vector<WindowMetrics> ComputeAllWindowMetrics(const Trajectory& trajectory,
                                                    std::span<const TimeWindow> windows) {
-  std::vector<WindowMetrics> out;
-  if (windows.empty()) return out;
-  out.reserve(windows.size());
-  const WeightedSignals weighted = WeightAccelerations(trajectory);
-  for (const TimeWindow& w : windows) out.push_back(MetricsOfWindow(trajectory, w, weighted));
-  return out;
+  if (windows.empty()) return {};
+  WindowMetricsSink sink({windows.begin(), windows.end()});
+  for (const Sample& s : trajectory.samples) sink.Consume(s);
+  return sink.Finish();
+}
+
+EnvelopeExitSink::EnvelopeExitSink(const PerformanceEnvelope& heave,
+                                   const PerformanceEnvelope& pitch)
+    : channels_{{{"heave", heave, kZs}, {"pitch", pitch, kPitch}}} {}
+
+void EnvelopeExitSink::Consume(const Sample& s) {
+  for (Channel& ch : channels_) {
+    const double delta = Evaluate(ch.env.delta, s.t_s).delta;
+    const double e = s.x[ch.index];
+    const double bound = (e >= 0.0 ? ch.env.beta_upper : ch.env.beta_lower) * delta;
+    const bool outside = std::abs(e) >= bound;
+    if (outside) {
+      if (!ch.open) {
+        ch.open = true;
+        ch.current = EnvelopeEpisode{ch.name, s.t_s, s.t_s, 0.0, 0.0};
+      }
+      ch.current.end_s = s.t_s;
+      ch.current.worst_excess = std::max(ch.current.worst_excess, std::abs(e) - bound);
+      ch.current.worst_ratio = std::max(ch.current.worst_ratio, std::abs(e) / bound);
+    } else if (ch.open) {
+      episodes_.push_back(ch.current);
+      ch.open = false;
+    }
+  }
+}
+
+std::vector<EnvelopeEpisode> EnvelopeExitSink::Finish() {
+  for (Channel& ch : channels_) {
+    if (ch.open) episodes_.push_back(ch.current);
+    ch.open = false;
+  }
+  std::sort(
+      episodes_.begin(), episodes_.end(),
+      [](const EnvelopeEpisode& a, const EnvelopeEpisode& b) { return a.start_s < b.start_s; });
+  return std::move(episodes_);
 }
 
 std::vector<EnvelopeEpisode> FindEnvelopeExits(const Trajectory& trajectory,
                                                const PerformanceEnvelope& heave,
                                                const PerformanceEnvelope& pitch) {
-  std::vector<EnvelopeEpisode> episodes;
-  struct Channel {
-    const char* name;
-    const PerformanceEnvelope* env;
-    int index;
-    bool open{false};
-    EnvelopeEpisode current{};
-  };
-  Channel channels[] = {{"heave", &heave, kZs}, {"pitch", &pitch, kPitch}};
-  for (const Sample& s : trajectory.samples) {
-    for (Channel& ch : channels) {
-      const double delta = Evaluate(ch.env->delta, s.t_s).delta;
-      const double e = s.x[ch.index];
-      const double bound = (e >= 0.0 ? ch.env->beta_upper : ch.env->beta_lower) * delta;
-      const bool outside = std::abs(e) >= bound;
-      if (outside) {
-        if (!ch.open) {
-          ch.open = true;
-          ch.current = EnvelopeEpisode{ch.name, s.t_s, s.t_s, 0.0, 0.0};
-        }
-        ch.current.end_s = s.t_s;
-        ch.current.worst_excess = std::max(ch.current.worst_excess, std::abs(e) - bound);
-        ch.current.worst_ratio = std::max(ch.current.worst_ratio, std::abs(e) / bound);
-      } else if (ch.open) {
-        episodes.push_back(ch.current);
-        ch.open = false;
-      }
-    }
-  }
-  for (Channel& ch : channels) {
-    if (ch.open) episodes.push_back(ch.current);
-  }
-  std::sort(
-      episodes.begin(), episodes.end(),
-      [](const EnvelopeEpisode& a, const EnvelopeEpisode& b) { return a.start_s < b.start_s; });
-  return episodes;
+  EnvelopeExitSink sink(heave, pitch);
+  for (const Sample& s : trajectory.samples) sink.Consume(s);
+  return sink.Finish();
 }
 
 double PercentReduction(double value, double reference) noexcept {

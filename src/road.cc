@@ -19,7 +19,7 @@
 
 #include <fmt/format.h>
 
-#include "fast_sincos.h"
+#include "suspsim/detail/fast_sincos.h"
 #include "suspsim/units.h"
 
 namespace suspsim {

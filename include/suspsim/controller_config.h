@@ -37,6 +37,18 @@ struct ControllerConfig {
 using AnyController =
     std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf, AfppfFtc>;
 
+/// Whether a built-in controller drives the actuators. The passive suspension has none: the
+/// simulation composes it with no actuation, so no fault acts on it.
+template <class C>
+inline constexpr bool kDrivesActuators = true;
+template <>
+inline constexpr bool kDrivesActuators<Passive> = false;
+
+/// Validates the gains of every controller, whichever is chosen (a scenario file holds them
+/// all): throws ValidationError (validation_error.h) with the key under the controller's table
+/// ("afppf_ftc.k1_per_s", "back_ppf.heave.beta_lower").
+void Validate(const ControllerConfig& config);
+
 /// Builds the controller from NOMINAL parameters; throws std::invalid_argument on bad gains.
 AnyController MakeController(const ControllerConfig& config, const HalfCarParams& nominal);
 

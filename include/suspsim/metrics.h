@@ -1,25 +1,21 @@
 #pragma once
 /// @file metrics.h
-/// The paper's metrics over named time windows (section 4; errata E6, E7) and the
-/// prescribed-performance envelope check.
+/// The paper's metrics of the half car over named time windows (section 4; errata E6, E7) and
+/// the prescribed-performance envelope check, computed as the samples stream by (sinks of
+/// trajectory.h), or from a stored trajectory by the same code.
 
+#include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "suspsim/comfort.h"
 #include "suspsim/prescribed_performance.h"
 #include "suspsim/trajectory.h"
+#include "suspsim/window_stats.h"
 
 namespace suspsim {
-
-/// A time window [start, end) over which metrics are taken; the last sample of the horizon is
-/// included when the window ends there (so "0-15s" covers all 15001 samples).
-struct TimeWindow {
-  std::string name;  ///< e.g. "0-15s"
-  double start_s{0.0};
-  double end_s{0.0};
-  bool operator==(const TimeWindow&) const = default;
-};
 
 struct WindowMetrics {
   TimeWindow window;
@@ -42,13 +38,70 @@ struct WindowMetrics {
   double we_rms_pitch_ddot_rad_per_s2{};
 };
 
-/// Metrics over the samples with start <= t < end (and the horizon's last sample when end is
-/// the horizon). Peaks are of absolute values.
+/// The one list of WindowMetrics' values, in order, with the names the summaries, the sweep's
+/// runs.csv, Python and the C interface use: v(name, field) for each (m const or not).
+template <class M, class V>
+void VisitMetricFields(M& m, V&& v) {
+  v("rms_zs_m", m.rms_zs_m);
+  v("peak_zs_m", m.peak_zs_m);
+  v("rms_pitch_rad", m.rms_pitch_rad);
+  v("peak_pitch_rad", m.peak_pitch_rad);
+  v("rms_zs_ddot_m_per_s2", m.rms_zs_ddot_m_per_s2);
+  v("peak_zs_ddot_m_per_s2", m.peak_zs_ddot_m_per_s2);
+  v("rms_pitch_ddot_rad_per_s2", m.rms_pitch_ddot_rad_per_s2);
+  v("peak_pitch_ddot_rad_per_s2", m.peak_pitch_ddot_rad_per_s2);
+  v("peak_abs_rsd_front", m.peak_abs_rsd_front);
+  v("peak_abs_rsd_rear", m.peak_abs_rsd_rear);
+  v("peak_abs_rtf_sum", m.peak_abs_rtf_sum);
+  v("peak_abs_rtf_front", m.peak_abs_rtf_front);
+  v("peak_abs_rtf_rear", m.peak_abs_rtf_rear);
+  v("liftoff_time_front_s", m.liftoff_time_front_s);
+  v("liftoff_time_rear_s", m.liftoff_time_rear_s);
+  v("rms_heave_force_N", m.rms_heave_force_N);
+  v("rms_pitch_moment_Nm", m.rms_pitch_moment_Nm);
+  v("rms_front_force_N", m.rms_front_force_N);
+  v("rms_rear_force_N", m.rms_rear_force_N);
+  v("saturation_time_front_s", m.saturation_time_front_s);
+  v("saturation_time_rear_s", m.saturation_time_rear_s);
+  v("wk_rms_zs_ddot_m_per_s2", m.wk_rms_zs_ddot_m_per_s2);
+  v("vdv_zs_ddot_m_per_s175", m.vdv_zs_ddot_m_per_s175);
+  v("we_rms_pitch_ddot_rad_per_s2", m.we_rms_pitch_ddot_rad_per_s2);
+}
+
+/// Streams the metrics of every window. Peaks are of absolute values; times (lift-off,
+/// saturation) are the sample period for each sample in the condition; the comfort filters run
+/// from the first sample over the whole stream (at a sample period of at most 4 ms), each
+/// window selecting its samples.
+class WindowMetricsSink final : public SampleSink {
+ public:
+  explicit WindowMetricsSink(std::vector<TimeWindow> windows);
+  void Begin(const StreamInfo& info) override;
+  void Consume(const Sample& s) override;
+  /// Takes in the last sample and returns the metrics of every window, in order. Call once.
+  std::vector<WindowMetrics> Finish();
+
+ private:
+  struct Accumulators {
+    int n{0};
+    RmsPeak zs, pitch, zs_acc, pitch_acc, rsd_f, rsd_r, rtf, rtf_f, rtf_r, fv, fpsi, fuf, fur;
+    double liftoff_front_s{0.0}, liftoff_rear_s{0.0}, saturation_front_s{0.0},
+        saturation_rear_s{0.0};
+    double sum_wk2{0.0}, sum_wk4{0.0}, sum_we2{0.0};
+  };
+  void Process(const Sample& s, const Sample* next);
+  std::vector<TimeWindow> windows_;
+  std::vector<Accumulators> acc_;
+  OneSampleLookahead<Sample> lookahead_;
+  bool started_{false};
+  double dt_{0.0};
+  std::optional<WeightingFilter> wk_;
+  std::optional<WeightingFilter> we_;
+};
+
+/// Metrics over the samples with start <= t < end (and the last sample when end is there).
 WindowMetrics ComputeWindowMetrics(const Trajectory& trajectory, const TimeWindow& window);
 
-/// ComputeWindowMetrics for every window, in order, with the same values, but the ISO 2631
-/// comfort filters run once over the trajectory instead of once per window (use this for
-/// several windows of one run, e.g. in sweeps).
+/// ComputeWindowMetrics for every window, in order: a WindowMetricsSink fed the trajectory.
 std::vector<WindowMetrics> ComputeAllWindowMetrics(const Trajectory& trajectory,
                                                    std::span<const TimeWindow> windows);
 
@@ -61,7 +114,29 @@ struct EnvelopeEpisode {
   double worst_ratio{};   ///< max of |e| / bound
 };
 
-/// Episodes where e <= -beta_l delta or e >= beta_u delta, at output-sample resolution.
+/// Streams the episodes where e <= -beta_l delta or e >= beta_u delta (e = z_s for heave, psi
+/// for pitch), at output-sample resolution.
+class EnvelopeExitSink final : public SampleSink {
+ public:
+  EnvelopeExitSink(const PerformanceEnvelope& heave, const PerformanceEnvelope& pitch);
+  void Begin(const StreamInfo&) override {}
+  void Consume(const Sample& s) override;
+  /// Closes the open episodes and returns all, sorted by start time. Call once.
+  std::vector<EnvelopeEpisode> Finish();
+
+ private:
+  struct Channel {
+    const char* name;
+    PerformanceEnvelope env;
+    int index;
+    bool open{false};
+    EnvelopeEpisode current{};
+  };
+  std::array<Channel, 2> channels_;
+  std::vector<EnvelopeEpisode> episodes_;
+};
+
+/// An EnvelopeExitSink fed a stored trajectory.
 std::vector<EnvelopeEpisode> FindEnvelopeExits(const Trajectory& trajectory,
                                                const PerformanceEnvelope& heave,
                                                const PerformanceEnvelope& pitch);

@@ -1,8 +1,8 @@
 #pragma once
 /// @file output.h
 /// Files a run writes: the per-sample CSV (unit-suffixed headers) and the JSON summary. Every
-/// file is written to a temporary name in the same folder and renamed, so that a failed run
-/// never leaves a half-written file.
+/// file is written to a temporary name in the same folder and renamed (csv_writer.h), so that a
+/// failed run never leaves a half-written file.
 
 #include <array>
 #include <cstddef>
@@ -12,29 +12,46 @@
 #include <string_view>
 #include <vector>
 
+#include "suspsim/csv_writer.h"
 #include "suspsim/metrics.h"
 #include "suspsim/prescribed_performance.h"
 #include "suspsim/simulator.h"
 #include "suspsim/trajectory.h"
+#include "suspsim/trajectory_columns.h"
 
 namespace suspsim {
 
-/// The CSV header names in column order (without controller signals).
+/// The CSV header names in column order, without controller signals (HalfCarColumns of
+/// trajectory_columns.h, the one declaration).
 std::vector<std::string> TrajectoryColumns();
 
-/// The number of TrajectoryColumns().
+/// The number of TrajectoryColumns() (checked against the declaration by TrajectoryColumns).
 inline constexpr std::size_t kNumTrajectoryColumns = 38;
 
-/// One sample's values in TrajectoryColumns() order (flags as 0 or 1); the one place that
-/// says which field is which column, for the CSV and the Python arrays alike.
+/// One sample's values in TrajectoryColumns() order (flags as 0 or 1), for the Python arrays and
+/// the figures.
 std::array<double, kNumTrajectoryColumns> TrajectoryRow(const Sample& s,
                                                         const PerformanceEnvelope& heave,
                                                         const PerformanceEnvelope& pitch);
 
-/// One row per sample; columns are TrajectoryColumns() then the controller's signal names.
-/// The envelopes add the bound columns bound_heave_m and bound_pitch_rad (beta_u delta(t)).
+/// The trajectory CSV of a stored trajectory as text, exactly what the streaming writer
+/// (TrajectoryCsvWriter) writes: one row per sample; columns are TrajectoryColumns() then the
+/// controller's signal names.
 std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelope& heave,
                           const PerformanceEnvelope& pitch);
+
+/// Streams the trajectory CSV into a file (written to a temporary and renamed by Commit()).
+class TrajectoryCsvWriter final : public SampleSink {
+ public:
+  TrajectoryCsvWriter(const std::filesystem::path& path, const PerformanceEnvelope& heave,
+                      const PerformanceEnvelope& pitch);
+  void Begin(const StreamInfo& info) override { writer_.Begin(info); }
+  void Consume(const Sample& s) override { writer_.Consume(s); }
+  void Commit() { writer_.Commit(); }
+
+ private:
+  CsvWriter<Sample, HalfCarColumns> writer_;
+};
 
 /// Everything a run reports besides its trajectory.
 struct RunReport {
@@ -58,11 +75,7 @@ RunReport MakeRunReport(const SimulationResult& result, const std::vector<TimeWi
 /// The JSON summary of one run.
 std::string RunSummaryJson(const RunReport& report);
 
-/// Names and values of WindowMetrics in a fixed order (for tables and CSV summaries).
+/// Names and values of WindowMetrics in VisitMetricFields order (for tables and CSV summaries).
 std::vector<std::pair<std::string_view, double>> MetricFields(const WindowMetrics& m);
-
-/// Writes `content` to `path` via a temporary file and rename; throws std::runtime_error naming
-/// the path on failure (and removes the temporary).
-void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace suspsim

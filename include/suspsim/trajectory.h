@@ -1,11 +1,14 @@
 #pragma once
 /// @file trajectory.h
-/// The sampled closed-loop trajectory.
+/// The half car's logged sample, the consumers the built-in simulation streams it to, and the
+/// stored trajectory (the consumer that keeps every sample).
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "suspsim/blocks.h"
 #include "suspsim/controller.h"
 #include "suspsim/half_car.h"
 
@@ -31,9 +34,49 @@ struct Sample {
   bool saturated_rear{false};
 };
 
+/// Whether the state, the accelerations, the command and the signals are all finite (the loop
+/// stops with Termination::kNonFinite at the first sample that is not).
+bool IsFinite(const Sample& s) noexcept;
+
 struct Trajectory {
   std::vector<Sample> samples;
   std::vector<std::string> signal_names;  ///< names of the meaningful Sample::signals entries
+};
+
+/// A consumer of the half car's samples behind one virtual call per logged sample (not per
+/// right-hand side), so that the built-in simulation (simulator.h) is compiled once for any
+/// set of consumers.
+class SampleSink {
+ public:
+  virtual ~SampleSink() = default;
+  virtual void Begin(const StreamInfo& info) = 0;
+  virtual void Consume(const Sample& s) = 0;
+};
+
+/// Keeps every sample: the whole trajectory in memory (Python, figures, tests).
+class TrajectoryRecorder final : public SampleSink {
+ public:
+  explicit TrajectoryRecorder(Trajectory& out) noexcept : out_(out) {}
+  void Begin(const StreamInfo& info) override;
+  void Consume(const Sample& s) override { out_.samples.push_back(s); }
+
+ private:
+  Trajectory& out_;
+};
+
+/// Hands every sample to each of several sinks, in order.
+class SampleFanout final : public SampleSink {
+ public:
+  explicit SampleFanout(std::vector<SampleSink*> sinks) noexcept : sinks_(std::move(sinks)) {}
+  void Begin(const StreamInfo& info) override {
+    for (SampleSink* k : sinks_) k->Begin(info);
+  }
+  void Consume(const Sample& s) override {
+    for (SampleSink* k : sinks_) k->Consume(s);
+  }
+
+ private:
+  std::vector<SampleSink*> sinks_;
 };
 
 }  // namespace suspsim

@@ -1,6 +1,6 @@
 #include "suspsim/controllers/adaptive_fuzzy_ppf.h"
 #include "../error_transform_lanes.h"
-#include "../half_car_inline.h"
+#include "suspsim/detail/half_car_inline.h"
 #include "../require.h"
 
 #include <fmt/format.h>

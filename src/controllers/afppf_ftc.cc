@@ -1,5 +1,5 @@
 #include "suspsim/controllers/afppf_ftc.h"
-#include "../half_car_inline.h"
+#include "suspsim/detail/half_car_inline.h"
 #include "../require.h"
 
 #include <fmt/format.h>

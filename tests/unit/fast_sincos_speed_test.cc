@@ -1,7 +1,7 @@
 // Tests of the speed work on the right-hand side: the fdlibm sin/cos kernels of the private
-// src/fast_sincos.h against libm, and the pitch geometry and sine road that use them against
+// include/suspsim/detail/fast_sincos.h against libm, and the pitch geometry and sine road that use them against
 // the libm formulas they replaced.
-#include "../../src/fast_sincos.h"
+#include "suspsim/detail/fast_sincos.h"
 
 #include <gtest/gtest.h>
 

@@ -49,6 +49,7 @@ class AdaptiveFuzzyPpf {
   /// theta_hat_v[0..5), theta_hat_psi[0..5), initialised at 0. Element j belongs to rule
   /// l = j + 1, centre l - 3 (StateNames: theta_v_1..theta_v_5, theta_psi_1..theta_psi_5).
   using State = std::array<double, std::size_t{2} * kRules>;
+  using Measurement = suspsim::Measurement;
   AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& gains, const HalfCarParams& nominal);
   State InitialState() const noexcept { return {}; }
   /// Signals (CSV names):

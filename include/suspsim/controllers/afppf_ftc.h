@@ -89,6 +89,7 @@ class AfppfFtc {
   static constexpr int kChannelStates = 3 + kRules;
   enum ChannelIndex : int { kP = 0, kMuDev = 1, kPhiHat = 2, kTheta = 3 };
   using State = std::array<double, std::size_t{2} * kChannelStates>;
+  using Measurement = suspsim::Measurement;
 
   AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal);
   /// All zero: observer at rest for x0 = 0 (p = 0: d_hat(0) = omega_o v(0)), mu_hat = 1,

@@ -20,6 +20,7 @@ void Validate(const BacksteppingGains& gains);
 class Backstepping {
  public:
   using State = std::array<double, 0>;
+  using Measurement = suspsim::Measurement;
   /// Validates gains and nominal parameters (throws std::invalid_argument).
   Backstepping(const BacksteppingGains& gains, const HalfCarParams& nominal);
   State InitialState() const noexcept { return {}; }

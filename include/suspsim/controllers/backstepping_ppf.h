@@ -25,6 +25,7 @@ void Validate(const BacksteppingPpfGains& gains);
 class BacksteppingPpf {
  public:
   using State = std::array<double, 0>;
+  using Measurement = suspsim::Measurement;
   BacksteppingPpf(const BacksteppingPpfGains& gains, const HalfCarParams& nominal);
   State InitialState() const noexcept { return {}; }
   /// Signals (CSV names), per channel 1 = heave, 2 = pitch:

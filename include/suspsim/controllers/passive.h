@@ -9,6 +9,7 @@ namespace suspsim {
 class Passive {
  public:
   using State = std::array<double, 0>;
+  using Measurement = suspsim::Measurement;
   State InitialState() const noexcept { return {}; }
   ControlOutput Compute(const Measurement&, const State&, State&) const noexcept { return {}; }
   std::span<const std::string_view> SignalNames() const noexcept { return {}; }

@@ -1,6 +1,6 @@
 #pragma once
 /// @file fast_sincos.h
-/// Private: sin and cos of one argument together, for the two hot spots of the right-hand side
+/// Implementation detail (not part of the API): sin and cos of one argument together, for the two hot spots of the right-hand side
 /// (the pitch geometry of E1/E2 and the sine road). libm's sincos costs about 170 instructions
 /// per call (argument classification, rounding-mode save and restore, its own reduction), which
 /// was 40 % of a passive paper run. Here the argument is reduced by the caller (small pitch

@@ -1,12 +1,12 @@
 #pragma once
 /// @file half_car_inline.h
-/// Private: the plant's right-hand side, the suspension forces (E1/E2 geometry) and their loads
+/// Implementation detail (not part of the API): the plant's right-hand side, the suspension forces (E1/E2 geometry) and their loads
 /// on the body, inline, for what needs them at every Runge-Kutta stage: the simulator's
 /// closed loop (true parameters) and the controllers' control steps (nominal ones).
 /// CalcDerivatives, CalcSuspensionForces and CalcSuspensionBodyLoads of half_car.h are these,
 /// out of line.
 
-#include "fast_sincos.h"
+#include "suspsim/detail/fast_sincos.h"
 #include "suspsim/half_car.h"
 
 namespace suspsim::detail {
