@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -23,6 +22,8 @@
 #include <utility>
 
 #include <fmt/format.h>
+
+#include "suspsim/output.h"
 
 extern char** environ;  // NOLINT: POSIX, for posix_spawnp
 
@@ -72,7 +73,9 @@ constexpr std::size_t kMaxParallelGnuplot = 2;
 constexpr std::string_view kThetaV = "theta_v_norm";
 constexpr std::string_view kThetaPsi = "theta_psi_norm";
 
-/* ---- the CSVs: header, length and steady-state peaks of the columns the figures draw ------- */
+/* ---- the runs: length, end and steady-state RMS of the columns the figures draw, from the
+   trajectories in memory (through TrajectoryRow, so the values are those of the CSVs the scripts
+   read) ------------------------------------------------------------------------------------- */
 
 constexpr std::string_view kTimeColumn = "t_s";
 // clang-format off
@@ -80,13 +83,12 @@ constexpr std::string_view kRequiredColumns[] = {
     "z_s_m", "psi_rad", "z_s_ddot_m_per_s2", "psi_ddot_rad_per_s2", "rsd_f", "rsd_r", "rtf",
     "rtf_f", "rtf_r", "Fv_N", "Fpsi_Nm", "bound_heave_m", "bound_pitch_rad"};
 // clang-format on
-constexpr std::string_view kOptionalColumns[] = {kThetaV, kThetaPsi};
 
-struct ScannedRun {
+struct DrawnRun {
   std::string controller;
   bool fault{false};
   std::string csv_in_script;  // as the scripts name it: relative to OUT/figures when possible
-  std::size_t num_rows{0};
+  std::size_t num_rows{0};    // rows of the CSV: one per sample
   double t_end_s{0.0};
   std::map<std::string, double, std::less<>> zoom_rms;  // RMS over t >= zoom start
   bool has_zoom_samples{false};
@@ -98,131 +100,80 @@ struct ScannedRun {
   }
 };
 
-std::vector<std::string_view> SplitCommas(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
+// Where each of kRequiredColumns is in TrajectoryRow(): the scripts read them and the time from
+// the CSV by these names, so a renamed column must fail here rather than in gnuplot.
+std::vector<std::size_t> RequiredColumnIndices() {
+  const std::vector<std::string> columns = TrajectoryColumns();
+  auto index_of = [&columns](std::string_view name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end()) {
+      throw std::logic_error(fmt::format("figures: the trajectory CSV has no column '{}'", name));
+    }
+    return static_cast<std::size_t>(it - columns.begin());
+  };
+  index_of(kTimeColumn);
+  std::vector<std::size_t> indices;
+  for (const std::string_view name : kRequiredColumns) indices.push_back(index_of(name));
+  return indices;
 }
 
-std::string ReadWholeFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw std::runtime_error(fmt::format("figures: cannot open trajectory CSV {}: {}",
-                                         path.string(), std::strerror(errno)));
+// A run the figures can draw: its samples in memory, its CSV on disk for the scripts.
+void CheckRun(const FigureRun& run) {
+  if (run.trajectory == nullptr) {
+    throw std::invalid_argument(fmt::format("figures: the run of {} (CSV {}) has no trajectory",
+                                            run.controller, run.csv.string()));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(fmt::format("figures: cannot read {}", path.string()));
-  return std::move(text).str();
+  if (run.trajectory->samples.empty()) {
+    throw std::runtime_error(fmt::format("figures: the run of {} (CSV {}) has no samples",
+                                         run.controller, run.csv.string()));
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(run.csv, ec)) {
+    throw std::runtime_error(fmt::format("figures: cannot find the trajectory CSV {}{}",
+                                         run.csv.string(), ec ? ": " + ec.message() : ""));
+  }
 }
 
-ScannedRun ScanRun(const FigureRun& run, const fs::path& figures_dir, double zoom_start_s) {
-  const std::string text = ReadWholeFile(run.csv);
-  const std::string where = run.csv.string();
-  std::string_view rest = text;
-  auto next_line = [&rest]() {
-    const std::size_t end = rest.find('\n');
-    std::string_view line = rest.substr(0, end);
-    rest = end == std::string_view::npos ? std::string_view{} : rest.substr(end + 1);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    return line;
-  };
+bool HasSignal(const Trajectory& trajectory, std::string_view name) {
+  const auto& names = trajectory.signal_names;
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
 
-  ScannedRun scanned;
-  scanned.controller = run.controller;
-  scanned.fault = run.fault;
+DrawnRun SummariseRun(const FigureRun& run, const fs::path& figures_dir, double zoom_start_s) {
+  CheckRun(run);
+  DrawnRun drawn;
+  drawn.controller = run.controller;
+  drawn.fault = run.fault;
+  drawn.has_theta = HasSignal(*run.trajectory, kThetaV) && HasSignal(*run.trajectory, kThetaPsi);
 
-  // Header: the time column and every drawn column must be there.
-  const std::vector<std::string_view> header = SplitCommas(next_line());
-  auto find_column = [&header](std::string_view name) -> std::optional<std::size_t> {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) return std::nullopt;
-    return static_cast<std::size_t>(it - header.begin());
-  };
-  std::vector<std::string_view> wanted(std::begin(kRequiredColumns), std::end(kRequiredColumns));
-  for (std::string_view name : wanted) {
-    if (!find_column(name)) {
-      throw std::runtime_error(
-          fmt::format("figures: trajectory CSV {} has no column '{}'", where, name));
-    }
-  }
-  const std::optional<std::size_t> time_index = find_column(kTimeColumn);
-  if (!time_index) {
-    throw std::runtime_error(
-        fmt::format("figures: trajectory CSV {} has no column '{}'", where, kTimeColumn));
-  }
-  scanned.has_theta = find_column(kThetaV) && find_column(kThetaPsi);
-  if (scanned.has_theta)
-    wanted.insert(wanted.end(), std::begin(kOptionalColumns), std::end(kOptionalColumns));
-
-  // slot[i]: where column i's statistics go, or -1 when it is not drawn.
-  std::vector<int> slot(header.size(), -1);
-  for (std::size_t k = 0; k < wanted.size(); ++k)
-    slot[*find_column(wanted[k])] = static_cast<int>(k);
-  std::vector<double> sum_squares(wanted.size(), 0.0);
-  std::vector<std::size_t> count(wanted.size(), 0);
-  std::vector<double> values(wanted.size(), 0.0);
-
-  std::size_t line_number = 1;
-  while (!rest.empty()) {
-    const std::string_view line = next_line();
-    ++line_number;
-    if (line.empty()) continue;
-    double t_s = std::nan("");
-    std::size_t column = 0;
-    std::size_t start = 0;
-    while (start <= line.size()) {
-      std::size_t comma = line.find(',', start);
-      if (comma == std::string_view::npos) comma = line.size();
-      if (column < header.size() && (column == *time_index || slot[column] >= 0)) {
-        const std::string_view field = line.substr(start, comma - start);
-        double value = 0.0;
-        const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), value);
-        if (ec != std::errc{} || end != field.data() + field.size()) {
-          throw std::runtime_error(fmt::format("figures: {}:{}: column '{}' is not a number: '{}'",
-                                               where, line_number, header[column], field));
-        }
-        if (column == *time_index) t_s = value;
-        if (slot[column] >= 0) values[static_cast<std::size_t>(slot[column])] = value;
-      }
-      ++column;
-      start = comma + 1;
-    }
-    if (column != header.size()) {
-      throw std::runtime_error(fmt::format("figures: {}:{}: {} fields, the header has {}", where,
-                                           line_number, column, header.size()));
-    }
-    ++scanned.num_rows;
-    if (std::isfinite(t_s)) scanned.t_end_s = std::max(scanned.t_end_s, t_s);
-    if (t_s >= zoom_start_s) {
-      scanned.has_zoom_samples = true;
-      for (std::size_t k = 0; k < values.size(); ++k) {
-        if (std::isfinite(values[k])) {
-          sum_squares[k] += values[k] * values[k];
-          ++count[k];
-        }
+  // Non-finite values (a diverged run) are left out of the RMS, as gnuplot leaves them out.
+  const std::vector<std::size_t> indices = RequiredColumnIndices();
+  std::vector<double> sum_squares(indices.size(), 0.0);
+  std::vector<std::size_t> count(indices.size(), 0);
+  for (const Sample& s : run.trajectory->samples) {
+    ++drawn.num_rows;
+    if (std::isfinite(s.t_s)) drawn.t_end_s = std::max(drawn.t_end_s, s.t_s);
+    if (!(s.t_s >= zoom_start_s)) continue;
+    drawn.has_zoom_samples = true;
+    const auto row = TrajectoryRow(s, run.heave_envelope, run.pitch_envelope);
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      const double value = row[indices[k]];
+      if (std::isfinite(value)) {
+        sum_squares[k] += value * value;
+        ++count[k];
       }
     }
   }
-  if (scanned.num_rows == 0) {
-    throw std::runtime_error(fmt::format("figures: trajectory CSV {} has no samples", where));
-  }
-  for (std::size_t k = 0; k < wanted.size(); ++k) {
-    scanned.zoom_rms[std::string(wanted[k])] =
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    drawn.zoom_rms[std::string(kRequiredColumns[k])] =
         count[k] == 0 ? 0.0 : std::sqrt(sum_squares[k] / static_cast<double>(count[k]));
   }
 
   // The scripts run in OUT/figures: name the CSV relative to it, so OUT can be moved.
   const fs::path csv = fs::absolute(run.csv).lexically_normal();
   const fs::path relative = csv.lexically_relative(figures_dir);
-  scanned.csv_in_script = (relative.empty() ? csv : relative).generic_string();
-  return scanned;
+  drawn.csv_in_script = (relative.empty() ? csv : relative).generic_string();
+  return drawn;
 }
 
 /* ---- gnuplot text ---------------------------------------------------------------------------- */
@@ -333,7 +284,7 @@ struct FigureSpec {
 };
 
 struct Context {
-  const std::vector<ScannedRun>& runs;
+  const std::vector<DrawnRun>& runs;
   const std::vector<std::string>& controllers;  // drawing order, index + 1 = line style
   const FigureOptions& options;
   double t_end_s;
@@ -395,7 +346,7 @@ Panel ZoomPanel(const Context& ctx, const Quantity& q, bool fault) {
   double passive_rms = 0.0;
   std::vector<std::size_t> active;
   for (const std::size_t i : runs) {
-    const ScannedRun& run = ctx.runs[i];
+    const DrawnRun& run = ctx.runs[i];
     if (run.controller == "passive") {
       passive_rms = std::max(passive_rms, run.ZoomRms(q.column));
     } else if (run.has_zoom_samples) {
@@ -485,7 +436,7 @@ std::optional<FigureSpec> AdaptiveLawFigure(const Context& ctx) {
     std::vector<std::size_t> runs;
     for (const bool fault : {false, true}) {
       for (std::size_t i = 0; i < ctx.runs.size(); ++i) {
-        const ScannedRun& r = ctx.runs[i];
+        const DrawnRun& r = ctx.runs[i];
         if (r.controller == controller && r.fault == fault && r.has_theta) runs.push_back(i);
       }
     }
@@ -523,17 +474,15 @@ std::optional<FigureSpec> AdaptiveLawFigure(const Context& ctx) {
 
 /* ---- the script ------------------------------------------------------------------------------ */
 
+using ScriptOut = std::back_insert_iterator<fmt::memory_buffer>;
+
 constexpr int kWidth_px = 1600;
 
 int HeightPx(const FigureSpec& spec) {
   return spec.rows <= 2 ? 1000 : 1000 + 225 * (spec.rows - 2);
 }
 
-std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
-  fmt::memory_buffer b;
-  auto out = std::back_inserter(b);
-  const int height_px = HeightPx(spec);
-
+void WriteScriptHeader(ScriptOut out, const FigureSpec& spec) {
   fmt::format_to(out,
                  "# {0}.gp: {1}\n"
                  "# Written by suspsim (src/figures.cc). Run it in this folder: gnuplot {0}.gp\n"
@@ -543,9 +492,13 @@ std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
                  "if (!exists(\"svg_out\")) svg_out = '{0}.svg'\n"
                  "set encoding utf8\n\n",
                  spec.name, spec.caption);
+}
 
-  // Data: each CSV read once, by column name, thinned to about kTargetPointsPerCurve samples.
-  std::map<std::size_t, std::vector<std::string>> columns_of_run;
+// The columns of each run's data block ($runN), in the order the panels first need them.
+using BlockColumns = std::map<std::size_t, std::vector<std::string>>;
+
+BlockColumns ColumnsOfRuns(const FigureSpec& spec) {
+  BlockColumns columns_of_run;
   auto need = [&columns_of_run](std::size_t run, const std::string& column) {
     auto& columns = columns_of_run[run];
     if (std::find(columns.begin(), columns.end(), column) == columns.end())
@@ -555,47 +508,53 @@ std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
     for (const Series& s : p.series) need(s.run, s.column);
     if (p.envelope) need(p.envelope->first, p.envelope->second);
   }
-  auto column_number = [&columns_of_run](std::size_t run, const std::string& column) {
-    const auto& columns = columns_of_run.at(run);
-    return std::find(columns.begin(), columns.end(), column) - columns.begin() + 2;
-  };
+  return columns_of_run;
+}
+
+// The gnuplot column number of `column` in the run's data block (column 1 is t_s).
+long ColumnNumber(const BlockColumns& blocks, std::size_t run, const std::string& column) {
+  const auto& columns = blocks.at(run);
+  return std::find(columns.begin(), columns.end(), column) - columns.begin() + 2;
+}
+
+// Data: each CSV read once, by column name, thinned to about kTargetPointsPerCurve samples.
+void WriteDataBlocks(ScriptOut out, const Context& ctx, const BlockColumns& blocks) {
   fmt::format_to(out,
                  "# ---- data: t_s and the drawn columns of each run, by name\n"
                  "set datafile separator comma\n");
-  for (const auto& [run, columns] : columns_of_run) {
-    const ScannedRun& r = ctx.runs[run];
+  for (const auto& [run, columns] : blocks) {
+    const DrawnRun& r = ctx.runs[run];
     const std::size_t every = std::max<std::size_t>(1, r.num_rows / kTargetPointsPerCurve);
-    fmt::format_to(out, "set table $run{}  # {}, fault {}\nplot {} using \"t_s\"", run,
-                   r.controller, r.fault ? "on" : "off", SingleQuoted(r.csv_in_script));
+    fmt::format_to(out, "set table $run{}  # {}, fault {}\nplot {} using \"{}\"", run, r.controller,
+                   r.fault ? "on" : "off", SingleQuoted(r.csv_in_script), kTimeColumn);
     for (const std::string& c : columns) fmt::format_to(out, ":\"{}\"", c);
     fmt::format_to(out, " every {} with table\nunset table\n", every);
   }
   fmt::format_to(out, "set datafile separator whitespace\n\n");
+}
 
+// The paper's controllers have their own style; the others take kOtherStyles in turn.
+LineStyle StyleOfController(const Context& ctx, std::size_t c) {
+  for (const NamedStyle& s : kControllerStyles) {
+    if (s.controller == ctx.controllers[c]) return s.style;
+  }
+  std::size_t rank = 0;  // among the controllers before c without a style of their own
+  for (std::size_t k = 0; k < c; ++k) {
+    bool other = true;
+    for (const NamedStyle& s : kControllerStyles)
+      other = other && s.controller != ctx.controllers[k];
+    rank += other ? 1 : 0;
+  }
+  return kOtherStyles[rank % std::size(kOtherStyles)];
+}
+
+void WriteStyles(ScriptOut out, const Context& ctx) {
   fmt::format_to(
       out, "# ---- styles: one colour and dash pattern per controller, the same in every figure\n");
   for (std::size_t c = 0; c < ctx.controllers.size(); ++c) {
-    const std::string& name = ctx.controllers[c];
-    LineStyle style = kOtherStyles[0];
-    bool known = false;
-    for (const NamedStyle& s : kControllerStyles) {
-      if (s.controller == name) {
-        style = s.style;
-        known = true;
-      }
-    }
-    if (!known) {
-      std::size_t rank = 0;
-      for (std::size_t k = 0; k < c; ++k) {
-        bool other = true;
-        for (const NamedStyle& s : kControllerStyles)
-          other = other && s.controller != ctx.controllers[k];
-        rank += other ? 1 : 0;
-      }
-      style = kOtherStyles[rank % std::size(kOtherStyles)];
-    }
+    const LineStyle style = StyleOfController(ctx, c);
     fmt::format_to(out, "set style line {} lc rgb \"{}\" dt {} lw {:g}  # {}\n", c + 1,
-                   style.colour, style.dash, style.width, name);
+                   style.colour, style.dash, style.width, ctx.controllers[c]);
   }
   fmt::format_to(
       out,
@@ -605,21 +564,35 @@ std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
       "set format y \"%h\"\n"
       "set offsets 0, 0, graph 0.04, graph 0.04  # curves and limits clear of the frame\n\n",
       kGuideLineStyle, kGuideStyle);
+}
 
-  // Layout in pixels: caption and key on top, then rows of panels, each with its title above
-  // and its time axis below. Fixed plot areas keep the panels aligned whatever the tic labels.
-  const double w = kWidth_px, h = height_px;
-  constexpr double kTop_px = 88, kBottom_px = 8, kLeft_px = 112, kGap_px = 120, kRight_px = 22;
-  constexpr double kTitle_px = 28, kAxis_px = 52;
-  const double plot_w = (w - kLeft_px - kRight_px - (spec.cols - 1) * kGap_px) / spec.cols;
-  const double row_h = (h - kTop_px - kBottom_px) / spec.rows;
-  auto margins = [&](double left_px, double right_px, double top_px, double bottom_px) {
+// Layout in pixels: caption and key on top, then rows of panels, each with its title above
+// and its time axis below. Fixed plot areas keep the panels aligned whatever the tic labels.
+constexpr double kTop_px = 88, kBottom_px = 8, kLeft_px = 112, kGap_px = 120, kRight_px = 22;
+constexpr double kTitle_px = 28, kAxis_px = 52;
+
+struct PageLayout {
+  double w, h;
+  double plot_w;  // width of a panel's plot area
+  double row_h;   // height of a row of panels, title and time axis included
+
+  explicit PageLayout(const FigureSpec& spec)
+      : w(kWidth_px),
+        h(HeightPx(spec)),
+        plot_w((w - kLeft_px - kRight_px - (spec.cols - 1) * kGap_px) / spec.cols),
+        row_h((h - kTop_px - kBottom_px) / spec.rows) {}
+
+  // The margins that put the plot area at these distances from the left and the top edge.
+  std::string Margins(double left_px, double right_px, double top_px, double bottom_px) const {
     return fmt::format(
         "    set lmargin at screen {:.4f}; set rmargin at screen {:.4f}\n"
         "    set tmargin at screen {:.4f}; set bmargin at screen {:.4f}\n",
         left_px / w, right_px / w, 1.0 - top_px / h, 1.0 - bottom_px / h);
-  };
+  }
+};
 
+// Opens the loop over the two images (PNG, then SVG) and the multiplot with the caption.
+void WriteImageLoopStart(ScriptOut out, const FigureSpec& spec) {
   fmt::format_to(out,
                  "do for [pass = 1:2] {{\n"
                  "  image = (pass == 1) ? png_out : svg_out\n"
@@ -631,10 +604,13 @@ std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
                  "    }}\n"
                  "    set output image\n"
                  "    set multiplot title {2} font \",15\"\n",
-                 kWidth_px, height_px, Quote(spec.caption));
+                 kWidth_px, HeightPx(spec), Quote(spec.caption));
+}
 
-  // The key of the whole figure: a strip of dummy curves under the caption.
-  fmt::format_to(out, "\n    # key\n{}", margins(kLeft_px, w - kRight_px, 40, 72));
+// The key of the whole figure: a strip of dummy curves under the caption; then the settings
+// the panels share.
+void WriteKeyStrip(ScriptOut out, const FigureSpec& spec, const PageLayout& layout) {
+  fmt::format_to(out, "\n    # key\n{}", layout.Margins(kLeft_px, layout.w - kRight_px, 40, 72));
   fmt::format_to(
       out,
       "    unset border; unset tics; unset xlabel; unset ylabel; unset title; unset grid\n"
@@ -650,73 +626,100 @@ std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
                  "\n    unset key\n"
                  "    set border; set xtics; set ytics nomirror; set grid\n"
                  "    set xlabel \"t (s)\" offset 0,0.6\n");
+}
 
-  for (std::size_t k = 0; k < spec.panels.size(); ++k) {
-    const Panel& p = spec.panels[k];
-    // NOLINTNEXTLINE(bugprone-integer-division): the grid row index, truncation intended.
-    const double row = static_cast<double>(k / static_cast<std::size_t>(spec.cols));
-    const double col = static_cast<double>(k % static_cast<std::size_t>(spec.cols));
-    const double left_px = kLeft_px + col * (plot_w + kGap_px);
-    const double top_px = kTop_px + row * row_h + kTitle_px;
-    fmt::format_to(
-        out, "\n    # panel {}\n{}", k + 1,
-        margins(left_px, left_px + plot_w, top_px, kTop_px + (row + 1) * row_h - kAxis_px));
-    fmt::format_to(out, "    set title {} offset 0,-0.4\n    set ylabel {}\n", Quote(p.title),
-                   Quote(p.ylabel));
-    fmt::format_to(out, "    set xrange [{:g}:{:g}]\n", p.x_min_s, p.x_max_s);
-    if (p.shade_fault) {
-      fmt::format_to(
-          out,
-          "    set object 1 rect from {:g}, graph 0 to {:g}, graph 1 behind fc rgb \"{}\" "
-          "fs solid 1.0 noborder\n",
-          ctx.options.fault_start_s, ctx.options.fault_end_s, kFaultFill);
-    } else {
-      fmt::format_to(out, "    unset object 1\n");
-    }
-    std::vector<std::string> elements;
-    if (p.series.empty()) {
-      fmt::format_to(out,
-                     "    set yrange [-1:1]\n    set label 1 \"no run to draw\" at graph 0.5, "
-                     "graph 0.5 center\n");
-      elements.emplace_back("2 notitle");
-    } else {
-      fmt::format_to(out, "    set autoscale y; set autoscale yfix\n    unset label 1\n");
-    }
-    for (const Series& s : p.series) {
-      const long c = column_number(s.run, s.column);
-      const std::string y = s.zoom_only ? fmt::format("($1 >= {:g} ? ${} : NaN)", p.x_min_s, c)
-                                        : fmt::format("{}", c);
-      elements.push_back(
-          s.markers ? fmt::format("$run{} using 1:{} with linespoints ls {} pt 7 ps 0.9 pi {}",
-                                  s.run, y, s.style, kTargetPointsPerCurve / 15)
-                    : fmt::format("$run{} using 1:{} with lines ls {}", s.run, y, s.style));
-    }
-    const std::string_view scale = p.guides_set_range ? "" : " noautoscale";
-    if (p.envelope) {
-      const long c = column_number(p.envelope->first, p.envelope->second);
-      elements.push_back(fmt::format("$run{0} using 1:{1} with lines ls {2}{3}", p.envelope->first,
-                                     c, kGuideLineStyle, scale));
-      elements.push_back(fmt::format("$run{0} using 1:(-${1}) with lines ls {2}{3}",
-                                     p.envelope->first, c, kGuideLineStyle, scale));
-    }
-    if (p.limit != 0.0) {
-      elements.push_back(fmt::format("{:g} with lines ls {}{}", p.limit, kGuideLineStyle, scale));
-      if (p.symmetric_limit) {
-        elements.push_back(
-            fmt::format("{:g} with lines ls {}{}", -p.limit, kGuideLineStyle, scale));
-      }
-    }
-    fmt::format_to(out, "    plot ");
-    for (std::size_t e = 0; e < elements.size(); ++e) {
-      fmt::format_to(out, "{}{}", e == 0 ? "" : ", \\\n         ", elements[e]);
-    }
-    fmt::format_to(out, "\n");
+// What a panel's plot command draws: its curves, then the envelope and the limits (which take
+// part in the autoscaling only where guides_set_range says so).
+std::vector<std::string> PlotElements(const Panel& p, const BlockColumns& blocks) {
+  std::vector<std::string> elements;
+  if (p.series.empty()) elements.emplace_back("2 notitle");
+  for (const Series& s : p.series) {
+    const long c = ColumnNumber(blocks, s.run, s.column);
+    const std::string y =
+        s.zoom_only ? fmt::format("($1 >= {:g} ? ${} : NaN)", p.x_min_s, c) : fmt::format("{}", c);
+    elements.push_back(
+        s.markers ? fmt::format("$run{} using 1:{} with linespoints ls {} pt 7 ps 0.9 pi {}", s.run,
+                                y, s.style, kTargetPointsPerCurve / 15)
+                  : fmt::format("$run{} using 1:{} with lines ls {}", s.run, y, s.style));
   }
+  const std::string_view scale = p.guides_set_range ? "" : " noautoscale";
+  if (p.envelope) {
+    const long c = ColumnNumber(blocks, p.envelope->first, p.envelope->second);
+    elements.push_back(fmt::format("$run{0} using 1:{1} with lines ls {2}{3}", p.envelope->first, c,
+                                   kGuideLineStyle, scale));
+    elements.push_back(fmt::format("$run{0} using 1:(-${1}) with lines ls {2}{3}",
+                                   p.envelope->first, c, kGuideLineStyle, scale));
+  }
+  if (p.limit != 0.0) {
+    elements.push_back(fmt::format("{:g} with lines ls {}{}", p.limit, kGuideLineStyle, scale));
+    if (p.symmetric_limit) {
+      elements.push_back(fmt::format("{:g} with lines ls {}{}", -p.limit, kGuideLineStyle, scale));
+    }
+  }
+  return elements;
+}
+
+// Panel k of the row-major grid: its place, title, axes, fault shading and plot command.
+void WritePanel(ScriptOut out, const Context& ctx, const FigureSpec& spec, const PageLayout& layout,
+                std::size_t k, const BlockColumns& blocks) {
+  const Panel& p = spec.panels[k];
+  // NOLINTNEXTLINE(bugprone-integer-division): the grid row index, truncation intended.
+  const double row = static_cast<double>(k / static_cast<std::size_t>(spec.cols));
+  const double col = static_cast<double>(k % static_cast<std::size_t>(spec.cols));
+  const double left_px = kLeft_px + col * (layout.plot_w + kGap_px);
+  const double top_px = kTop_px + row * layout.row_h + kTitle_px;
+  fmt::format_to(out, "\n    # panel {}\n{}", k + 1,
+                 layout.Margins(left_px, left_px + layout.plot_w, top_px,
+                                kTop_px + (row + 1) * layout.row_h - kAxis_px));
+  fmt::format_to(out, "    set title {} offset 0,-0.4\n    set ylabel {}\n", Quote(p.title),
+                 Quote(p.ylabel));
+  fmt::format_to(out, "    set xrange [{:g}:{:g}]\n", p.x_min_s, p.x_max_s);
+  if (p.shade_fault) {
+    fmt::format_to(out,
+                   "    set object 1 rect from {:g}, graph 0 to {:g}, graph 1 behind fc rgb \"{}\" "
+                   "fs solid 1.0 noborder\n",
+                   ctx.options.fault_start_s, ctx.options.fault_end_s, kFaultFill);
+  } else {
+    fmt::format_to(out, "    unset object 1\n");
+  }
+  if (p.series.empty()) {
+    fmt::format_to(out,
+                   "    set yrange [-1:1]\n    set label 1 \"no run to draw\" at graph 0.5, "
+                   "graph 0.5 center\n");
+  } else {
+    fmt::format_to(out, "    set autoscale y; set autoscale yfix\n    unset label 1\n");
+  }
+  const std::vector<std::string> elements = PlotElements(p, blocks);
+  fmt::format_to(out, "    plot ");
+  for (std::size_t e = 0; e < elements.size(); ++e) {
+    fmt::format_to(out, "{}{}", e == 0 ? "" : ", \\\n         ", elements[e]);
+  }
+  fmt::format_to(out, "\n");
+}
+
+void WriteImageLoopEnd(ScriptOut out) {
   fmt::format_to(out,
                  "\n    unset multiplot\n"
                  "    set output\n"
                  "  }}\n"
                  "}}\n");
+}
+
+// The whole script of one figure: data blocks, styles, then each image's key and panels.
+std::string WriteScript(const Context& ctx, const FigureSpec& spec) {
+  fmt::memory_buffer b;
+  const ScriptOut out = std::back_inserter(b);
+  WriteScriptHeader(out, spec);
+  const BlockColumns blocks = ColumnsOfRuns(spec);
+  WriteDataBlocks(out, ctx, blocks);
+  WriteStyles(out, ctx);
+  const PageLayout layout(spec);
+  WriteImageLoopStart(out, spec);
+  WriteKeyStrip(out, spec, layout);
+  for (std::size_t k = 0; k < spec.panels.size(); ++k) {
+    WritePanel(out, ctx, spec, layout, k, blocks);
+  }
+  WriteImageLoopEnd(out);
   return fmt::to_string(b);
 }
 
@@ -836,29 +839,24 @@ std::vector<std::string> ControllerOrder(const std::vector<FigureRun>& runs) {
   return known;
 }
 
-}  // namespace
+std::vector<DrawnRun> SummariseRuns(const std::vector<FigureRun>& runs, const fs::path& figures_dir,
+                                    double zoom_start_s) {
+  std::vector<DrawnRun> drawn;
+  drawn.reserve(runs.size());
+  for (const FigureRun& run : runs) drawn.push_back(SummariseRun(run, figures_dir, zoom_start_s));
+  return drawn;
+}
 
-std::vector<fs::path> WritePaperFigures(const fs::path& out_dir, const std::vector<FigureRun>& runs,
-                                        const FigureOptions& options) {
-  if (runs.empty()) throw std::runtime_error("figures: no runs to draw");
-  if (!(options.fault_end_s >= options.fault_start_s) || !std::isfinite(options.zoom_start_s)) {
-    throw std::runtime_error(
-        "figures: the fault window must have start <= end and the zoom start be finite");
-  }
-  const fs::path figures_dir = fs::absolute(out_dir / "figures").lexically_normal();
-  fs::create_directories(figures_dir);
-
-  std::vector<ScannedRun> scanned;
-  scanned.reserve(runs.size());
+// The common end of the time axes: the latest end of a run.
+double EndOfRuns(const std::vector<DrawnRun>& runs) {
   double t_end_s = 0.0;
-  for (const FigureRun& run : runs) {
-    scanned.push_back(ScanRun(run, figures_dir, options.zoom_start_s));
-    t_end_s = std::max(t_end_s, scanned.back().t_end_s);
-  }
+  for (const DrawnRun& run : runs) t_end_s = std::max(t_end_s, run.t_end_s);
   if (!(t_end_s > 0.0)) throw std::runtime_error("figures: the runs end at t = 0");
-  const std::vector<std::string> controllers = ControllerOrder(runs);
-  const Context ctx{scanned, controllers, options, t_end_s};
+  return t_end_s;
+}
 
+// Figures 3..10 and, when a run has the weight norms, figure 11.
+std::vector<FigureSpec> PaperFigureSpecs(const Context& ctx, const fs::path& figures_dir) {
   std::vector<FigureSpec> specs;
   for (const PaperFigure& figure : TimeResponseFigures())
     specs.push_back(TimeResponseFigure(ctx, figure));
@@ -871,7 +869,12 @@ std::vector<fs::path> WritePaperFigures(const fs::path& out_dir, const std::vect
       fs::remove(figures_dir / (std::string("fig11") + extension), ignored);
     }
   }
+  return specs;
+}
 
+// Writes each figure's script; returns the gnuplot jobs that render their images.
+std::vector<Job> WriteScripts(const Context& ctx, const std::vector<FigureSpec>& specs,
+                              const fs::path& figures_dir) {
   std::vector<Job> jobs;
   for (const FigureSpec& spec : specs) {
     Job job;
@@ -879,49 +882,60 @@ std::vector<fs::path> WritePaperFigures(const fs::path& out_dir, const std::vect
     job.script = figures_dir / (spec.name + ".gp");
     job.log = figures_dir / (spec.name + ".log");
     WriteText(job.script, WriteScript(ctx, spec));
-    if (options.png)
+    if (ctx.options.png)
       job.images.emplace_back(figures_dir / (spec.name + ".png.part"),
                               figures_dir / (spec.name + ".png"));
-    if (options.svg)
+    if (ctx.options.svg)
       job.images.emplace_back(figures_dir / (spec.name + ".svg.part"),
                               figures_dir / (spec.name + ".svg"));
     jobs.push_back(std::move(job));
   }
-  if (!options.png && !options.svg) return {};
+  return jobs;
+}
 
-  // At most kMaxParallelGnuplot at a time; after a failure, start no more but let the
-  // running ones finish.
+// gnuplot on the job's script in the figures folder, writing the images to their .part names.
+void StartJob(Job& job, const fs::path& figures_dir, const FigureOptions& options) {
+  std::string setup =
+      fmt::format("cd {}; png_out = {}; svg_out = {}", SingleQuoted(figures_dir.string()),
+                  SingleQuoted(options.png ? job.figure + ".png.part" : ""),
+                  SingleQuoted(options.svg ? job.figure + ".svg.part" : ""));
+  job.pid = SpawnGnuplot({"-e", setup, job.script.string()}, job.log.string());
+}
+
+// Finishes the running jobs that have exited (their errors appended); true when one had.
+bool ReapJobs(std::vector<Job*>& running, std::vector<std::string>& errors) {
+  bool progressed = false;
+  for (auto it = running.begin(); it != running.end();) {
+    const std::optional<int> code = Poll((*it)->pid, false);
+    if (!code) {
+      ++it;
+      continue;
+    }
+    if (std::optional<std::string> error = Finish(**it, *code)) errors.push_back(std::move(*error));
+    it = running.erase(it);
+    progressed = true;
+  }
+  return progressed;
+}
+
+// Runs the jobs, at most kMaxParallelGnuplot at a time; after a failure, starts no more but lets
+// the running ones finish, then throws the first failure.
+void RenderImages(std::vector<Job>& jobs, const fs::path& figures_dir,
+                  const FigureOptions& options) {
   std::vector<std::string> errors;
   std::vector<Job*> running;
   std::size_t next = 0;
-  auto start = [&](Job& job) {
-    std::string setup =
-        fmt::format("cd {}; png_out = {}; svg_out = {}", SingleQuoted(figures_dir.string()),
-                    SingleQuoted(options.png ? job.figure + ".png.part" : ""),
-                    SingleQuoted(options.svg ? job.figure + ".svg.part" : ""));
-    job.pid = SpawnGnuplot({"-e", setup, job.script.string()}, job.log.string());
-    running.push_back(&job);
-  };
   while ((errors.empty() && next < jobs.size()) || !running.empty()) {
     while (errors.empty() && next < jobs.size() && running.size() < kMaxParallelGnuplot) {
       try {
-        start(jobs[next++]);
+        Job& job = jobs[next++];
+        StartJob(job, figures_dir, options);
+        running.push_back(&job);
       } catch (const std::exception& e) {
         errors.emplace_back(e.what());
       }
     }
-    bool progressed = false;
-    for (auto it = running.begin(); it != running.end();) {
-      const std::optional<int> code = Poll((*it)->pid, false);
-      if (!code) {
-        ++it;
-        continue;
-      }
-      if (std::optional<std::string> error = Finish(**it, *code))
-        errors.push_back(std::move(*error));
-      it = running.erase(it);
-      progressed = true;
-    }
+    const bool progressed = ReapJobs(running, errors);
     if (!progressed && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   if (!errors.empty()) {
@@ -929,6 +943,26 @@ std::vector<fs::path> WritePaperFigures(const fs::path& out_dir, const std::vect
     if (errors.size() > 1) message += fmt::format(" (and {} more failures)", errors.size() - 1);
     throw std::runtime_error(message);
   }
+}
+
+}  // namespace
+
+std::vector<fs::path> WritePaperFigures(const fs::path& out_dir, const std::vector<FigureRun>& runs,
+                                        const FigureOptions& options) {
+  if (runs.empty()) throw std::runtime_error("figures: no runs to draw");
+  if (!(options.fault_end_s >= options.fault_start_s) || !std::isfinite(options.zoom_start_s)) {
+    throw std::runtime_error(
+        "figures: the fault window must have start <= end and the zoom start be finite");
+  }
+  const fs::path figures_dir = fs::absolute(out_dir / "figures").lexically_normal();
+  fs::create_directories(figures_dir);
+
+  const std::vector<DrawnRun> drawn = SummariseRuns(runs, figures_dir, options.zoom_start_s);
+  const std::vector<std::string> controllers = ControllerOrder(runs);
+  const Context ctx{drawn, controllers, options, EndOfRuns(drawn)};
+  std::vector<Job> jobs = WriteScripts(ctx, PaperFigureSpecs(ctx, figures_dir), figures_dir);
+  if (!options.png && !options.svg) return {};
+  RenderImages(jobs, figures_dir, options);
 
   std::vector<fs::path> images;
   for (const Job& job : jobs) {

@@ -33,7 +33,8 @@ std::vector<std::filesystem::path> WritePaperOutputs(const std::filesystem::path
   std::vector<FigureRun> runs;
   runs.reserve(cases.size());
   for (const PaperCase& c : cases) {
-    runs.push_back({std::string(ControllerName(c.controller)), c.fault, run_csv(c)});
+    runs.push_back({std::string(ControllerName(c.controller)), c.fault, run_csv(c),
+                    &c.result.trajectory, scenario.heave_envelope, scenario.pitch_envelope});
   }
   FigureOptions figure_options;
   if (!scenario.faults.heave.empty()) {

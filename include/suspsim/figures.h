@@ -1,9 +1,11 @@
 #pragma once
 /// @file figures.h
 /// The paper's figures 3-11 (section 4.2) as gnuplot scripts and images, drawn from the per-run
-/// trajectory CSVs that `suspsim run` and `suspsim paper` write. Each figure is one script
-/// OUT/figures/figNN.gp that reads the CSVs by column name (paths relative to OUT/figures, so a
-/// user can edit and rerun it there with `gnuplot figNN.gp`) and writes figNN.png and figNN.svg.
+/// trajectory CSVs that `suspsim paper` writes. Each figure is one script OUT/figures/figNN.gp
+/// that reads the CSVs by column name (paths relative to OUT/figures, so a user can edit and
+/// rerun it there with `gnuplot figNN.gp`) and writes figNN.png and figNN.svg. What the scripts
+/// need to know beforehand (time range, thinning, which controllers a zoom row leaves out) is
+/// computed from the same runs in memory, so the CSVs are not read back.
 ///
 /// Layout: the left column is the fault-free case (a), the right column the case with the
 /// actuator fault (b), whose fault window is shaded. Below the full-scale row of each quantity is a
@@ -21,13 +23,20 @@
 #include <string>
 #include <vector>
 
+#include "suspsim/prescribed_performance.h"
+#include "suspsim/trajectory.h"
+
 namespace suspsim {
 
-/// One trajectory CSV to draw (the header of TrajectoryCsv() in output.h).
+/// One run to draw: its trajectory in memory and the CSV the scripts read, which must be
+/// TrajectoryCsv(*trajectory, heave_envelope, pitch_envelope) (output.h).
 struct FigureRun {
   std::string controller;     ///< passive | backstepping | back-ppf | afppf-printed | afppf | other
   bool fault{false};          ///< true: the run with the actuator fault (panels (b))
   std::filesystem::path csv;  ///< absolute, or relative to the current directory
+  const Trajectory* trajectory{nullptr};  ///< not owned; must outlive the call
+  PerformanceEnvelope heave_envelope;     ///< the envelopes of the CSV's bound columns
+  PerformanceEnvelope pitch_envelope;
 };
 
 struct FigureOptions {
@@ -38,10 +47,11 @@ struct FigureOptions {
 
 /// Writes OUT/figures/figNN.gp scripts and runs gnuplot on them, producing figNN.png and figNN.svg
 /// for the paper's figures 3..11 (at most two gnuplot processes at a time); returns the images
-/// written, figure by figure, PNG before SVG. Figure 11 is left out when no run has the columns
+/// written, figure by figure, PNG before SVG. Figure 11 is left out when no run has the signals
 /// theta_v_norm and theta_psi_norm. Images are renamed into place only when gnuplot succeeds.
-/// Throws std::runtime_error naming the CSV when a run's file is unreadable or lacks a column,
-/// and naming the figure with gnuplot's stderr when gnuplot fails.
+/// Throws std::invalid_argument when a run has no trajectory, std::runtime_error naming the CSV
+/// when a run has no samples or its CSV does not exist, and naming the figure with gnuplot's
+/// stderr when gnuplot fails.
 std::vector<std::filesystem::path> WritePaperFigures(const std::filesystem::path& out_dir,
                                                      const std::vector<FigureRun>& runs,
                                                      const FigureOptions& options);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -17,13 +18,16 @@
 
 #include <fmt/format.h>
 
+#include "suspsim/half_car.h"
 #include "suspsim/output.h"
+#include "suspsim/trajectory.h"
 
 namespace suspsim {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const char* const kFigures[] = {"fig03", "fig04", "fig05", "fig06", "fig07",
                                 "fig08", "fig09", "fig10", "fig11"};
@@ -45,42 +49,55 @@ class FiguresTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(out_); }
 
-  // A short synthetic run with the real CSV header (TrajectoryColumns) and, for an adaptive
-  // controller, the two weight-norm signals; 0-15 s every 50 ms.
-  fs::path WriteCsv(const std::string& controller, bool fault, bool adaptive,
-                    const std::vector<std::string>& drop = {}) {
-    std::vector<std::string> columns = TrajectoryColumns();
-    if (adaptive) columns.insert(columns.end(), {"z1", "z2", "theta_v_norm", "theta_psi_norm"});
-    std::erase_if(columns, [&](const std::string& c) {
-      return std::find(drop.begin(), drop.end(), c) != drop.end();
-    });
-    const fs::path path =
-        out_ / "runs" / fmt::format("{}_fault-{}.csv", controller, fault ? "on" : "off");
-    std::ofstream csv(path);
-    csv << fmt::format("{}\n", fmt::join(columns, ","));
+  // A short synthetic run, 0-15 s every 50 ms: the trajectory in memory and its CSV as
+  // `suspsim paper` writes it (TrajectoryCsv); an adaptive controller has the two weight-norm
+  // signals. `scale` multiplies the responses, so that a controller can stand out in the zoom.
+  FigureRun MakeRun(const std::string& controller, bool fault, bool adaptive, double scale = 1.0) {
+    Trajectory& trajectory = trajectories_.emplace_back();
+    if (adaptive) trajectory.signal_names = {"z1", "z2", "theta_v_norm", "theta_psi_norm"};
     for (int k = 0; k <= 300; ++k) {
-      const double t = 0.05 * k;
-      const double gain = fault && t >= 5.0 && t < 10.0 ? 3.0 : 1.0;
-      for (std::size_t c = 0; c < columns.size(); ++c) {
-        double value = gain * 0.01 * (1.0 + static_cast<double>(c)) *
-                       std::sin(2.0 * std::numbers::pi * 2.0 * t + static_cast<double>(c));
-        if (columns[c] == "t_s") value = t;
-        if (columns[c].starts_with("bound_")) value = 0.05 * std::exp(-t) + 0.01;
-        if (columns[c].starts_with("theta_")) value = gain * (1.0 - std::exp(-t));
-        csv << (c == 0 ? "" : ",") << fmt::format("{:.6g}", value);
+      Sample s;
+      s.t_s = 0.05 * k;
+      const double gain = (fault && s.t_s >= 5.0 && s.t_s < 10.0 ? 3.0 : 1.0) * scale;
+      auto wave = [&](int c) {
+        return gain * 0.01 * c * std::sin(2.0 * std::numbers::pi * 2.0 * s.t_s + c);
+      };
+      s.x[kZs] = wave(1);
+      s.x[kPitch] = wave(2);
+      s.zs_ddot_m_per_s2 = wave(3);
+      s.pitch_ddot_rad_per_s2 = wave(4);
+      s.out.rsd_front = wave(5);
+      s.out.rsd_rear = wave(6);
+      s.out.rtf_sum = wave(7);
+      s.out.rtf_front = wave(8);
+      s.out.rtf_rear = wave(9);
+      s.applied.heave_N = wave(10);
+      s.applied.pitch_Nm = wave(11);
+      if (adaptive) {
+        s.signals[0] = wave(12);
+        s.signals[1] = wave(13);
+        s.signals[2] = gain * (1.0 - std::exp(-s.t_s));
+        s.signals[3] = 0.5 * s.signals[2];
       }
-      csv << '\n';
+      trajectory.samples.push_back(s);
     }
-    return path;
+    FigureRun run;
+    run.controller = controller;
+    run.fault = fault;
+    run.csv = out_ / "runs" / fmt::format("{}_fault-{}.csv", controller, fault ? "on" : "off");
+    run.trajectory = &trajectory;
+    std::ofstream(run.csv, std::ios::binary)
+        << TrajectoryCsv(trajectory, run.heave_envelope, run.pitch_envelope);
+    return run;
   }
 
+  std::deque<Trajectory> trajectories_;  // stable addresses for FigureRun::trajectory
   fs::path out_;
 };
 
 TEST_F(FiguresTest, WritesEveryFigureAsPngAndSvg) {
   if (!GnuplotAvailable()) GTEST_SKIP() << "no gnuplot with the pngcairo and svg terminals";
-  const std::vector<FigureRun> runs = {{"afppf", false, WriteCsv("afppf", false, true)},
-                                       {"afppf", true, WriteCsv("afppf", true, true)}};
+  const std::vector<FigureRun> runs = {MakeRun("afppf", false, true), MakeRun("afppf", true, true)};
   const std::vector<fs::path> images = WritePaperFigures(out_, runs, FigureOptions{});
 
   ASSERT_EQ(images.size(), 2 * std::size(kFigures));
@@ -103,7 +120,7 @@ TEST_F(FiguresTest, WritesEveryFigureAsPngAndSvg) {
 TEST_F(FiguresTest, MissingCaseGivesEmptyPanelsAndNoAdaptiveFigureWithoutWeights) {
   if (!GnuplotAvailable()) GTEST_SKIP() << "no gnuplot with the pngcairo and svg terminals";
   // Only a fault-free passive run: the fault panels are empty, figure 11 has nothing to draw.
-  const std::vector<FigureRun> runs = {{"passive", false, WriteCsv("passive", false, false)}};
+  const std::vector<FigureRun> runs = {MakeRun("passive", false, false)};
   FigureOptions options;
   options.svg = false;
   const std::vector<fs::path> images = WritePaperFigures(out_, runs, options);
@@ -114,8 +131,8 @@ TEST_F(FiguresTest, MissingCaseGivesEmptyPanelsAndNoAdaptiveFigureWithoutWeights
 }
 
 TEST_F(FiguresTest, ScriptsReadTheCsvsByNameRelativeToTheFiguresFolder) {
-  const std::vector<FigureRun> runs = {{"passive", false, WriteCsv("passive", false, false)},
-                                       {"afppf", true, WriteCsv("afppf", true, true)}};
+  const std::vector<FigureRun> runs = {MakeRun("passive", false, false),
+                                       MakeRun("afppf", true, true)};
   FigureOptions options;
   options.png = options.svg = false;  // scripts only: no gnuplot needed
   EXPECT_TRUE(WritePaperFigures(out_, runs, options).empty());
@@ -139,7 +156,7 @@ TEST_F(FiguresTest, GnuplotFailureNamesTheFigureAndGivesItsStderr) {
   const char* old_path = std::getenv("PATH");
   const std::string saved = old_path == nullptr ? "" : old_path;
   ::setenv("PATH", (bin.string() + ":" + saved).c_str(), 1);
-  const std::vector<FigureRun> runs = {{"afppf", true, WriteCsv("afppf", true, true)}};
+  const std::vector<FigureRun> runs = {MakeRun("afppf", true, true)};
   std::string message;
   try {
     WritePaperFigures(out_, runs, FigureOptions{});
@@ -157,26 +174,57 @@ TEST_F(FiguresTest, GnuplotFailureNamesTheFigureAndGivesItsStderr) {
   }
 }
 
+TEST_F(FiguresTest, ZoomRowsLeaveOutControllersFarAboveThePassiveOne) {
+  // Steady-state RMS relative to the passive run: 0.5 (left out, > 0.3) and 0.1 (drawn).
+  const std::vector<FigureRun> runs = {MakeRun("passive", false, false),
+                                       MakeRun("backstepping", false, false, 0.5),
+                                       MakeRun("afppf", false, true, 0.1)};
+  FigureOptions options;
+  options.png = options.svg = false;
+  WritePaperFigures(out_, runs, options);
+  const std::string script = ReadText(out_ / "figures" / "fig03.gp");
+  EXPECT_THAT(script, HasSubstr("(a) Fault-free, zoom 2–15 s; not drawn: passive, backstepping"));
+  EXPECT_THAT(script, HasSubstr("$run2 using 1:($1 >= 2 ? $2 : NaN) with lines ls 3"));
+  EXPECT_THAT(script, Not(HasSubstr("$run1 using 1:($1 >= 2")));
+}
+
+TEST_F(FiguresTest, RangesComeFromTheTrajectoryInMemory) {
+  // The CSV is for the scripts only: a header without rows does not change them.
+  const FigureRun run = MakeRun("passive", false, false);
+  std::ofstream(run.csv, std::ios::binary | std::ios::trunc) << "t_s,z_s_m\n";
+  FigureOptions options;
+  options.png = options.svg = false;
+  WritePaperFigures(out_, {run}, options);
+  const std::string script = ReadText(out_ / "figures" / "fig03.gp");
+  EXPECT_THAT(script, HasSubstr("set xrange [0:15]"));
+  EXPECT_THAT(script, HasSubstr("set xrange [2:15]"));
+  EXPECT_THAT(script, HasSubstr(":\"z_s_m\":\"bound_heave_m\" every 1 with table"));
+}
+
 TEST_F(FiguresTest, MissingCsvNamesTheFile) {
-  const fs::path missing = out_ / "runs" / "backstepping_fault-on.csv";
-  const std::vector<FigureRun> runs = {{"afppf", false, WriteCsv("afppf", false, true)},
-                                       {"backstepping", true, missing}};
+  const FigureRun missing = MakeRun("backstepping", true, false);
+  fs::remove(missing.csv);
+  const std::vector<FigureRun> runs = {MakeRun("afppf", false, true), missing};
   try {
     WritePaperFigures(out_, runs, FigureOptions{});
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr(missing.string()));
+    EXPECT_THAT(e.what(), HasSubstr(missing.csv.string()));
   }
 }
 
-TEST_F(FiguresTest, MissingColumnNamesFileAndColumn) {
-  const fs::path csv = WriteCsv("back-ppf", false, false, {"rsd_r"});
+TEST_F(FiguresTest, RunWithoutTrajectoryOrSamplesIsRefused) {
+  FigureRun run = MakeRun("back-ppf", false, false);
+  run.trajectory = nullptr;
+  EXPECT_THROW(WritePaperFigures(out_, {run}, FigureOptions{}), std::invalid_argument);
+  const Trajectory empty;
+  run.trajectory = &empty;
   try {
-    WritePaperFigures(out_, {{"back-ppf", false, csv}}, FigureOptions{});
+    WritePaperFigures(out_, {run}, FigureOptions{});
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr(csv.string()));
-    EXPECT_THAT(e.what(), HasSubstr("'rsd_r'"));
+    EXPECT_THAT(e.what(), HasSubstr(run.csv.string()));
+    EXPECT_THAT(e.what(), HasSubstr("no samples"));
   }
 }
 
