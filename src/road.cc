@@ -456,14 +456,55 @@ SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
 
 namespace {
 
-// The CSV reader behind LoadMeasuredRoad and ParseMeasuredRoad; `file` names the source in
-// messages. The parameters are checked by the callers.
-SampledRoad ReadMeasuredRoad(std::istream& in, const std::string& file, double speed_m_per_s,
-                             double wheelbase_m, double spacing_m) {
-  auto fail = [&file](std::size_t at_line, std::string_view what) {
-    ThrowAtLine(file, at_line, what);
-  };
+// A header line: its first field is not a number.
+bool IsHeader(std::string_view content) {
+  const std::size_t comma = content.find(',');
+  double ignored = 0.0;
+  return !ParseDouble(Trim(comma == std::string_view::npos ? content : content.substr(0, comma)),
+                      &ignored);
+}
 
+// One data line "distance_m,height_m" (trimmed, not a comment or the header); throws naming the
+// line unless it is two finite numbers.
+CsvRow ParseRoadRow(std::string_view content, const std::string& file, std::size_t line) {
+  const std::size_t comma = content.find(',');
+  if (comma == std::string_view::npos) {
+    ThrowAtLine(file, line,
+                fmt::format("expected 2 comma-separated fields distance_m,height_m, found 1 "
+                            "('{}')",
+                            content));
+  }
+  const std::string_view rest = content.substr(comma + 1);
+  if (rest.find(',') != std::string_view::npos) {
+    ThrowAtLine(file, line, "expected 2 comma-separated fields distance_m,height_m, found more");
+  }
+  const std::string_view first = Trim(content.substr(0, comma));
+  const std::string_view second = Trim(rest);
+  double distance_m = 0.0;
+  if (!ParseDouble(first, &distance_m)) {
+    ThrowAtLine(
+        file, line,
+        fmt::format("distance '{}' is not a number; allowed: a finite decimal number", first));
+  }
+  double height_m = 0.0;
+  if (!ParseDouble(second, &height_m)) {
+    ThrowAtLine(
+        file, line,
+        fmt::format("height '{}' is not a number; allowed: a finite decimal number", second));
+  }
+  if (!std::isfinite(distance_m)) {
+    ThrowAtLine(file, line, fmt::format("distance {} is not finite; allowed: finite", distance_m));
+  }
+  if (!std::isfinite(height_m)) {
+    ThrowAtLine(file, line, fmt::format("height {} is not finite; allowed: finite", height_m));
+  }
+  return {distance_m, height_m, line};
+}
+
+// The data rows of a measured-road CSV: blank lines and # comments are skipped, and so is a
+// first line that is a header. Throws naming the line unless the distances increase strictly
+// over at least 2 rows.
+std::vector<CsvRow> ReadRoadRows(std::istream& in, const std::string& file) {
   std::vector<CsvRow> rows;
   std::string text;
   std::size_t line = 0;
@@ -472,98 +513,97 @@ SampledRoad ReadMeasuredRoad(std::istream& in, const std::string& file, double s
     ++line;
     const std::string_view content = Trim(text);
     if (content.empty() || content.front() == '#') continue;
-    const std::size_t comma = content.find(',');
-    const std::string_view first =
-        Trim(comma == std::string_view::npos ? content : content.substr(0, comma));
-    double distance_m = 0.0;
-    const bool first_is_number = ParseDouble(first, &distance_m);
-    if (header_possible && !first_is_number) {
-      header_possible = false;  // a header line: skipped
-      continue;
+    if (header_possible) {
+      header_possible = false;
+      if (IsHeader(content)) continue;
     }
-    header_possible = false;
-    if (comma == std::string_view::npos) {
-      fail(line, fmt::format("expected 2 comma-separated fields distance_m,height_m, found 1 "
-                             "('{}')",
-                             content));
+    const CsvRow row = ParseRoadRow(content, file, line);
+    if (!rows.empty() && !(row.distance_m > rows.back().distance_m)) {
+      ThrowAtLine(file, line,
+                  fmt::format("distance {} m is not greater than {} m on line {}; distances "
+                              "must be strictly increasing",
+                              row.distance_m, rows.back().distance_m, rows.back().line));
     }
-    const std::string_view rest = content.substr(comma + 1);
-    if (rest.find(',') != std::string_view::npos) {
-      fail(line, "expected 2 comma-separated fields distance_m,height_m, found more");
-    }
-    const std::string_view second = Trim(rest);
-    if (!first_is_number) {
-      fail(line,
-           fmt::format("distance '{}' is not a number; allowed: a finite decimal number", first));
-    }
-    double height_m = 0.0;
-    if (!ParseDouble(second, &height_m)) {
-      fail(line,
-           fmt::format("height '{}' is not a number; allowed: a finite decimal number", second));
-    }
-    if (!std::isfinite(distance_m)) {
-      fail(line, fmt::format("distance {} is not finite; allowed: finite", distance_m));
-    }
-    if (!std::isfinite(height_m)) {
-      fail(line, fmt::format("height {} is not finite; allowed: finite", height_m));
-    }
-    if (!rows.empty() && !(distance_m > rows.back().distance_m)) {
-      fail(line, fmt::format("distance {} m is not greater than {} m on line {}; distances "
-                             "must be strictly increasing",
-                             distance_m, rows.back().distance_m, rows.back().line));
-    }
-    rows.push_back({distance_m, height_m, line});
+    rows.push_back(row);
   }
-  if (in.bad()) fail(line, "read error");
+  if (in.bad()) ThrowAtLine(file, line, "read error");
   if (rows.empty()) {
-    fail(std::max<std::size_t>(line, 1),
-         "no data rows; at least 2 rows distance_m,height_m are required");
+    ThrowAtLine(file, std::max<std::size_t>(line, 1),
+                "no data rows; at least 2 rows distance_m,height_m are required");
   }
   if (rows.size() < 2) {
-    fail(rows.front().line, "only 1 data row; at least 2 rows distance_m,height_m are required");
+    ThrowAtLine(file, rows.front().line,
+                "only 1 data row; at least 2 rows distance_m,height_m are required");
   }
+  return rows;
+}
 
-  SampledRoad road;
-  road.start_m = rows.front().distance_m;
-  road.speed_m_per_s = speed_m_per_s;
-  road.wheelbase_m = wheelbase_m;
+double MeanInterval_m(const std::vector<CsvRow>& rows) {
   const double span_m = rows.back().distance_m - rows.front().distance_m;
-  const double mean_interval_m = span_m / static_cast<double>(rows.size() - 1);
+  return span_m / static_cast<double>(rows.size() - 1);
+}
+
+// Rows whose intervals all equal the mean one (to 1e-6 of it) are the samples themselves.
+bool EvenlySpaced(const std::vector<CsvRow>& rows) {
+  const double mean_interval_m = MeanInterval_m(rows);
   bool uniform = true;
   for (std::size_t k = 1; k < rows.size() && uniform; ++k) {
     const double interval_m = rows[k].distance_m - rows[k - 1].distance_m;
     uniform = std::abs(interval_m - mean_interval_m) <= 1e-6 * mean_interval_m;
   }
-  if (uniform) {
-    road.spacing_m = mean_interval_m;
+  return uniform;
+}
+
+// The heights interpolated linearly onto a grid of `spacing_m` from the first distance; throws
+// naming the last line when the grid would have fewer than 2 or more than 1e7 points.
+std::vector<double> ResampleRows(const std::vector<CsvRow>& rows, double spacing_m,
+                                 const std::string& file) {
+  const double start_m = rows.front().distance_m;
+  const double span_m = rows.back().distance_m - start_m;
+  if (!(span_m / spacing_m <= kMaxResampledPoints)) {
+    ThrowAtLine(file, rows.back().line,
+                fmt::format("distances span {} m, more than 1e7 resampled points at spacing_m = "
+                            "{} m",
+                            span_m, spacing_m));
+  }
+  const auto num_samples =
+      static_cast<std::size_t>(std::floor(span_m / spacing_m * (1.0 + 1e-12))) + 1;
+  if (num_samples < 2) {
+    ThrowAtLine(file, rows.back().line,
+                fmt::format("distances span {} m, less than spacing_m = {} m; at least 2 "
+                            "resampled points are required",
+                            span_m, spacing_m));
+  }
+  // Walking the rows once: rows[j].distance_m <= x < rows[j + 1].distance_m.
+  std::vector<double> height_m(num_samples);
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < num_samples; ++k) {
+    const double x_m = start_m + static_cast<double>(k) * spacing_m;
+    while (j + 2 < rows.size() && rows[j + 1].distance_m <= x_m) ++j;
+    const CsvRow& a = rows[j];
+    const CsvRow& b = rows[j + 1];
+    const double w = std::clamp((x_m - a.distance_m) / (b.distance_m - a.distance_m), 0.0, 1.0);
+    height_m[k] = a.height_m + w * (b.height_m - a.height_m);
+  }
+  return height_m;
+}
+
+// The CSV reader behind LoadMeasuredRoad and ParseMeasuredRoad; `file` names the source in
+// messages. The parameters are checked by the callers.
+SampledRoad ReadMeasuredRoad(std::istream& in, const std::string& file, double speed_m_per_s,
+                             double wheelbase_m, double spacing_m) {
+  const std::vector<CsvRow> rows = ReadRoadRows(in, file);
+  SampledRoad road;
+  road.start_m = rows.front().distance_m;
+  road.speed_m_per_s = speed_m_per_s;
+  road.wheelbase_m = wheelbase_m;
+  if (EvenlySpaced(rows)) {
+    road.spacing_m = MeanInterval_m(rows);
     road.height_m.reserve(rows.size());
     for (const CsvRow& row : rows) road.height_m.push_back(row.height_m);
   } else {
-    if (!(span_m / spacing_m <= kMaxResampledPoints)) {
-      fail(rows.back().line,
-           fmt::format("distances span {} m, more than 1e7 resampled points at spacing_m = {} m",
-                       span_m, spacing_m));
-    }
-    const auto num_samples =
-        static_cast<std::size_t>(std::floor(span_m / spacing_m * (1.0 + 1e-12))) + 1;
-    if (num_samples < 2) {
-      fail(rows.back().line,
-           fmt::format("distances span {} m, less than spacing_m = {} m; at least 2 "
-                       "resampled points are required",
-                       span_m, spacing_m));
-    }
-    // Linear interpolation on the uniform grid, walking the rows once.
     road.spacing_m = spacing_m;
-    road.height_m.resize(num_samples);
-    std::size_t j = 0;  // rows[j].distance_m <= x < rows[j + 1].distance_m
-    for (std::size_t k = 0; k < num_samples; ++k) {
-      const double x_m = road.start_m + static_cast<double>(k) * spacing_m;
-      while (j + 2 < rows.size() && rows[j + 1].distance_m <= x_m) ++j;
-      const CsvRow& a = rows[j];
-      const CsvRow& b = rows[j + 1];
-      const double w = std::clamp((x_m - a.distance_m) / (b.distance_m - a.distance_m), 0.0, 1.0);
-      road.height_m[k] = a.height_m + w * (b.height_m - a.height_m);
-    }
+    road.height_m = ResampleRows(rows, spacing_m, file);
   }
   PrepareSpline(road);
   return road;
