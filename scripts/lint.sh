@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Static checks: clang-tidy 14 (configuration in .clang-tidy) on every translation unit of
-# src/ and apps/ of the gcc build's compile_commands.json (headers of include/suspsim/ through
-# HeaderFilterRegex), then clang-format 14 --dry-run --Werror (.clang-format) on every C++
-# file of the tree. Usage: scripts/lint.sh [BUILD_DIR]   (default build/ci, configured first)
+# src/, apps/ and python/src/ of the gcc build's compile_commands.json (headers of
+# include/suspsim/ through HeaderFilterRegex), then clang-format 14 --dry-run --Werror
+# (.clang-format) on every C++ file of the tree.
+# Usage: scripts/lint.sh [BUILD_DIR]   (default build/ci, configured first)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${1:-build/ci}
@@ -15,13 +16,16 @@ if [ ! -f "$build_dir/compile_commands.json" ]; then
 fi
 
 # ---- clang-tidy ---------------------------------------------------------------------------
-# gcc-only warning flags would be "unknown warning option" errors under clang.
+# gcc-only warning flags would be "unknown warning option" errors under clang, and so would
+# pybind11's -fno-fat-lto-objects on the Python module's files ("optimization flag not
+# supported"); without the second flag clang-tidy skips those files with an error.
 log="$build_dir/clang-tidy.log"
-echo "lint: clang-tidy on $(grep -cE '"file": *"[^"]*/(src|apps)/' \
+sources="$PWD/(src|apps|python/src)/"
+echo "lint: clang-tidy on $(grep -cE "\"file\": *\"$sources" \
   "$build_dir/compile_commands.json") files ($jobs jobs), log in $log"
 if run-clang-tidy-14 -p "$build_dir" -j "$jobs" -quiet \
-     -extra-arg=-Wno-unknown-warning-option \
-     "$PWD/(src|apps)/" > "$log" 2>&1; then
+     -extra-arg=-Wno-unknown-warning-option -extra-arg=-Wno-ignored-optimization-argument \
+     "$sources" > "$log" 2>&1; then
   echo "lint: clang-tidy clean"
 else
   status=1

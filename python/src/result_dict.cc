@@ -71,10 +71,12 @@ py::dict ResultDict(const SimulationResult& result, const RunReport& report,
   const std::size_t n = traj.samples.size();
   const std::size_t num_signals = traj.signal_names.size();
   std::vector<py::array_t<double>> arrays;
+  arrays.reserve(kNumColumns + num_signals);
   for (std::size_t c = 0; c < kNumColumns + num_signals; ++c) {
     arrays.emplace_back(static_cast<py::ssize_t>(n));
   }
   std::vector<double*> out;
+  out.reserve(arrays.size());
   for (auto& a : arrays) out.push_back(a.mutable_data());
   for (std::size_t i = 0; i < n; ++i) {
     const Sample& s = traj.samples[i];
