@@ -46,7 +46,7 @@ add_executable(suspsim_cli ${SUSPSIM_CLI_SOURCES})
 set_target_properties(suspsim_cli PROPERTIES OUTPUT_NAME suspsim)
 target_link_libraries(suspsim_cli PRIVATE suspsim suspsim_warnings fmt::fmt CLI11::CLI11
                                           nlohmann_json::nlohmann_json)
-if(MPI_CXX_FOUND)  # the MPI glue is in apps/suspsim/sweep_command.cc only
+if(MPI_CXX_FOUND)  # the MPI glue is in apps/suspsim/mpi_sweep.cc (mpi_sweep.h) only
   target_link_libraries(suspsim_cli PRIVATE MPI::MPI_CXX)
   target_compile_definitions(suspsim_cli PRIVATE SUSPSIM_HAVE_MPI=1)
 endif()

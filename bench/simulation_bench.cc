@@ -1,4 +1,4 @@
-// Speed goals of the core and controllers issues, measured with Google Benchmark:
+// Speed goals of the simulator and the controllers, measured with Google Benchmark:
 //   one plant right-hand side <= 50 ns; one control step <= 100 ns per controller;
 //   a 15 s passive paper run <= 5 ms (Dormand-Prince rtol 1e-9, 1 ms max step), <= 15 ms
 //   (RK4 at 1e-4 s); a 15 s back-ppf run <= 10 ms (Dormand-Prince).

@@ -26,7 +26,7 @@ struct AnalogueCascade {
   std::size_t size;
 };
 
-// Parameters of the spec's table (ISO 2631-1 as realised by open implementations).
+// The parameters of ISO 2631-1 as realised by open implementations (docs/model.md section 10).
 struct WeightingParams {
   double f1_Hz, f2_Hz, f3_Hz, f4_Hz, Q4;
   bool has_step;

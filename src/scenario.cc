@@ -10,7 +10,7 @@
 namespace suspsim {
 namespace {
 
-/// shared/spec/paper-scenario.md, value by value.
+/// docs/paper_scenario.md, value by value.
 Scenario MakePaperScenario() {
   Scenario s;
   s.name = "paper";
@@ -40,7 +40,7 @@ Scenario MakePaperScenario() {
   s.controller.afppf.pitch = s.pitch_envelope;
   s.metric_windows = {
       {"0-15s", 0.0, 15.0}, {"2-15s", 2.0, 15.0}, {"5-10s", 5.0, 10.0}, {"5.5-10s", 5.5, 10.0}};
-  // Provenance: the paper's own value unless paper-scenario.md marks it assumed (ideal
+  // Provenance: the paper's own value unless docs/paper_scenario.md marks it assumed (ideal
   // actuators and sensors are the paper's). Solver settings, metric windows, the noise seed,
   // the eta clamp and the gains of controllers the paper does not have carry no tag.
   const auto is_paper_controller = [](const std::string& key) {

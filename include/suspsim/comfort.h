@@ -3,8 +3,8 @@
 /// Ride comfort after ISO 2631-1: the frequency weightings Wk (vertical), Wd (horizontal) and
 /// We (rotational), their digital realisation, the weighted RMS and the vibration dose value.
 ///
-/// Analogue weighting (shared/spec/standard-roads-and-comfort.md, s = j 2 pi f,
-/// omega_k = 2 pi f_k):
+/// Analogue weighting (ISO 2631-1 as realised by open implementations; the parameters of Wk, Wd
+/// and We are in docs/model.md section 10; s = j 2 pi f, omega_k = 2 pi f_k):
 ///   Hh = s^2 / (s^2 + sqrt(2) omega1 s + omega1^2)                      band-limit high-pass
 ///   Hl = omega2^2 / (s^2 + sqrt(2) omega2 s + omega2^2)                 band-limit low-pass
 ///   Ht = (1 + s / omega3) / (1 + s / (Q4 omega4) + s^2 / omega4^2)      a-v transition
@@ -52,8 +52,9 @@ enum class Iso2631Weighting {
   kWe,  ///< rotational (r_x, r_y, r_z) vibration; input in rad/s^2
 };
 
-/// The lowest sampling rate accepted by every function of this file, Hz (spec: sample at
-/// 250 Hz or faster before filtering). The sample period must lie in (0, 1 / 250] s.
+/// The lowest sampling rate accepted by every function of this file, Hz (the usual requirement
+/// of ISO 2631-1 weighting: sample at 250 Hz or faster before filtering). The sample period must
+/// lie in (0, 1 / 250] s.
 inline constexpr double kMinWeightingSampleRate_Hz = 250.0;
 
 /// |W(j 2 pi f)| of the analogue weighting (dimensionless); f_Hz >= 0, W(0) = 0.

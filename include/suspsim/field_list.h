@@ -1,6 +1,7 @@
 #pragma once
 /// @file field_list.h
-/// The one field list per configuration type (style rule 10, Drake's `Serialize`): each
+/// The one field list per configuration type (one list per type drives load, save, dump and key
+/// enumeration, so they cannot disagree; the idea of Drake's `Serialize`): each
 /// `VisitFields(obj, v)` names every field of `obj` once, with its file key (the field name, so
 /// the key carries the unit), and hands it to a visitor. The same lists drive loading
 /// (src/scenario_io.cc, toml++), saving and `suspsim dump`, and key enumeration (provenance).

@@ -2,7 +2,8 @@
 /// @file scenario.h
 /// A scenario holds every value of a run: nominal and true plant parameters, road, faults,
 /// controller and gains, integrator and output settings, metric windows and the performance
-/// specification. The built-in `paper` scenario is shared/spec/paper-scenario.md.
+/// specification. The built-in `paper` scenario, value by value with the source of each, is
+/// docs/paper_scenario.md.
 
 #include <filesystem>
 #include <map>

@@ -97,7 +97,7 @@ void BindSweep(py::module_& m) {
 #else
 
 namespace suspsim::python {
-void BindSweep(pybind11::module_&) {}  // the sweep engine (issue 6) is not in this tree
+void BindSweep(pybind11::module_&) {}  // no suspsim/sweep/engine.h here: no sweep()
 }  // namespace suspsim::python
 
 #endif

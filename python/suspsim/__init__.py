@@ -153,5 +153,5 @@ def sweep(study, threads=0, draws=None):
     Raises ScenarioError for a bad study. Returns a SweepResult (no files are written; use
     `suspsim sweep` for the output folder, resuming and figures)."""
     if not hasattr(_suspsim, "sweep"):
-        raise NotImplementedError("suspsim.sweep: this build has no sweep engine (issue 6)")
+        raise NotImplementedError("suspsim.sweep: this build has no sweep engine (suspsim/sweep/)")
     return SweepResult(_suspsim.sweep(str(study), threads, draws))

@@ -62,7 +62,8 @@ ChannelLaws AfppfChannels(AfppfLaw law, const detail::TransformedLanes& te, cons
     // eqs. (30)/(39) as printed
     command = (c.load - fuzzy - c.k * h) * te.zeta_inverse;
   } else {
-    // section C: h_dot = (kappa zeta + zeta_dot) w - zeta r + zeta e_ddot = -k h - theta^T S
+    // the consistent law (docs/model.md section 8):
+    // h_dot = (kappa zeta + zeta_dot) w - zeta r + zeta e_ddot = -k h - theta^T S
     // on the nominal model
     const Lanes bracket =
         -(c.kappa * te.zeta + te.zeta_dot) * te.w + te.zeta * te.r - c.k * h - fuzzy;

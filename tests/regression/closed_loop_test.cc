@@ -1,4 +1,4 @@
-// Closed-loop properties of the controllers (controllers issue, acceptance list): error poles,
+// Closed-loop properties the controllers must have (docs/model.md section 8): error poles,
 // the Back-PPF Lyapunov identity along a run, the frozen-weight decay of h, and the envelope
 // on the paper scenario.
 #include <cmath>

@@ -1,7 +1,8 @@
-// afppf-ftc (issue 9, docs/ftc-design.md): the law's algebra, the observer and adaptation
-// derivatives against their formulas, the issue-9 targets on the paper scenario (measured
-// ratios against back-ppf, with the values in the failure messages), the envelope, and a
-// sweep of fault effectiveness and bias in which every estimate and the control stay bounded.
+// afppf-ftc (docs/ftc-design.md): the law's algebra, the observer and adaptation derivatives
+// against their formulas, the design targets T1-T8 (docs/ftc-design.md, section 5) on the paper
+// scenario (measured ratios against back-ppf, with the values in the failure messages), the
+// envelope, and a sweep of fault effectiveness and bias in which every estimate and the control
+// stay bounded.
 #include <array>
 #include <cmath>
 #include <string>
@@ -250,7 +251,7 @@ TEST(AfppfFtcTest, ObserverLearnsAConstantBiasOnTheNominalPlant) {
   EXPECT_NEAR(last.signals[5], 0.0, 1e-6);  // and no pitch disturbance is invented
 }
 
-// ---- the issue-9 targets on the paper scenario ------------------------------------------
+// ---- the design targets (docs/ftc-design.md, section 5) on the paper scenario ------------
 
 struct PaperRuns {
   RunReport ftc_on, ftc_off, bp_on, bp_off;

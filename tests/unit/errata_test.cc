@@ -1,9 +1,9 @@
 // The project's own check of every erratum of the seed paper (docs/errata.md lists them, with
 // the name of the test that demonstrates each). Every test computes the paper's printed form and
 // the form the code uses, and asserts the numbers that tell them apart; values quoted in the
-// errata notes (shared/spec/errata-and-laws.md) are checked where they are claimed, and where
-// the notes are wrong the test asserts the right value (see "Where we disagree" in
-// docs/errata.md).
+// errata notes the project started from (docs/errata.md, opening paragraph) are checked where
+// they are claimed, and where the notes are wrong the test asserts the right value (see "Where
+// we disagree" in docs/errata.md).
 //
 // Conventions: nominal parameters are Table 1 (HalfCarParams{}), the paper runs are the
 // built-in `paper` scenario (true plant, sine road), x_d = 0 so e1 = z_s, e2 = psi.
@@ -1086,7 +1086,7 @@ TEST(ErrataE9, Theta1AndTheta2CorrectedCoefficientsMatchThePlant) {
     const double theta1_code = ev.dx[kZufDot] - cx_f - dy_f;
     const double theta2_code = ev.dx[kZurDot] - cx_r - dy_r;
 
-    // corrected (errata notes)
+    // corrected (docs/errata.md, E9)
     const double theta1 =
         (d * mu_v / xi1 * a_v - mu_p / xi2 * a_p + phi_p - d * phi_v +
          ff * ((c + d) - d * mu_v / xi1 - c * mu_p / xi2) + fr * d * (mu_p / xi2 - mu_v / xi1)) /

@@ -1,7 +1,7 @@
 #pragma once
 /// @file adaptive_fuzzy_ppf.h
 /// The paper's adaptive fuzzy PPF fault-tolerant controller, eqs. (23)-(25), (30)-(31),
-/// (34), (39)-(40), in two readings (errata notes, section C):
+/// (34), (39)-(40), in two readings (docs/model.md section 8; docs/errata.md E5):
 ///  - kPrinted: the law as printed, only E3 fixed:
 ///      h1 = kappa1 z1 + zeta1 w1,  F_v* = (SF - theta_v^T S_v(x1, x2) - k1 h1) / zeta1
 ///      h2 = kappa2 z2 + zeta2 w2,  F_psi* = (-M_s - theta_p^T S_p(x3, x4) - k2 h2) / zeta2

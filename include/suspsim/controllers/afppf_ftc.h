@@ -1,12 +1,15 @@
 #pragma once
 /// @file afppf_ftc.h
 /// afppf-ftc: an adaptive fuzzy fault-tolerant PPF controller that delivers what the paper
-/// promises (issue 9; derivation, stability argument and measurements in docs/ftc-design.md).
+/// promises: an observer of the lumped unknown acceleration, as its title says, and tolerance of
+/// the actuator fault inside the prescribed envelope (derivation, stability argument and
+/// measurements in docs/ftc-design.md).
 ///
 /// Per channel (heave: e = z_s, J = m, load l = SF; pitch: e = psi, J = I, load l = -M_s; all
 /// NOMINAL), on the nominal model J e_ddot = F - l:
-///  1. PPF backstepping core (Back-PPF of errata C, on the clamped TransformError), with the
-///     Lyapunov function V = z^2/2 + c_s s^2/2, c_s = (zeta_inf/omega_b)^2:
+///  1. PPF backstepping core (Back-PPF of docs/model.md section 8, on the clamped
+///     TransformError), with the Lyapunov function V = z^2/2 + c_s s^2/2,
+///     c_s = (zeta_inf/omega_b)^2:
 ///       alpha = e delta_dot/delta - k1 z/zeta,  s = e_dot - alpha,
 ///       a_ppf = alpha_dot - zeta z/c_s - k2 s
 ///  2. disturbance observer (DOB) of the lumped unknown acceleration

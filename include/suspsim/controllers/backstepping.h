@@ -1,6 +1,7 @@
 #pragma once
 /// @file backstepping.h
-/// Classical two-step backstepping per channel (errata notes, section C; the paper gives no law):
+/// Classical two-step backstepping per channel (the paper gives no law; this definition is ours,
+/// docs/model.md section 8, checked in docs/errata.md section C):
 /// alpha = -k1 e, s = e_dot - alpha, V = e^2/2 + s^2/2, V_dot = -k1 e^2 - k2 s^2, hence
 /// F_v* = SF + m [-(1 + k1 k2) z_s - (k1 + k2) z_s_dot],
 /// F_psi* = -M_s + I [-(1 + k1 k2) psi - (k1 + k2) psi_dot], with nominal m, I, SF, M_s.

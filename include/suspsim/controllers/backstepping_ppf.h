@@ -1,6 +1,7 @@
 #pragma once
 /// @file backstepping_ppf.h
-/// Back-PPF (errata notes, section C): backstepping on the transformed error z of eq. (23).
+/// Back-PPF (the paper gives no law; our definition, docs/model.md section 8): backstepping on
+/// the transformed error z of eq. (23).
 /// alpha = e delta_dot/delta - k1 z/zeta, s = e_dot - alpha,
 /// e_ddot = alpha_dot - zeta z - k2 s, so that V = z^2/2 + s^2/2 has V_dot = -k1 z^2 - k2 s^2.
 /// F_v* = SF + m e1_ddot, F_psi* = -M_s + I e2_ddot, with nominal parameters.
