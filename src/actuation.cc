@@ -6,28 +6,35 @@
 
 #include <fmt/format.h>
 
+#include "suspsim/field_list.h"
 #include "suspsim/units.h"
+#include "suspsim/validation_error.h"
 
 namespace suspsim {
 namespace {
 
-void RequireNonNegative(double v, const char* field) {
+// Keys under the owner "actuators" or "sensors": their tables in a scenario file.
+void RequireNonNegative(double v, const char* owner, std::string key) {
   if (!std::isfinite(v) || v < 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and >= 0 (0: off)", field, v));
+    throw ValidationError({.key = std::move(key),
+                           .value = fmt::format("{}", v),
+                           .problem = "must be finite and >= 0 (0: off)",
+                           .owner = owner});
   }
 }
 
 }  // namespace
 
 void Validate(const ActuatorConfig& a) {
-  RequireNonNegative(a.bandwidth_Hz, "actuators.bandwidth_Hz");
-  RequireNonNegative(a.max_force_N, "actuators.max_force_N");
-  RequireNonNegative(a.max_rate_N_per_s, "actuators.max_rate_N_per_s");
+  RequireNonNegative(a.bandwidth_Hz, "actuators", "bandwidth_Hz");
+  RequireNonNegative(a.max_force_N, "actuators", "max_force_N");
+  RequireNonNegative(a.max_rate_N_per_s, "actuators", "max_rate_N_per_s");
   if (a.max_rate_N_per_s > 0.0 && !a.has_lag()) {
-    throw std::invalid_argument(fmt::format(
-        "actuators.max_rate_N_per_s = {}: a rate limit acts on the actuator lag state; set "
-        "actuators.bandwidth_Hz > 0",
-        a.max_rate_N_per_s));
+    throw ValidationError({.key = "max_rate_N_per_s",
+                           .value = fmt::format("{}", a.max_rate_N_per_s),
+                           .problem = "a rate limit acts on the actuator lag state; set "
+                                      "actuators.bandwidth_Hz > 0",
+                           .owner = "actuators"});
   }
 }
 
@@ -44,11 +51,14 @@ bool SensorConfig::has_noise() const noexcept {
 void Validate(const SensorConfig& s) {
   for (std::size_t i = 0; i < s.noise_std.size(); ++i) {
     if (!std::isfinite(s.noise_std[i]) || s.noise_std[i] < 0.0) {
-      throw std::invalid_argument(
-          fmt::format("sensors.noise_std[{}] = {}: must be finite and >= 0", i, s.noise_std[i]));
+      // named by the state, as the scenario file and the trajectory's columns name it
+      throw ValidationError({.key = fmt::format("noise_std.{}", kStateKeys[i]),
+                             .value = fmt::format("{}", s.noise_std[i]),
+                             .problem = "must be finite and >= 0",
+                             .owner = "sensors"});
     }
   }
-  RequireNonNegative(s.delay_s, "sensors.delay_s");
+  RequireNonNegative(s.delay_s, "sensors", "delay_s");
 }
 
 SensorNoise::SensorNoise(const SensorConfig& sensors)

@@ -6,36 +6,45 @@
 
 #include <fmt/format.h>
 
+#include "suspsim/validation_error.h"
+
 namespace suspsim {
 namespace {
 
+// Keys under the owner "faults", the schedule's table in a scenario file.
 void ValidateChannel(const std::vector<FaultWindow>& windows, const char* channel) {
   for (std::size_t i = 0; i < windows.size(); ++i) {
     const FaultWindow& w = windows[i];
-    const auto where = fmt::format("faults.{}[{}]", channel, i);
-    if (!std::isfinite(w.start_s) || !std::isfinite(w.end_s) || w.start_s < 0.0) {
-      throw std::invalid_argument(
-          fmt::format("{}: start_s = {}, end_s = {}: must be finite with start_s >= 0", where,
-                      w.start_s, w.end_s));
+    const std::string where = fmt::format("{}[{}]", channel, i);
+    const auto fail = [&](std::string_view field, double value, std::string problem,
+                          ValidationError::Form form = ValidationError::Form::kRequirement) {
+      throw ValidationError({.key = fmt::format("{}.{}", where, field),
+                             .value = fmt::format("{}", value),
+                             .problem = std::move(problem),
+                             .form = form,
+                             .owner = "faults"});
+    };
+    if (!std::isfinite(w.start_s) || w.start_s < 0.0) {
+      fail("start_s", w.start_s, "must be finite and >= 0");
     }
+    if (!std::isfinite(w.end_s)) fail("end_s", w.end_s, "must be finite");
     if (w.end_s <= w.start_s) {
-      throw std::invalid_argument(
-          fmt::format("{}: end_s = {} is not after start_s = {}", where, w.end_s, w.start_s));
+      fail("end_s", w.end_s, fmt::format("is not after start_s = {}", w.start_s),
+           ValidationError::Form::kClause);
     }
     if (!std::isfinite(w.effectiveness) || w.effectiveness < 0.0 || w.effectiveness > 1.0) {
-      throw std::invalid_argument(
-          fmt::format("{}: effectiveness = {}: must be in [0, 1]", where, w.effectiveness));
+      fail("effectiveness", w.effectiveness, "must be in [0, 1]");
     }
-    if (!std::isfinite(w.bias)) {
-      throw std::invalid_argument(fmt::format("{}: bias = {}: must be finite", where, w.bias));
-    }
+    if (!std::isfinite(w.bias)) fail("bias", w.bias, "must be finite");
     for (std::size_t j = 0; j < i; ++j) {
       const FaultWindow& o = windows[j];
       if (w.start_s < o.end_s && o.start_s < w.end_s) {
-        throw std::invalid_argument(fmt::format(
-            "{}: [{}, {}) overlaps faults.{}[{}] = [{}, {}); windows of one channel must not "
-            "overlap",
-            where, w.start_s, w.end_s, channel, j, o.start_s, o.end_s));
+        throw ValidationError(
+            {.key = where,
+             .problem = fmt::format("[{}, {}) overlaps faults.{}[{}] = [{}, {}); windows of one "
+                                    "channel must not overlap",
+                                    w.start_s, w.end_s, channel, j, o.start_s, o.end_s),
+             .owner = "faults"});
       }
     }
   }

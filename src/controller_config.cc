@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "suspsim/validation_error.h"
+
 namespace suspsim {
 namespace {
 
@@ -38,6 +40,14 @@ AnyController MakeController(const ControllerConfig& config, const HalfCarParams
   }
   throw std::invalid_argument(
       fmt::format("controller kind = {}: not a ControllerKind", static_cast<int>(config.kind)));
+}
+
+void Validate(const ControllerConfig& config) {
+  // the tables' names in a scenario file (field_list.h)
+  ValidateIn("backstepping", [&] { Validate(config.backstepping); });
+  ValidateIn("back_ppf", [&] { Validate(config.backstepping_ppf); });
+  ValidateIn("afppf", [&] { Validate(config.afppf); });
+  ValidateIn("afppf_ftc", [&] { Validate(config.afppf_ftc); });
 }
 
 std::span<const ControllerInfo> ControllerCatalogue() noexcept { return kCatalogue; }

@@ -8,6 +8,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "suspsim/validation_error.h"
+
 namespace suspsim {
 namespace {
 
@@ -49,8 +51,8 @@ std::array<V, 5> FiveRuleClosedForm(V q, double g1, double g2) noexcept {
 
 void RequireInputCount(int num_inputs) {
   if (num_inputs < 1 || num_inputs > kMaxFuzzyInputs) {
-    throw std::invalid_argument(
-        fmt::format("num_inputs = {}: must be in [1, {}]", num_inputs, kMaxFuzzyInputs));
+    throw ValidationError("num_inputs", fmt::format("{}", num_inputs),
+                          fmt::format("must be in [1, {}]", kMaxFuzzyInputs));
   }
 }
 
@@ -73,24 +75,28 @@ FuzzyRuleBase GridRuleBase(int num_inputs, const double* centres, int num_centre
                            double width_sq) {
   RequireInputCount(num_inputs);
   if (num_centres < 1 || centres == nullptr) {
-    throw std::invalid_argument(
-        fmt::format("num_centres = {}: must be >= 1 (with a centre array)", num_centres));
+    throw ValidationError("num_centres", fmt::format("{}", num_centres),
+                          "must be >= 1 (with a centre array)");
   }
   for (int j = 0; j < num_centres; ++j) {
     if (!std::isfinite(centres[j])) {
-      throw std::invalid_argument(fmt::format("centres[{}] = {}: must be finite", j, centres[j]));
+      throw ValidationError(fmt::format("centres[{}]", j), fmt::format("{}", centres[j]),
+                            "must be finite");
     }
   }
   if (!std::isfinite(width_sq) || width_sq <= 0.0) {
-    throw std::invalid_argument(fmt::format("width_sq = {}: must be finite and > 0", width_sq));
+    throw ValidationError("width_sq", fmt::format("{}", width_sq), "must be finite and > 0");
   }
   long long count = 1;
   for (int i = 0; i < num_inputs; ++i) {
     count *= num_centres;
     if (count > kMaxFuzzyRules) {
-      throw std::invalid_argument(fmt::format(
-          "num_centres = {} for {} inputs: the grid has more than kMaxFuzzyRules = {} rules",
-          num_centres, num_inputs, kMaxFuzzyRules));
+      throw ValidationError(
+          {.key = "num_centres",
+           .value = fmt::format("{}", num_centres),
+           .problem = fmt::format("for {} inputs: the grid has more than kMaxFuzzyRules = {} rules",
+                                  num_inputs, kMaxFuzzyRules),
+           .form = ValidationError::Form::kClause});
     }
   }
 
@@ -112,20 +118,20 @@ FuzzyRuleBase GridRuleBase(int num_inputs, const double* centres, int num_centre
 void Validate(const FuzzyRuleBase& rules) {
   RequireInputCount(rules.num_inputs);
   if (rules.num_rules < 1 || rules.num_rules > kMaxFuzzyRules) {
-    throw std::invalid_argument(
-        fmt::format("num_rules = {}: must be in [1, {}]", rules.num_rules, kMaxFuzzyRules));
+    throw ValidationError("num_rules", fmt::format("{}", rules.num_rules),
+                          fmt::format("must be in [1, {}]", kMaxFuzzyRules));
   }
   for (int i = 0; i < rules.num_inputs; ++i) {
     if (!std::isfinite(rules.width_sq[i]) || rules.width_sq[i] <= 0.0) {
-      throw std::invalid_argument(
-          fmt::format("width_sq[{}] = {}: must be finite and > 0", i, rules.width_sq[i]));
+      throw ValidationError(fmt::format("width_sq[{}]", i), fmt::format("{}", rules.width_sq[i]),
+                            "must be finite and > 0");
     }
   }
   for (int k = 0; k < rules.num_rules; ++k) {
     for (int i = 0; i < rules.num_inputs; ++i) {
       if (!std::isfinite(rules.centre[k][i])) {
-        throw std::invalid_argument(
-            fmt::format("centre[{}][{}] = {}: must be finite", k, i, rules.centre[k][i]));
+        throw ValidationError(fmt::format("centre[{}][{}]", k, i),
+                              fmt::format("{}", rules.centre[k][i]), "must be finite");
       }
     }
   }

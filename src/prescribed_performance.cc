@@ -1,5 +1,6 @@
 #include "suspsim/prescribed_performance.h"
 #include "error_transform_lanes.h"
+#include "require.h"
 
 #include <fmt/format.h>
 
@@ -9,6 +10,8 @@
 
 namespace suspsim {
 namespace {
+
+using detail::ValueText;
 
 std::string Field(const char* prefix, const char* field) {
   return (prefix != nullptr && prefix[0] != '\0') ? fmt::format("{}.{}", prefix, field)
@@ -43,32 +46,34 @@ PerformanceValuePair Evaluate(const PerformanceFunction& first, const Performanc
 
 void Validate(const PerformanceFunction& f, const char* name) {
   if (!std::isfinite(f.delta_inf) || f.delta_inf <= 0.0) {
-    throw std::invalid_argument(
-        fmt::format("{} = {}: must be finite and > 0", Field(name, "delta_inf"), f.delta_inf));
+    throw ValidationError(Field(name, "delta_inf"), ValueText(f.delta_inf),
+                          "must be finite and > 0");
   }
   if (!std::isfinite(f.delta_0) || f.delta_0 <= f.delta_inf) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and > delta_inf = {}",
-                                            Field(name, "delta_0"), f.delta_0, f.delta_inf));
+    throw ValidationError(Field(name, "delta_0"), ValueText(f.delta_0),
+                          fmt::format("must be finite and > delta_inf = {}", f.delta_inf));
   }
   if (!std::isfinite(f.rate_per_s) || f.rate_per_s <= 0.0) {
-    throw std::invalid_argument(
-        fmt::format("{} = {}: must be finite and > 0", Field(name, "rate_per_s"), f.rate_per_s));
+    throw ValidationError(Field(name, "rate_per_s"), ValueText(f.rate_per_s),
+                          "must be finite and > 0");
   }
 }
 
 void Validate(const PerformanceEnvelope& env, const char* name) {
-  Validate(env.delta, Field(name, "delta").c_str());
+  // The performance function's keys sit beside the betas in a scenario file (field_list.h),
+  // so they are named without a "delta." of their own.
+  Validate(env.delta, name);
   if (!std::isfinite(env.beta_lower) || env.beta_lower <= 0.0) {
-    throw std::invalid_argument(
-        fmt::format("{} = {}: must be finite and > 0", Field(name, "beta_lower"), env.beta_lower));
+    throw ValidationError(Field(name, "beta_lower"), ValueText(env.beta_lower),
+                          "must be finite and > 0");
   }
   if (!std::isfinite(env.beta_upper) || env.beta_upper <= 0.0) {
-    throw std::invalid_argument(
-        fmt::format("{} = {}: must be finite and > 0", Field(name, "beta_upper"), env.beta_upper));
+    throw ValidationError(Field(name, "beta_upper"), ValueText(env.beta_upper),
+                          "must be finite and > 0");
   }
   if (!(env.eta_clamp_fraction > 0.0 && env.eta_clamp_fraction < 1.0)) {
-    throw std::invalid_argument(fmt::format(
-        "{} = {}: must be in (0, 1)", Field(name, "eta_clamp_fraction"), env.eta_clamp_fraction));
+    throw ValidationError(Field(name, "eta_clamp_fraction"), ValueText(env.eta_clamp_fraction),
+                          "must be in (0, 1)");
   }
 }
 

@@ -1,23 +1,28 @@
 #pragma once
 // Private validation helpers shared by the parameter and gain checks: they throw
-// std::invalid_argument naming the field, its value and the allowed range.
+// ValidationError with the field, its value and the allowed range.
 
 #include <cmath>
-#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 
+#include "suspsim/validation_error.h"
+
 namespace suspsim::detail {
+
+/// A number as the messages show it (shortest form that reads back: 0.005, -1350, nan, inf).
+inline std::string ValueText(double value) { return fmt::format("{}", value); }
 
 inline void RequirePositive(double value, const char* field) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and > 0", field, value));
+    throw ValidationError(field, ValueText(value), "must be finite and > 0");
   }
 }
 
 inline void RequireNonNegative(double value, const char* field) {
   if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(fmt::format("{} = {}: must be finite and >= 0", field, value));
+    throw ValidationError(field, ValueText(value), "must be finite and >= 0");
   }
 }
 

@@ -21,6 +21,7 @@
 
 #include "suspsim/detail/fast_sincos.h"
 #include "suspsim/units.h"
+#include "suspsim/validation_error.h"
 
 namespace suspsim {
 namespace {
@@ -120,10 +121,15 @@ RoadInput EvaluateSampled(const SampledRoad& road, double t_s) noexcept {
 
 // ---- validation helpers -------------------------------------------------------------------
 
+// The owner is the type (or the function) the field belongs to, which a scenario replaces by
+// the road's table.
 [[noreturn]] void ThrowField(std::string_view owner, std::string_view field, double value,
                              std::string_view allowed) {
-  throw std::invalid_argument(
-      fmt::format("{}.{} = {} is invalid; allowed: {}", owner, field, value, allowed));
+  throw ValidationError({.key = std::string(field),
+                         .value = fmt::format("{}", value),
+                         .problem = fmt::format("is invalid; allowed: {}", allowed),
+                         .form = ValidationError::Form::kClause,
+                         .owner = std::string(owner)});
 }
 
 void RequireFinite(std::string_view owner, std::string_view field, double value) {
@@ -141,8 +147,11 @@ void RequireNonNegative(std::string_view owner, std::string_view field, double v
 void ValidateSampled(const SampledRoad& road) {
   constexpr std::string_view kOwner = "SampledRoad";
   if (road.height_m.size() < 2) {
-    throw std::invalid_argument(fmt::format(
-        "SampledRoad.height_m has {} samples; allowed: at least 2", road.height_m.size()));
+    throw ValidationError(
+        {.key = "height_m",
+         .problem = fmt::format("has {} samples; allowed: at least 2", road.height_m.size()),
+         .form = ValidationError::Form::kClause,
+         .owner = std::string(kOwner)});
   }
   RequireFinite(kOwner, "start_m", road.start_m);
   RequirePositive(kOwner, "spacing_m", road.spacing_m);
@@ -150,14 +159,16 @@ void ValidateSampled(const SampledRoad& road) {
   RequireNonNegative(kOwner, "wheelbase_m", road.wheelbase_m);
   for (std::size_t k = 0; k < road.height_m.size(); ++k) {
     if (!std::isfinite(road.height_m[k])) {
-      throw std::invalid_argument(fmt::format(
-          "SampledRoad.height_m[{}] = {} is invalid; allowed: finite", k, road.height_m[k]));
+      ThrowField(kOwner, fmt::format("height_m[{}]", k), road.height_m[k], "finite");
     }
   }
   if (road.second_derivative_per_m.size() != road.height_m.size()) {
-    throw std::invalid_argument(fmt::format(
-        "SampledRoad.second_derivative_per_m has {} entries for {} samples; call PrepareSpline",
-        road.second_derivative_per_m.size(), road.height_m.size()));
+    throw ValidationError(
+        {.key = "second_derivative_per_m",
+         .problem = fmt::format("has {} entries for {} samples; call PrepareSpline",
+                                road.second_derivative_per_m.size(), road.height_m.size()),
+         .form = ValidationError::Form::kClause,
+         .owner = std::string(kOwner)});
   }
 }
 
@@ -317,26 +328,47 @@ void Validate(const RoadProfile& road) {
   }
 }
 
-double Iso8608ClassCentre_m3(char road_class) {
-  static constexpr double kCentres_m3[] = {16e-6,   64e-6,    256e-6,   1024e-6,
-                                           4096e-6, 16384e-6, 65536e-6, 262144e-6};
+namespace {
+
+constexpr std::string_view kIso8608ClassesAllowed = "one of A, B, C, D, E, F, G, H (either case)";
+
+/// 'A' to 'H' for a class in either case, 0 for anything else.
+char UpperIso8608Class(char road_class) {
   const char upper = (road_class >= 'a' && road_class <= 'h')
                          ? static_cast<char>(road_class - 'a' + 'A')
                          : road_class;
-  if (upper < 'A' || upper > 'H') {
-    const bool printable = road_class >= 0x20 && road_class < 0x7f;
-    throw std::invalid_argument(
-        fmt::format("ISO 8608 road class {} is invalid; allowed: one of A, B, C, D, E, F, G, H "
-                    "(either case)",
-                    printable ? fmt::format("'{}'", road_class)
-                              : fmt::format("code {}", static_cast<int>(road_class))));
+  return (upper >= 'A' && upper <= 'H') ? upper : '\0';
+}
+
+std::string Iso8608ClassText(char road_class) {
+  const bool printable = road_class >= 0x20 && road_class < 0x7f;
+  return printable ? fmt::format("'{}'", road_class)
+                   : fmt::format("code {}", static_cast<int>(road_class));
+}
+
+}  // namespace
+
+double Iso8608ClassCentre_m3(char road_class) {
+  static constexpr double kCentres_m3[] = {16e-6,   64e-6,    256e-6,   1024e-6,
+                                           4096e-6, 16384e-6, 65536e-6, 262144e-6};
+  const char upper = UpperIso8608Class(road_class);
+  if (upper == '\0') {
+    throw std::invalid_argument(fmt::format("ISO 8608 road class {} is invalid; allowed: {}",
+                                            Iso8608ClassText(road_class), kIso8608ClassesAllowed));
   }
   return kCentres_m3[upper - 'A'];
 }
 
 void Validate(const Iso8608Spec& spec) {
   constexpr std::string_view kOwner = "Iso8608Spec";
-  (void)Iso8608ClassCentre_m3(spec.road_class);
+  if (UpperIso8608Class(spec.road_class) == '\0') {
+    throw ValidationError(
+        {.key = "class",
+         .value = Iso8608ClassText(spec.road_class),
+         .problem = fmt::format("is invalid; allowed: {}", kIso8608ClassesAllowed),
+         .form = ValidationError::Form::kClause,
+         .owner = std::string(kOwner)});
+  }
   RequirePositive(kOwner, "speed_m_per_s", spec.speed_m_per_s);
   RequirePositive(kOwner, "length_m", spec.length_m);
   RequirePositive(kOwner, "spacing_m", spec.spacing_m);
@@ -357,9 +389,11 @@ void Validate(const Iso8608Spec& spec) {
                fmt::format("<= 1 / (2 spacing_m) = {} (Nyquist)", nyquist_cycle_per_m));
   }
   if (spec.num_components < 1 || spec.num_components > kMaxComponents) {
-    throw std::invalid_argument(
-        fmt::format("Iso8608Spec.num_components = {} is invalid; allowed: 1 to {}",
-                    spec.num_components, kMaxComponents));
+    throw ValidationError({.key = "num_components",
+                           .value = fmt::format("{}", spec.num_components),
+                           .problem = fmt::format("is invalid; allowed: 1 to {}", kMaxComponents),
+                           .form = ValidationError::Form::kClause,
+                           .owner = std::string(kOwner)});
   }
   if (!(spec.length_m / spec.spacing_m <= kMaxSamples)) {
     ThrowField(
@@ -370,11 +404,15 @@ void Validate(const Iso8608Spec& spec) {
   // product, so that a valid spec cannot ask for hours of work before a run starts.
   const double terms = static_cast<double>(spec.num_components) * spec.length_m / spec.spacing_m;
   if (!(terms <= kMaxSynthesisTerms)) {
-    throw std::invalid_argument(fmt::format(
-        "Iso8608Spec.num_components = {} is invalid for length_m / spacing_m = {:.6g} samples: "
-        "{:.3g} component-samples; allowed: at most {:.0e} (fewer components, a shorter road or a "
-        "coarser spacing)",
-        spec.num_components, spec.length_m / spec.spacing_m, terms, kMaxSynthesisTerms));
+    throw ValidationError(
+        {.key = "num_components",
+         .value = fmt::format("{}", spec.num_components),
+         .problem = fmt::format("is invalid for length_m / spacing_m = {:.6g} samples: {:.3g} "
+                                "component-samples; allowed: at most {:.0e} (fewer components, a "
+                                "shorter road or a coarser spacing)",
+                                spec.length_m / spec.spacing_m, terms, kMaxSynthesisTerms),
+         .form = ValidationError::Form::kClause,
+         .owner = std::string(kOwner)});
   }
 }
 
@@ -617,6 +655,10 @@ void CheckMeasuredRoadParameters(double speed_m_per_s, double wheelbase_m, doubl
 
 }  // namespace
 
+void ValidateMeasuredRoadParameters(double speed_m_per_s, double wheelbase_m, double spacing_m) {
+  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
+}
+
 SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed_m_per_s,
                              double wheelbase_m, double spacing_m) {
   CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
@@ -645,8 +687,7 @@ void PrepareSpline(SampledRoad& road) {
   const std::vector<double>& y = road.height_m;
   for (std::size_t k = 0; k < n; ++k) {
     if (!std::isfinite(y[k])) {
-      throw std::invalid_argument(
-          fmt::format("SampledRoad.height_m[{}] = {} is invalid; allowed: finite", k, y[k]));
+      ThrowField("SampledRoad", fmt::format("height_m[{}]", k), y[k], "finite");
     }
   }
   std::vector<double>& m = road.second_derivative_per_m;

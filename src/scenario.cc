@@ -1,11 +1,16 @@
 #include "suspsim/scenario.h"
+#include "quoted.h"
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "suspsim/field_list.h"
 #include "suspsim/scenario_io.h"
+#include "suspsim/validation_error.h"
 
 namespace suspsim {
 namespace {
@@ -68,6 +73,80 @@ Scenario MakePaperScenario() {
   return s;
 }
 
+/// The spec BuildRoad synthesises: the true wheelbase, long enough for the run.
+Iso8608Spec BuiltIso8608Spec(Iso8608Spec spec, double wheelbase_m, double duration_s) {
+  spec.wheelbase_m = wheelbase_m;
+  spec.length_m = std::max(spec.length_m, spec.speed_m_per_s * duration_s + wheelbase_m + 1.0);
+  return spec;
+}
+
+/// The road as BuildRoad will build it, but without reading a measured road's file (the
+/// loader reads it); the keys are those of the road table.
+void ValidateRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s) {
+  const double wheelbase_m = truth.cg_to_front_axle_m + truth.cg_to_rear_axle_m;
+  if (const auto* sine = std::get_if<SineRoad>(&road)) {
+    Validate(RoadProfile{*sine});
+  } else if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    BumpRoad built = *bump;
+    built.wheelbase_m = wheelbase_m;
+    Validate(RoadProfile{built});
+  } else if (const auto* iso = std::get_if<Iso8608Spec>(&road)) {
+    // checked before the extension, which would hide a bad length
+    if (!(std::isfinite(iso->length_m) && iso->length_m > 0.0)) {
+      throw ValidationError({.key = "length_m",
+                             .value = fmt::format("{}", iso->length_m),
+                             .problem = "is invalid; allowed: finite and > 0 (extended to cover "
+                                        "the run when shorter)",
+                             .form = ValidationError::Form::kClause});
+    }
+    Validate(BuiltIso8608Spec(*iso, wheelbase_m, duration_s));
+  } else if (const auto* measured = std::get_if<MeasuredRoadConfig>(&road)) {
+    ValidateMeasuredRoadParameters(measured->speed_m_per_s, wheelbase_m, measured->spacing_m);
+  }
+}
+
+void ValidateInitialState(const HalfCarState& x) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      throw ValidationError({.key = std::string(kStateKeys[i]),
+                             .value = fmt::format("{}", x[i]),
+                             .problem = "is invalid; allowed: finite",
+                             .form = ValidationError::Form::kClause});
+    }
+  }
+}
+
+/// Keys under metrics.windows.
+void ValidateWindows(const std::vector<TimeWindow>& windows) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const TimeWindow& w = windows[i];
+    const std::string item = fmt::format("[{}]", i);
+    if (w.name.empty()) {
+      throw ValidationError(item + ".name", "", "empty name; allowed: a non-empty string");
+    }
+    if (!names.insert(w.name).second) {
+      throw ValidationError(item + ".name", "",
+                            fmt::format("{} names an earlier window too; allowed: a name used once",
+                                        detail::Quoted(w.name)));
+    }
+    if (!(std::isfinite(w.start_s) && w.start_s >= 0.0)) {
+      throw ValidationError({.key = item + ".start_s",
+                             .value = fmt::format("{}", w.start_s),
+                             .problem = "is invalid; allowed: finite and >= 0",
+                             .form = ValidationError::Form::kClause});
+    }
+    if (!(std::isfinite(w.end_s) && w.end_s > w.start_s)) {
+      throw ValidationError(
+          {.key = item + ".end_s",
+           .value = fmt::format("{}", w.end_s),
+           .problem =
+               fmt::format("is not after start_s = {}; allowed: finite and > start_s", w.start_s),
+           .form = ValidationError::Form::kClause});
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string_view> BuiltinScenarioNames() { return {"paper"}; }
@@ -79,23 +158,22 @@ Scenario BuiltinScenario(std::string_view name) {
 }
 
 void Validate(const Scenario& s) {
-  Validate(s.nominal);
-  Validate(s.truth);
-  Validate(s.faults);
-  Validate(s.simulation);
-  Validate(s.actuators);
-  Validate(s.sensors);
-  Validate(s.heave_envelope, "heave_envelope");
-  Validate(s.pitch_envelope, "pitch_envelope");
-  for (const TimeWindow& w : s.metric_windows) {
-    if (!std::isfinite(w.start_s) || !std::isfinite(w.end_s) || w.end_s <= w.start_s) {
-      throw std::invalid_argument(fmt::format(
-          "metric window '{}': [{}, {}]: end must be after start", w.name, w.start_s, w.end_s));
-    }
-  }
-  for (double v : s.initial_state) {
-    if (!std::isfinite(v)) throw std::invalid_argument("initial_state: values must be finite");
-  }
+  // Each part under its table in a scenario file (field_list.h), in the file's order.
+  ValidateIn("plant.nominal", [&] { Validate(s.nominal); });
+  ValidateIn("plant.truth", [&] { Validate(s.truth); });
+  ValidateIn("road", [&] { ValidateRoad(s.road, s.truth, s.simulation.duration_s); });
+  ValidateIn("faults", [&] { Validate(s.faults); });
+  ValidateIn("controller", [&] { Validate(s.controller); });
+  ValidateIn("actuators", [&] { Validate(s.actuators); });
+  ValidateIn("sensors", [&] { Validate(s.sensors); });
+  ValidateIn("simulation", [&] { Validate(s.simulation); });
+  // The sensors against the control period: the parts are valid by now, so only these
+  // cross-checks can throw, and their keys are already scenario paths.
+  Validate(Plant{s.truth, s.arms, FlatRoad{}, s.faults, s.actuators, s.sensors}, s.simulation);
+  ValidateIn("initial_state", [&] { ValidateInitialState(s.initial_state); });
+  ValidateIn("envelope.heave", [&] { Validate(s.heave_envelope, ""); });
+  ValidateIn("envelope.pitch", [&] { Validate(s.pitch_envelope, ""); });
+  ValidateIn("metrics.windows", [&] { ValidateWindows(s.metric_windows); });
 }
 
 RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s) {
@@ -109,10 +187,8 @@ RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double
       r.wheelbase_m = wheelbase;
       return r;
     }
-    RoadProfile operator()(Iso8608Spec spec) const {
-      spec.wheelbase_m = wheelbase;
-      spec.length_m = std::max(spec.length_m, spec.speed_m_per_s * duration_s + wheelbase + 1.0);
-      return MakeIso8608Road(spec);
+    RoadProfile operator()(const Iso8608Spec& spec) const {
+      return MakeIso8608Road(BuiltIso8608Spec(spec, wheelbase, duration_s));
     }
     RoadProfile operator()(const MeasuredRoadConfig& m) const {
       return LoadMeasuredRoad(m.csv_path, m.speed_m_per_s, wheelbase, m.spacing_m);

@@ -1,20 +1,19 @@
 /// @file scenario_io.cc
 /// Scenario files: the three visitors of the field lists in field_list.h (loader, saver, key
-/// lister) and the validation pass that turns every std::invalid_argument of the Validate()
-/// functions into "FILE:LINE: key: what is wrong, what is allowed". The only file that
+/// lister) and the validation pass that turns the ValidationError of Validate(Scenario) into
+/// "FILE:LINE: key: what is wrong, what is allowed" at the line of its key. The only file that
 /// includes toml++.
 
 #include "suspsim/scenario_io.h"
+#include "quoted.h"
 #include "toml_type_name.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
 #include <limits>
-#include <set>
 #include <sstream>
 #include <type_traits>
 #include <utility>
@@ -25,6 +24,7 @@
 
 #include "suspsim/field_list.h"
 #include "suspsim/scenario_edit.h"
+#include "suspsim/validation_error.h"
 
 namespace suspsim {
 
@@ -70,28 +70,7 @@ std::string Dotted(std::string_view prefix, std::string_view key) {
   return fmt::format("{}.{}", prefix, key);
 }
 
-std::string Quoted(std::string_view s) {
-  std::string out = "\"";
-  for (const char ch : s) {
-    switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\t': out += "\\t"; break;
-      case '\n': out += "\\n"; break;
-      case '\f': out += "\\f"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) {
-          out += fmt::format("\\u{:04X}", static_cast<unsigned>(static_cast<unsigned char>(ch)));
-        } else {
-          out += ch;
-        }
-    }
-  }
-  out += '"';
-  return out;
-}
+using detail::Quoted;
 
 /// Shortest representation that reads back to the same double, always a TOML float.
 std::string FormatDouble(double x) {
@@ -458,159 +437,30 @@ long LineFor(const LoadContext& c, std::string key) {
   return 1;
 }
 
-std::size_t IdentifierLength(std::string_view s, bool with_path) {
-  std::size_t n = 0;
-  while (n < s.size()) {
-    const auto ch = static_cast<unsigned char>(s[n]);
-    const bool ok =
-        std::isalnum(ch) != 0 || ch == '_' || (with_path && (ch == '.' || ch == '[' || ch == ']'));
-    if (!ok) break;
-    ++n;
+/// Every range and consistency check, each reported at its key: Validate(Scenario) names the
+/// file key of what it rejects, whose line the loader has. Then what only a file has: a name,
+/// and the measured road's CSV.
+void ValidateLoaded(const Scenario& s, const LoadContext& c) {
+  if (s.name.empty()) {
+    Fail(c, LineFor(c, "name"), "name", "empty name; allowed: a non-empty string");
   }
-  return n;
-}
-
-/// Turns a Validate() message of the part at `prefix` into a ScenarioError at the offending
-/// key. The messages name the field first: "field = value: why", "Owner.field = value is
-/// invalid; allowed: ...", or "faults.heave[1]: field = value: why" / "...: why".
-[[noreturn]] void FailFromMessage(const LoadContext& c, std::string_view prefix,
-                                  std::string_view message) {
-  auto leaf = [](std::string_view token) {
-    const std::size_t dot = token.rfind('.');
-    return dot == std::string_view::npos ? token : token.substr(dot + 1);
-  };
-  const std::size_t n = IdentifierLength(message, true);
-  const std::string_view token = message.substr(0, n);
-  std::string_view rest = message.substr(n);
-  std::string key(prefix);
-  std::string problem(message);
-  // Under a prefix the token's own path (an owner like "Iso8608Spec.") is replaced by the
-  // prefix; without one (whole-scenario checks) the token is the dotted key already.
-  const auto key_of = [&](std::string_view t) {
-    return prefix.empty() ? std::string(t) : Dotted(prefix, leaf(t));
-  };
-  if (!token.empty() && rest.starts_with(" = ")) {
-    key = key_of(token);
-    problem = fmt::format("value {}", rest.substr(3));
-  } else if (!token.empty() && rest.starts_with(": ")) {
-    key = key_of(token);
-    rest.remove_prefix(2);
-    const std::size_t m = IdentifierLength(rest, false);
-    if (m > 0 && rest.substr(m).starts_with(" = ")) {
-      key = Dotted(key, rest.substr(0, m));
-      problem = fmt::format("value {}", rest.substr(m + 3));
-    } else {
-      problem = std::string(rest);
-    }
-  }
-  Fail(c, LineFor(c, key), key, problem);
-}
-
-template <class F>
-void Check(const LoadContext& c, std::string_view prefix, F&& validate) {
   try {
-    validate();
+    Validate(s);
+  } catch (const ValidationError& e) {
+    Fail(c, LineFor(c, e.key()), e.key(), e.Detail());
   } catch (const std::invalid_argument& e) {
-    FailFromMessage(c, prefix, e.what());
+    Fail(c, 0, "", e.what());  // not a key's problem: at least the file is named
   }
-}
-
-void ValidateRoad(const Scenario& s, const LoadContext& c) {
-  const double wheelbase_m = s.truth.cg_to_front_axle_m + s.truth.cg_to_rear_axle_m;
-  if (const auto* sine = std::get_if<SineRoad>(&s.road)) {
-    Check(c, "road", [&] { Validate(RoadProfile{*sine}); });
-  } else if (const auto* bump = std::get_if<BumpRoad>(&s.road)) {
-    BumpRoad built = *bump;
-    built.wheelbase_m = wheelbase_m;
-    Check(c, "road", [&] { Validate(RoadProfile{built}); });
-  } else if (const auto* iso = std::get_if<Iso8608Spec>(&s.road)) {
-    if (!(std::isfinite(iso->length_m) && iso->length_m > 0.0)) {
-      Fail(c, LineFor(c, "road.length_m"), "road.length_m",
-           fmt::format("value {} is invalid; allowed: finite and > 0 (extended to cover the "
-                       "run when shorter)",
-                       iso->length_m));
-    }
-    // As BuildRoad will synthesise it: true wheelbase, long enough for the horizon.
-    Iso8608Spec built = *iso;
-    built.wheelbase_m = wheelbase_m;
-    built.length_m =
-        std::max(built.length_m, built.speed_m_per_s * s.simulation.duration_s + wheelbase_m + 1.0);
-    Check(c, "road", [&] { Validate(built); });
-  } else if (const auto* measured = std::get_if<MeasuredRoadConfig>(&s.road)) {
+  if (const auto* measured = std::get_if<MeasuredRoadConfig>(&s.road)) {
     try {
-      Check(c, "road", [&] {
-        (void)LoadMeasuredRoad(measured->csv_path, measured->speed_m_per_s, wheelbase_m,
-                               measured->spacing_m);
-      });
-    } catch (const ScenarioError&) {
-      throw;
+      (void)LoadMeasuredRoad(measured->csv_path, measured->speed_m_per_s,
+                             s.truth.cg_to_front_axle_m + s.truth.cg_to_rear_axle_m,
+                             measured->spacing_m);
     } catch (const std::exception& e) {
       Fail(c, LineFor(c, "road.csv_path"), "road.csv_path",
            fmt::format("{}; allowed: a readable CSV file of distance_m,height_m rows", e.what()));
     }
   }
-}
-
-void ValidateWindows(const Scenario& s, const LoadContext& c) {
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < s.metric_windows.size(); ++i) {
-    const TimeWindow& w = s.metric_windows[i];
-    const std::string item = fmt::format("metrics.windows[{}]", i);
-    if (w.name.empty()) {
-      Fail(c, LineFor(c, item + ".name"), item + ".name",
-           "empty name; allowed: a non-empty string");
-    }
-    if (!names.insert(w.name).second) {
-      Fail(
-          c, LineFor(c, item + ".name"), item + ".name",
-          fmt::format("{} names an earlier window too; allowed: a name used once", Quoted(w.name)));
-    }
-    if (!(std::isfinite(w.start_s) && w.start_s >= 0.0)) {
-      Fail(c, LineFor(c, item + ".start_s"), item + ".start_s",
-           fmt::format("value {} is invalid; allowed: finite and >= 0", w.start_s));
-    }
-    if (!(std::isfinite(w.end_s) && w.end_s > w.start_s)) {
-      Fail(c, LineFor(c, item + ".end_s"), item + ".end_s",
-           fmt::format("value {} is not after start_s = {}; allowed: finite and > start_s", w.end_s,
-                       w.start_s));
-    }
-  }
-}
-
-/// Every range and consistency check, each reported at its key.
-void ValidateLoaded(const Scenario& s, const LoadContext& c) {
-  if (s.name.empty()) {
-    Fail(c, LineFor(c, "name"), "name", "empty name; allowed: a non-empty string");
-  }
-  Check(c, "plant.nominal", [&] { Validate(s.nominal); });
-  Check(c, "plant.truth", [&] { Validate(s.truth); });
-  ValidateRoad(s, c);
-  Check(c, "faults", [&] { Validate(s.faults); });
-  const ControllerConfig& k = s.controller;
-  Check(c, "controller.backstepping", [&] { Validate(k.backstepping); });
-  Check(c, "controller.back_ppf.heave", [&] { Validate(k.backstepping_ppf.heave, ""); });
-  Check(c, "controller.back_ppf.pitch", [&] { Validate(k.backstepping_ppf.pitch, ""); });
-  Check(c, "controller.back_ppf", [&] { Validate(k.backstepping_ppf); });
-  Check(c, "controller.afppf.heave", [&] { Validate(k.afppf.heave, ""); });
-  Check(c, "controller.afppf.pitch", [&] { Validate(k.afppf.pitch, ""); });
-  Check(c, "controller.afppf", [&] { Validate(k.afppf); });
-  Check(c, "actuators", [&] { Validate(s.actuators); });
-  Check(c, "sensors", [&] { Validate(s.sensors); });
-  Check(c, "simulation", [&] { Validate(s.simulation); });
-  Check(c, "", [&] {  // sensors against the control period
-    Validate(Plant{s.truth, s.arms, FlatRoad{}, s.faults, s.actuators, s.sensors}, s.simulation);
-  });
-  for (std::size_t i = 0; i < s.initial_state.size(); ++i) {
-    if (!std::isfinite(s.initial_state[i])) {
-      const std::string key = Dotted("initial_state", kStateKeys[i]);
-      Fail(c, LineFor(c, key), key,
-           fmt::format("value {} is invalid; allowed: finite", s.initial_state[i]));
-    }
-  }
-  Check(c, "envelope.heave", [&] { Validate(s.heave_envelope, ""); });
-  Check(c, "envelope.pitch", [&] { Validate(s.pitch_envelope, ""); });
-  ValidateWindows(s, c);
-  Check(c, "", [&] { Validate(s); });  // whatever Validate(Scenario) adds later
 }
 
 /// What a file that leaves a key out gets: the paper's nominal values (docs/scenario_format.md).
@@ -745,7 +595,8 @@ ScenarioError::ScenarioError(std::string file, long line, std::string key, std::
     : std::runtime_error(Compose(file, line, key, problem)),
       file_(std::move(file)),
       line_(line),
-      key_(std::move(key)) {}
+      key_(std::move(key)),
+      problem_(problem) {}
 
 Scenario LoadScenarioString(std::string_view toml_text, std::string_view source_name) {
   LoadContext context;

@@ -30,8 +30,8 @@ struct PerformanceValuePair {
 PerformanceValuePair Evaluate(const PerformanceFunction& first, const PerformanceFunction& second,
                               double t_s) noexcept;
 
-/// Throws std::invalid_argument unless delta_0 > delta_inf > 0 and gamma > 0 (all finite).
-/// The message names the field as "<name>.delta_0" etc. (name may be empty).
+/// Throws ValidationError (validation_error.h) unless delta_0 > delta_inf > 0 and gamma > 0
+/// (all finite). The key is "<name>.delta_0" etc. (name may be empty).
 void Validate(const PerformanceFunction& f, const char* name);
 
 /// The envelope of one channel: -beta_lower delta(t) < e < beta_upper delta(t) (eq. 16).
@@ -42,8 +42,9 @@ struct PerformanceEnvelope {
   double eta_clamp_fraction{0.999};  ///< eta is clamped at this fraction of beta (never NaN)
   bool operator==(const PerformanceEnvelope&) const = default;
 };
-/// Throws std::invalid_argument unless the function is valid (fields "<name>.delta.*"), both betas
-/// are finite and > 0, and 0 < eta_clamp_fraction < 1.
+/// Throws ValidationError unless the function is valid, both betas are finite and > 0, and
+/// 0 < eta_clamp_fraction < 1. The keys are those of a scenario file, under `name` (may be
+/// empty): "<name>.delta_0" (the function's keys sit beside the betas), "<name>.beta_lower", ...
 void Validate(const PerformanceEnvelope& env, const char* name);
 
 /// Everything the PPF laws need from one channel's error, at one instant.

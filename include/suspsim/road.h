@@ -103,11 +103,11 @@ ProfileSample EvaluateProfile(const SampledRoad& road, double x_m) noexcept;
 /// simulator makes each one a step boundary. Flat and sine roads have none.
 std::vector<double> RoadBreakpoints(const RoadProfile& road, double t_end_s);
 
-/// Throws std::invalid_argument naming the field, its value and the allowed range for a sine
-/// road (amplitude finite, frequency finite and >= 0, phase finite), a bump (height finite,
-/// length, speed > 0, start and wheelbase finite, wheelbase >= 0) or a sampled road (>= 2 finite
-/// samples, spacing > 0, start finite, speed finite and >= 0, wheelbase finite and >= 0, moments
-/// prepared).
+/// Throws ValidationError (validation_error.h) naming the field, with the type as its owner
+/// ("SineRoad.amplitude_m"), its value and the allowed range for a sine road (amplitude finite,
+/// frequency finite and >= 0, phase finite), a bump (height finite, length, speed > 0, start and
+/// wheelbase finite, wheelbase >= 0) or a sampled road (>= 2 finite samples, spacing > 0, start
+/// finite, speed finite and >= 0, wheelbase finite and >= 0, moments prepared).
 void Validate(const RoadProfile& road);
 
 /// ISO 8608 class centres Gd(n0), m^3, for classes 'A'..'H' (also 'a'..'h'): 16e-6 * 4^k
@@ -129,7 +129,8 @@ struct Iso8608Spec {
   bool operator==(const Iso8608Spec&) const = default;
 };
 
-/// Throws std::invalid_argument naming the field, its value and the allowed range unless:
+/// Throws ValidationError naming the field (owner "Iso8608Spec"), its value and the allowed
+/// range unless:
 /// road_class in A..H (either case); speed, length, spacing finite and > 0; wheelbase finite,
 /// >= 0 and < length; 0 < n_min < n_max, both finite; n_max <= 1 / (2 spacing) (Nyquist);
 /// 1 <= num_components <= 1e6; length / spacing <= 1e8; num_components x length / spacing
@@ -164,6 +165,10 @@ SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed
 /// that do not read files); `source_name` stands for FILE in the messages.
 SampledRoad ParseMeasuredRoad(std::string_view csv_text, std::string_view source_name,
                               double speed_m_per_s, double wheelbase_m, double spacing_m = 0.05);
+
+/// The checks of the parameters that LoadMeasuredRoad and ParseMeasuredRoad make before reading
+/// (ValidationError, owner "LoadMeasuredRoad"): for validating a road's settings without its file.
+void ValidateMeasuredRoadParameters(double speed_m_per_s, double wheelbase_m, double spacing_m);
 
 /// Computes the natural-spline moments (h'' = 0 at both ends) of `road.height_m` by the Thomas
 /// algorithm; must be called after filling it. Throws std::invalid_argument for fewer than 2

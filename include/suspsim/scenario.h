@@ -62,7 +62,10 @@ std::vector<std::string_view> BuiltinScenarioNames();
 /// Throws std::invalid_argument listing the allowed names.
 Scenario BuiltinScenario(std::string_view name);
 
-/// Validates every part once (throws std::invalid_argument naming the field).
+/// Validates every part once: the plants, road, faults, the gains of every controller,
+/// actuators, sensors, simulation, initial state, envelopes and metric windows. Throws
+/// ValidationError (validation_error.h) whose key is the dotted key of a scenario file
+/// ("controller.afppf_ftc.k1_per_s"). A measured road's file is not read (BuildRoad reads it).
 void Validate(const Scenario& scenario);
 
 /// Prepares the road profile (synthesises or loads it); the wheelbase is the true one.

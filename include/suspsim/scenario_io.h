@@ -25,11 +25,13 @@ class ScenarioError : public std::runtime_error {
   const std::string& file() const noexcept { return file_; }
   long line() const noexcept { return line_; }              ///< 1-based; 0 when there is none
   const std::string& key() const noexcept { return key_; }  ///< dotted, e.g. road.type
+  const std::string& problem() const noexcept { return problem_; }  ///< what() after the key
 
  private:
   std::string file_;
   long line_;
   std::string key_;
+  std::string problem_;
 };
 
 /// Loads and validates a scenario file. Relative paths inside it (road.csv_path) are taken

@@ -107,8 +107,8 @@ AdaptiveFuzzyPpf::AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& ga
       diagonal_(MakeDiagonalRuleBase(rules_)),
       five_(diagonal_ ? MakeFiveRuleDiagonal(*diagonal_) : std::nullopt) {
   if (law_ != AfppfLaw::kPrinted && law_ != AfppfLaw::kConsistent) {
-    throw std::invalid_argument(
-        fmt::format("law = {}: must be kPrinted or kConsistent", static_cast<int>(law_)));
+    throw ValidationError("law", fmt::format("{}", static_cast<int>(law_)),
+                          "must be kPrinted or kConsistent");
   }
   Validate(gains_);
   Validate(nominal_);

@@ -189,9 +189,9 @@ void Validate(const AfppfFtcGains& gains) {
   RequirePositive(gains.barrier_rate_pitch_per_s, "barrier_rate_pitch_per_s");
   RequireNonNegative(gains.observer_bandwidth_per_s, "observer_bandwidth_per_s");
   if (gains.observer_bandwidth_per_s > 500.0) {
-    throw std::invalid_argument(fmt::format(
-        "observer_bandwidth_per_s = {}: must be <= 500 (the observer pole is at -omega_o)",
-        gains.observer_bandwidth_per_s));
+    throw ValidationError("observer_bandwidth_per_s",
+                          detail::ValueText(gains.observer_bandwidth_per_s),
+                          "must be <= 500 (the observer pole is at -omega_o)");
   }
   RequireNonNegative(gains.fuzzy_rate_heave_per_s2, "fuzzy_rate_heave_per_s2");
   RequireNonNegative(gains.fuzzy_rate_pitch_per_s2, "fuzzy_rate_pitch_per_s2");
@@ -202,7 +202,7 @@ void Validate(const AfppfFtcGains& gains) {
   RequireNonNegative(gains.bias_rate_heave, "bias_rate_heave");
   RequireNonNegative(gains.bias_rate_pitch, "bias_rate_pitch");
   if (!(gains.mu_min > 0.0 && gains.mu_min <= 1.0)) {
-    throw std::invalid_argument(fmt::format("mu_min = {}: must be in (0, 1]", gains.mu_min));
+    throw ValidationError("mu_min", detail::ValueText(gains.mu_min), "must be in (0, 1]");
   }
   Validate(gains.heave, "heave");
   Validate(gains.pitch, "pitch");

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "suspsim/scenario_io.h"
+#include "suspsim/validation_error.h"
 
 namespace suspsim::sweep {
 namespace {
@@ -20,17 +21,6 @@ constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
 /// A truncated normal keeps at least 1e-3 of the mass (checked on loading): 1e7 tries fail
 /// with probability below 1e-4000.
 constexpr long kMaxRejections = 10'000'000;
-
-/// The last component of a dotted key ("plant.truth.sprung_mass_kg" -> "sprung_mass_kg").
-std::string_view Leaf(std::string_view key) {
-  const std::size_t dot = key.rfind('.');
-  return dot == std::string_view::npos ? key : key.substr(dot + 1);
-}
-
-std::string Format(const ScenarioValue& v) {
-  if (const double* x = std::get_if<double>(&v)) return fmt::format("{}", *x);
-  return std::get<std::string>(v);
-}
 
 }  // namespace
 
@@ -143,17 +133,11 @@ Scenario BuildRunScenario(const Study& study, const RunPoint& point) {
   for (const auto& [key, value] : point.values) SetScenarioValue(s, key, value, source);
   try {
     Validate(s);
+  } catch (const ValidationError& e) {
+    // the scenario key at fault, as a scenario file's error names it
+    throw std::invalid_argument(fmt::format("{}: {}: {}", source, e.key(), e.Detail()));
   } catch (const std::invalid_argument& e) {
-    // Name the varied key the message is about (Validate names the field, not its path).
-    const std::string_view message = e.what();
-    for (const auto& [key, value] : point.values) {
-      const std::string_view leaf = Leaf(key);
-      if (message.find(leaf) != std::string_view::npos) {
-        throw std::invalid_argument(
-            fmt::format("{}: {} = {}: rejected: {}", source, key, Format(value), message));
-      }
-    }
-    throw std::invalid_argument(fmt::format("{}: values rejected: {}", source, message));
+    throw std::invalid_argument(fmt::format("{}: values rejected: {}", source, e.what()));
   }
   return s;
 }

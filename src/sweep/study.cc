@@ -23,6 +23,7 @@
 
 #include "suspsim/scenario_edit.h"
 #include "suspsim/scenario_io.h"
+#include "suspsim/validation_error.h"
 
 namespace suspsim::sweep {
 namespace {
@@ -87,13 +88,6 @@ class StudyLoader {
   static long LineOf(const toml::node& n, long fallback = 1) {
     const auto line = n.source().begin.line;
     return line > 0 ? static_cast<long>(line) : fallback;
-  }
-
-  /// The problem part of a ScenarioError of SetScenarioValue/GetScenarioValue ("SRC: KEY: why").
-  static std::string ProblemOf(const ScenarioError& e) {
-    const std::string what = e.what();
-    const std::string prefix = fmt::format("{}: {}: ", e.file(), e.key());
-    return what.starts_with(prefix) ? what.substr(prefix.size()) : what;
   }
 
   void CheckKeys(const toml::table& table, std::span<const std::string_view> allowed,
@@ -238,6 +232,12 @@ class StudyLoader {
     }
     try {
       Validate(study.base);
+    } catch (const ValidationError& e) {
+      // A value of [set] itself is named at its own line, like a scenario file's.
+      for (const auto& [key, value_node, line] : entries) {
+        if (key == e.key()) Fail(line, key, e.Detail());
+      }
+      Fail(LineOf(*node), "set", fmt::format("the scenario rejects these values: {}", e.what()));
     } catch (const std::exception& e) {
       Fail(LineOf(*node), "set", fmt::format("the scenario rejects these values: {}", e.what()));
     }
@@ -247,7 +247,7 @@ class StudyLoader {
     try {
       SetScenarioValue(s, key, value, file_);
     } catch (const ScenarioError& e) {
-      Fail(line, key, ProblemOf(e));
+      Fail(line, key, e.problem());
     }
   }
 
@@ -348,40 +348,77 @@ class StudyLoader {
     }
   }
 
+  /// What the steps of LoadVariable share about one [[vary]] table.
+  struct VaryEntry {
+    const toml::table& table;
+    std::string path;  ///< "vary[i]"
+    long line;
+    bool numeric{true};               ///< its keys hold numbers (else text)
+    bool integer{false};              ///< one of its keys holds an integer
+    const toml::node* dist{nullptr};  ///< the distribution's node
+    std::string_view dist_name{};     ///< and its key
+    std::string dkey{};               ///< "vary[i].<distribution>"
+    long dline{0};
+  };
+
   Variable LoadVariable(const toml::table& table, const std::string& path, long line,
                         const Scenario& base, const std::set<std::string>& integer_keys) {
     Variable v;
     v.line = line;
-    const toml::node* key = table.get("key");
-    const toml::node* keys = table.get("keys");
+    VaryEntry entry{.table = table, .path = path, .line = line};
+    LoadVariableKeys(entry, v, base, integer_keys);
+    LoadApply(entry, v);
+    FindDistribution(entry);
+    LoadDistribution(entry, v);
+    // Text values only for text keys, numbers only for number keys.
+    for (const ScenarioValue& x : v.values) {
+      if (std::holds_alternative<double>(x) != entry.numeric) {
+        Fail(entry.dline, entry.dkey,
+             fmt::format("value {} for {} key {}; allowed: {}", FormatValue(x),
+                         entry.numeric ? "number" : "text", v.keys.front(),
+                         entry.numeric ? "numbers" : "strings"));
+      }
+    }
+    ProbeValues(entry, v, base);
+    return v;
+  }
+
+  /// The keys as written (`key` or `keys`), with their lines.
+  std::vector<std::pair<std::string, long>> NamedKeys(const VaryEntry& entry) const {
+    const toml::node* key = entry.table.get("key");
+    const toml::node* keys = entry.table.get("keys");
     constexpr std::string_view kKeyAllowed =
         "key = \"dotted.scenario.key\" or keys = [\"...\", ...] (docs/scenario_format.md)";
     if ((key == nullptr) == (keys == nullptr)) {
-      Fail(line, path,
+      Fail(entry.line, entry.path,
            fmt::format("{}; allowed: {}", key == nullptr ? "no key" : "both key and keys",
                        kKeyAllowed));
     }
     std::vector<std::pair<std::string, long>> named;
     if (key != nullptr) {
-      named.emplace_back(String(*key, Dotted(path, "key"), kKeyAllowed), LineOf(*key));
-    } else {
-      const toml::array* list = keys->as_array();
-      if (list == nullptr || list->empty()) {
-        Fail(LineOf(*keys), Dotted(path, "keys"),
-             fmt::format("expected a non-empty list of strings; allowed: {}", kKeyAllowed));
-      }
-      for (const toml::node& k : *list) {
-        named.emplace_back(String(k, Dotted(path, "keys"), kKeyAllowed), LineOf(k));
-      }
+      named.emplace_back(String(*key, Dotted(entry.path, "key"), kKeyAllowed), LineOf(*key));
+      return named;
     }
-    // Every key exists, once in the study; all of one variable hold the same kind of value.
+    const toml::array* list = keys->as_array();
+    if (list == nullptr || list->empty()) {
+      Fail(LineOf(*keys), Dotted(entry.path, "keys"),
+           fmt::format("expected a non-empty list of strings; allowed: {}", kKeyAllowed));
+    }
+    for (const toml::node& k : *list) {
+      named.emplace_back(String(k, Dotted(entry.path, "keys"), kKeyAllowed), LineOf(k));
+    }
+    return named;
+  }
+
+  /// Every key exists, once in the study; all of one variable hold the same kind of value.
+  void LoadVariableKeys(VaryEntry& entry, Variable& v, const Scenario& base,
+                        const std::set<std::string>& integer_keys) {
     std::optional<bool> numeric;
-    bool integer = false;
-    for (const auto& [k, kline] : named) {
+    for (const auto& [k, kline] : NamedKeys(entry)) {
       try {
         (void)GetScenarioValue(base, k, file_);
       } catch (const ScenarioError& e) {
-        Fail(kline, k, ProblemOf(e));
+        Fail(kline, k, e.problem());
       }
       if (k == "controller.kind") {
         Fail(kline, k, "the controller is chosen by the study; allowed: controllers = [...]");
@@ -396,199 +433,211 @@ class StudyLoader {
              "all hold text");
       }
       numeric = is_number;
-      integer = integer || integer_keys.contains(k);
+      entry.integer = entry.integer || integer_keys.contains(k);
       v.keys.push_back(k);
     }
-    const std::string& first = v.keys.front();
+    entry.numeric = *numeric;
+  }
 
-    // apply
-    if (const toml::node* a = table.get("apply")) {
-      constexpr std::string_view kApplyAllowed =
-          "\"set\" (the value), \"add\" (base + value) or \"scale\" (base * value)";
-      const std::string text = String(*a, Dotted(path, "apply"), kApplyAllowed);
-      if (text == "set") {
-        v.apply = Apply::kSet;
-      } else if (text == "add") {
-        v.apply = Apply::kAdd;
-      } else if (text == "scale") {
-        v.apply = Apply::kScale;
-      } else {
-        Fail(LineOf(*a), Dotted(path, "apply"),
-             fmt::format("\"{}\" is not allowed; allowed: {}", text, kApplyAllowed));
-      }
-      if (v.apply != Apply::kSet && !*numeric) {
-        Fail(LineOf(*a), Dotted(path, "apply"),
-             fmt::format("\"{}\" on text key {}; allowed: \"set\" for text keys", text, first));
-      }
+  void LoadApply(const VaryEntry& entry, Variable& v) const {
+    const toml::node* a = entry.table.get("apply");
+    if (a == nullptr) return;
+    constexpr std::string_view kApplyAllowed =
+        "\"set\" (the value), \"add\" (base + value) or \"scale\" (base * value)";
+    const std::string key = Dotted(entry.path, "apply");
+    const std::string text = String(*a, key, kApplyAllowed);
+    if (text == "set") {
+      v.apply = Apply::kSet;
+    } else if (text == "add") {
+      v.apply = Apply::kAdd;
+    } else if (text == "scale") {
+      v.apply = Apply::kScale;
+    } else {
+      Fail(LineOf(*a), key, fmt::format("\"{}\" is not allowed; allowed: {}", text, kApplyAllowed));
     }
+    if (v.apply != Apply::kSet && !entry.numeric) {
+      Fail(LineOf(*a), key,
+           fmt::format("\"{}\" on text key {}; allowed: \"set\" for text keys", text,
+                       v.keys.front()));
+    }
+  }
 
-    // exactly one distribution
-    const toml::node* dist = nullptr;
-    std::string_view dist_name;
+  /// Exactly one distribution.
+  void FindDistribution(VaryEntry& entry) const {
     for (std::string_view d : kDistributionKeys) {
-      if (const toml::node* n = table.get(d)) {
-        if (dist != nullptr) {
-          Fail(LineOf(*n), Dotted(path, d),
-               fmt::format("a second distribution beside {}; allowed: one of {}", dist_name,
+      if (const toml::node* n = entry.table.get(d)) {
+        if (entry.dist != nullptr) {
+          Fail(LineOf(*n), Dotted(entry.path, d),
+               fmt::format("a second distribution beside {}; allowed: one of {}", entry.dist_name,
                            Allowed(kDistributionKeys)));
         }
-        dist = n;
-        dist_name = d;
+        entry.dist = n;
+        entry.dist_name = d;
       }
     }
-    if (dist == nullptr) {
+    if (entry.dist == nullptr) {
       Fail(
-          line, path,
+          entry.line, entry.path,
           fmt::format("no values or distribution; allowed: one of {}", Allowed(kDistributionKeys)));
     }
-    const std::string dkey = Dotted(path, dist_name);
-    const long dline = LineOf(*dist);
+    entry.dkey = Dotted(entry.path, entry.dist_name);
+    entry.dline = LineOf(*entry.dist);
+  }
 
-    auto sub_table = [&](std::span<const std::string_view> fields) -> const toml::table& {
-      const toml::table* t = dist->as_table();
-      if (t == nullptr) {
-        Fail(dline, dkey,
-             fmt::format("expected a table, found {}; allowed: {{ {} }}", TypeName(*dist),
-                         Allowed(fields)));
-      }
-      CheckKeys(*t, fields, dkey);
-      for (std::string_view f : fields) {
-        if (t->get(f) == nullptr) {
-          Fail(dline, Dotted(dkey, f), fmt::format("missing; allowed: {{ {} }}", Allowed(fields)));
-        }
-      }
-      return *t;
-    };
-    auto field = [&](const toml::table& t, std::string_view f) {
-      return Number(*t.get(f), Dotted(dkey, f));
-    };
-    auto require_number_key = [&]() {
-      if (!*numeric) {
-        Fail(dline, dkey,
-             fmt::format("a numeric distribution for text key {}; allowed: values or choice",
-                         first));
-      }
-    };
-    auto require_continuous_key = [&]() {
-      require_number_key();
-      if (integer) {
-        Fail(dline, dkey,
-             fmt::format("a continuous distribution for integer key {}; allowed: values, range, "
-                         "uniform_integer or choice",
-                         first));
-      }
-    };
-    auto list_values = [&]() {
-      const toml::array* list = dist->as_array();
+  void LoadDistribution(const VaryEntry& entry, Variable& v) const {
+    const std::string_view name = entry.dist_name;
+    if (name == "values" || name == "choice") {
+      v.distribution = name == "values" ? Distribution::kGrid : Distribution::kChoice;
+      const toml::array* list = entry.dist->as_array();
       if (list == nullptr || list->empty()) {
-        Fail(dline, dkey, "expected a non-empty list; allowed: [value, ...] of numbers or strings");
+        Fail(entry.dline, entry.dkey,
+             "expected a non-empty list; allowed: [value, ...] of numbers or strings");
       }
-      for (const toml::node& x : *list) v.values.push_back(Value(x, dkey));
-    };
-
-    if (dist_name == "values") {
-      v.distribution = Distribution::kGrid;
-      list_values();
-    } else if (dist_name == "choice") {
-      v.distribution = Distribution::kChoice;
-      list_values();
-    } else if (dist_name == "range") {
-      require_number_key();
-      constexpr std::string_view kFields[] = {"start", "stop", "step"};
-      const toml::table& t = sub_table(kFields);
-      const double start = field(t, "start");
-      const double stop = field(t, "stop");
-      const double step = field(t, "step");
-      if (!(step > 0.0)) {
-        Fail(LineOf(*t.get("step")), Dotted(dkey, "step"),
-             fmt::format("value {} must be > 0; allowed: a positive step", step));
-      }
-      if (stop < start) {
-        Fail(LineOf(*t.get("stop")), Dotted(dkey, "stop"),
-             fmt::format("value {} is below start {}; allowed: stop >= start", stop, start));
-      }
-      const double count = std::floor((stop - start) / step * (1.0 + 1e-12) + 1e-9) + 1.0;
-      if (count > static_cast<double>(kMaxGridSize)) {
-        Fail(dline, dkey, fmt::format("{} values; allowed: at most {}", count, kMaxGridSize));
-      }
-      v.distribution = Distribution::kGrid;
-      for (long k = 0; k < static_cast<long>(count); ++k) {
-        v.values.emplace_back(start + static_cast<double>(k) * step);
-      }
-    } else if (dist_name == "uniform") {
-      require_continuous_key();
+      for (const toml::node& x : *list) v.values.push_back(Value(x, entry.dkey));
+    } else if (name == "range") {
+      LoadRange(entry, v);
+    } else if (name == "uniform") {
+      RequireContinuousKey(entry, v);
       constexpr std::string_view kFields[] = {"min", "max"};
-      const toml::table& t = sub_table(kFields);
+      const toml::table& t = DistributionTable(entry, kFields);
       v.distribution = Distribution::kUniform;
-      v.min = field(t, "min");
-      v.max = field(t, "max");
-      if (!(v.max > v.min)) {
-        Fail(LineOf(*t.get("max")), Dotted(dkey, "max"),
-             fmt::format("value {} is not above min {}; allowed: max > min", v.max, v.min));
-      }
-    } else if (dist_name == "uniform_integer") {
-      require_number_key();
-      constexpr std::string_view kFields[] = {"min", "max"};
-      const toml::table& t = sub_table(kFields);
-      v.distribution = Distribution::kUniformInteger;
-      for (std::string_view f : kFields) {
-        if (!t.get(f)->is_integer()) {
-          Fail(LineOf(*t.get(f)), Dotted(dkey, f),
-               fmt::format("expected an integer, found {}; allowed: an integer",
-                           TypeName(*t.get(f))));
-        }
-      }
-      v.min = field(t, "min");
-      v.max = field(t, "max");
-      if (v.max < v.min) {
-        Fail(LineOf(*t.get("max")), Dotted(dkey, "max"),
-             fmt::format("value {} is below min {}; allowed: max >= min", v.max, v.min));
-      }
+      v.min = DistributionField(entry, t, "min");
+      v.max = DistributionField(entry, t, "max");
+      RequireMaxAboveMin(entry, t, v);
+    } else if (name == "uniform_integer") {
+      LoadUniformInteger(entry, v);
     } else {  // normal, truncated_normal
-      require_continuous_key();
-      const bool truncated = dist_name == "truncated_normal";
-      constexpr std::string_view kNormal[] = {"mean", "std"};
-      constexpr std::string_view kTruncated[] = {"mean", "std", "min", "max"};
-      const toml::table& t = truncated ? sub_table(kTruncated) : sub_table(kNormal);
-      v.distribution = truncated ? Distribution::kTruncatedNormal : Distribution::kNormal;
-      v.mean = field(t, "mean");
-      v.std_dev = field(t, "std");
-      if (!(v.std_dev > 0.0)) {
+      LoadNormal(entry, v);
+    }
+  }
+
+  /// The distribution's table, with exactly `fields`.
+  const toml::table& DistributionTable(const VaryEntry& entry,
+                                       std::span<const std::string_view> fields) const {
+    const toml::table* t = entry.dist->as_table();
+    if (t == nullptr) {
+      Fail(entry.dline, entry.dkey,
+           fmt::format("expected a table, found {}; allowed: {{ {} }}", TypeName(*entry.dist),
+                       Allowed(fields)));
+    }
+    CheckKeys(*t, fields, entry.dkey);
+    for (std::string_view f : fields) {
+      if (t->get(f) == nullptr) {
+        Fail(entry.dline, Dotted(entry.dkey, f),
+             fmt::format("missing; allowed: {{ {} }}", Allowed(fields)));
+      }
+    }
+    return *t;
+  }
+
+  double DistributionField(const VaryEntry& entry, const toml::table& t, std::string_view f) const {
+    return Number(*t.get(f), Dotted(entry.dkey, f));
+  }
+
+  void RequireNumberKey(const VaryEntry& entry, const Variable& v) const {
+    if (!entry.numeric) {
+      Fail(entry.dline, entry.dkey,
+           fmt::format("a numeric distribution for text key {}; allowed: values or choice",
+                       v.keys.front()));
+    }
+  }
+
+  void RequireContinuousKey(const VaryEntry& entry, const Variable& v) const {
+    RequireNumberKey(entry, v);
+    if (entry.integer) {
+      Fail(entry.dline, entry.dkey,
+           fmt::format("a continuous distribution for integer key {}; allowed: values, range, "
+                       "uniform_integer or choice",
+                       v.keys.front()));
+    }
+  }
+
+  void RequireMaxAboveMin(const VaryEntry& entry, const toml::table& t, const Variable& v) const {
+    if (!(v.max > v.min)) {
+      Fail(LineOf(*t.get("max")), Dotted(entry.dkey, "max"),
+           fmt::format("value {} is not above min {}; allowed: max > min", v.max, v.min));
+    }
+  }
+
+  void LoadRange(const VaryEntry& entry, Variable& v) const {
+    RequireNumberKey(entry, v);
+    constexpr std::string_view kFields[] = {"start", "stop", "step"};
+    const toml::table& t = DistributionTable(entry, kFields);
+    const double start = DistributionField(entry, t, "start");
+    const double stop = DistributionField(entry, t, "stop");
+    const double step = DistributionField(entry, t, "step");
+    if (!(step > 0.0)) {
+      Fail(LineOf(*t.get("step")), Dotted(entry.dkey, "step"),
+           fmt::format("value {} must be > 0; allowed: a positive step", step));
+    }
+    if (stop < start) {
+      Fail(LineOf(*t.get("stop")), Dotted(entry.dkey, "stop"),
+           fmt::format("value {} is below start {}; allowed: stop >= start", stop, start));
+    }
+    const double count = std::floor((stop - start) / step * (1.0 + 1e-12) + 1e-9) + 1.0;
+    if (count > static_cast<double>(kMaxGridSize)) {
+      Fail(entry.dline, entry.dkey,
+           fmt::format("{} values; allowed: at most {}", count, kMaxGridSize));
+    }
+    v.distribution = Distribution::kGrid;
+    for (long k = 0; k < static_cast<long>(count); ++k) {
+      v.values.emplace_back(start + static_cast<double>(k) * step);
+    }
+  }
+
+  void LoadUniformInteger(const VaryEntry& entry, Variable& v) const {
+    RequireNumberKey(entry, v);
+    constexpr std::string_view kFields[] = {"min", "max"};
+    const toml::table& t = DistributionTable(entry, kFields);
+    v.distribution = Distribution::kUniformInteger;
+    for (std::string_view f : kFields) {
+      if (!t.get(f)->is_integer()) {
         Fail(
-            LineOf(*t.get("std")), Dotted(dkey, "std"),
-            fmt::format("value {} must be > 0; allowed: a positive standard deviation", v.std_dev));
-      }
-      if (truncated) {
-        v.min = field(t, "min");
-        v.max = field(t, "max");
-        if (!(v.max > v.min)) {
-          Fail(LineOf(*t.get("max")), Dotted(dkey, "max"),
-               fmt::format("value {} is not above min {}; allowed: max > min", v.max, v.min));
-        }
-        const auto phi = [&](double x) {
-          return 0.5 * std::erfc(-(x - v.mean) / (v.std_dev * std::sqrt(2.0)));
-        };
-        const double mass = phi(v.max) - phi(v.min);
-        if (!(mass >= kMinTruncatedMass)) {
-          Fail(dline, dkey,
-               fmt::format("[min, max] holds {:.3g} of the normal's probability; allowed: an "
-                           "interval holding at least {}",
-                           mass, kMinTruncatedMass));
-        }
+            LineOf(*t.get(f)), Dotted(entry.dkey, f),
+            fmt::format("expected an integer, found {}; allowed: an integer", TypeName(*t.get(f))));
       }
     }
-
-    // Text values only for text keys, numbers only for number keys.
-    for (const ScenarioValue& x : v.values) {
-      if (std::holds_alternative<double>(x) != *numeric) {
-        Fail(dline, dkey,
-             fmt::format("value {} for {} key {}; allowed: {}", FormatValue(x),
-                         *numeric ? "number" : "text", first, *numeric ? "numbers" : "strings"));
-      }
+    v.min = DistributionField(entry, t, "min");
+    v.max = DistributionField(entry, t, "max");
+    if (v.max < v.min) {
+      Fail(LineOf(*t.get("max")), Dotted(entry.dkey, "max"),
+           fmt::format("value {} is below min {}; allowed: max >= min", v.max, v.min));
     }
+  }
 
-    // Every grid or choice value and every bound, set alone on the base scenario, must be
-    // accepted: a bad range is rejected here, not in the middle of the study.
+  void LoadNormal(const VaryEntry& entry, Variable& v) const {
+    RequireContinuousKey(entry, v);
+    const bool truncated = entry.dist_name == "truncated_normal";
+    constexpr std::string_view kNormal[] = {"mean", "std"};
+    constexpr std::string_view kTruncated[] = {"mean", "std", "min", "max"};
+    const toml::table& t =
+        truncated ? DistributionTable(entry, kTruncated) : DistributionTable(entry, kNormal);
+    v.distribution = truncated ? Distribution::kTruncatedNormal : Distribution::kNormal;
+    v.mean = DistributionField(entry, t, "mean");
+    v.std_dev = DistributionField(entry, t, "std");
+    if (!(v.std_dev > 0.0)) {
+      Fail(LineOf(*t.get("std")), Dotted(entry.dkey, "std"),
+           fmt::format("value {} must be > 0; allowed: a positive standard deviation", v.std_dev));
+    }
+    if (!truncated) return;
+    v.min = DistributionField(entry, t, "min");
+    v.max = DistributionField(entry, t, "max");
+    RequireMaxAboveMin(entry, t, v);
+    const auto phi = [&](double x) {
+      return 0.5 * std::erfc(-(x - v.mean) / (v.std_dev * std::sqrt(2.0)));
+    };
+    const double mass = phi(v.max) - phi(v.min);
+    if (!(mass >= kMinTruncatedMass)) {
+      Fail(entry.dline, entry.dkey,
+           fmt::format("[min, max] holds {:.3g} of the normal's probability; allowed: an "
+                       "interval holding at least {}",
+                       mass, kMinTruncatedMass));
+    }
+  }
+
+  /// Every grid or choice value and every bound, set alone on the base scenario, must be
+  /// accepted: a bad range is rejected here, not in the middle of the study.
+  void ProbeValues(const VaryEntry& entry, const Variable& v, const Scenario& base) const {
     std::vector<ScenarioValue> probes = v.values;
     switch (v.distribution) {
       case Distribution::kUniform:
@@ -609,22 +658,21 @@ class StudyLoader {
           const double x = std::get<double>(probe);
           value = v.apply == Apply::kAdd ? b + x : b * x;
         }
-        Set(s, k, value, dline);
+        Set(s, k, value, entry.dline);
       }
       try {
         Validate(s);
       } catch (const std::exception& e) {
-        Fail(dline, first,
+        Fail(entry.dline, v.keys.front(),
              fmt::format("value {} ({} {}) is rejected by the scenario: {}; allowed: values the "
                          "scenario accepts",
-                         FormatValue(probe), dist_name,
+                         FormatValue(probe), entry.dist_name,
                          v.apply == Apply::kSet   ? "set"
                          : v.apply == Apply::kAdd ? "added"
                                                   : "scaling",
                          e.what()));
       }
     }
-    return v;
   }
 
   void LoadCounts(const toml::table& root, Study& study) const {

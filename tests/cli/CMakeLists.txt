@@ -46,6 +46,9 @@ suspsim_cli_test(bad_gain_name 2 "k9" "back-ppf" "allowed.*k1, k2"
                  -- ${SUSPSIM_CLI} run --gain k9=1 --controller back-ppf)
 suspsim_cli_test(bad_gain_syntax 2 "k1"
                  -- ${SUSPSIM_CLI} run --gain k1 --controller backstepping --duration 0.1)
+suspsim_cli_test(bad_gain_value_names_its_key 2
+                 "suspsim run: controller\\.afppf_ftc\\.k1_per_s = -5: must be finite and > 0"
+                 -- ${SUSPSIM_CLI} run --gain k1=-5 --controller afppf-ftc --duration 0.1)
 suspsim_cli_test(bad_scenario 2 "nosuch_scenario" "paper"
                  -- ${SUSPSIM_CLI} run --scenario nosuch_scenario)
 add_test(NAME cli.bad_controller_will_fail COMMAND ${SUSPSIM_CLI} run --controller nosuch)

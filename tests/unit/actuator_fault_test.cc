@@ -57,7 +57,8 @@ TEST(ActuatorFaultTest, RejectsNonFiniteOrNegativeTimesAndBias) {
   f.pitch = {{0.0, inf, 0.6, 0.0}};
   EXPECT_THAT(ValidationError(f), AllOf(HasSubstr("faults.pitch[0]"), HasSubstr("inf")));
   f.pitch = {{-1.0, 1.0, 0.6, 0.0}};
-  EXPECT_THAT(ValidationError(f), AllOf(HasSubstr("faults.pitch[0]"), HasSubstr("start_s >= 0")));
+  EXPECT_THAT(ValidationError(f),
+              HasSubstr("faults.pitch[0].start_s = -1: must be finite and >= 0"));
   f.pitch = {{0.0, 1.0, 0.6, nan}};
   EXPECT_THAT(ValidationError(f), AllOf(HasSubstr("faults.pitch[0]"), HasSubstr("bias = nan")));
 }

@@ -609,8 +609,7 @@ TEST(ControllersTest, BadGainsThrowNamingTheField) {
               HasSubstr("heave.beta_lower = 0"));
   ppf = {};
   ppf.pitch.delta.delta_inf = 1.0;
-  EXPECT_THAT(ThrowMessage([&] { BacksteppingPpf(ppf, kNominal); }),
-              HasSubstr("pitch.delta.delta_0"));
+  EXPECT_THAT(ThrowMessage([&] { BacksteppingPpf(ppf, kNominal); }), HasSubstr("pitch.delta_0"));
 
   AdaptiveFuzzyPpfGains af;
   af.k1 = -1.0;

@@ -118,7 +118,7 @@ TEST(PerformanceEnvelopeTest, ValidateNamesField) {
   EXPECT_THAT(message(env), HasSubstr("pitch.eta_clamp_fraction = 1: must be in (0, 1)"));
   env = {};
   env.delta.delta_inf = 0.1;
-  EXPECT_THAT(message(env), HasSubstr("pitch.delta.delta_0"));
+  EXPECT_THAT(message(env), HasSubstr("pitch.delta_0 = 0.058"));  // the file's key
 }
 
 TEST(TransformErrorTest, ZeroErrorGivesZeroTransform) {

@@ -61,8 +61,9 @@ ScenarioValue DrawValue(const Variable& v, std::uint64_t seed, long draw, long g
 /// The values of run `run` (0 <= run < study.NumRuns()); throws std::out_of_range otherwise.
 RunPoint DrawRun(const Study& study, long run);
 
-/// The base scenario with the run's values set, validated. Throws ScenarioError or
-/// std::invalid_argument (naming the key) for a value the scenario rejects.
+/// The base scenario with the run's values set, validated. Throws ScenarioError or, for a value
+/// the scenario rejects, std::invalid_argument "run N: KEY: value V: why" (KEY the scenario key
+/// at fault, which may be another than the varied one).
 Scenario BuildRunScenario(const Study& study, const RunPoint& point);
 
 /// The scenario of one case: `scenario` with the case's controller and, for fault off, no fault.
