@@ -1,0 +1,117 @@
+// AtomicFile and WriteFileAtomically (csv_writer.h): the file at the path is either the old one
+// or the complete new one, never a partial write: the bytes go to a temporary in the same
+// folder, which Commit() renames onto the path; without Commit the temporary is removed and the
+// path is untouched.
+
+#include "suspsim/csv_writer.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace suspsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void WriteAll(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+/// A fresh folder per test, removed at the end.
+class AtomicFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::path(::testing::TempDir()) /
+           (std::string("suspsim_atomic_") + info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// The names in the folder, sorted.
+  std::string Listing() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    std::string out;
+    for (const auto& n : names) out += n + ";";
+    return out;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(AtomicFileTest, PathKeepsTheOldContentUntilCommit) {
+  const fs::path path = dir_ / "summary.json";
+  WriteAll(path, "old content\n");
+  AtomicFile file(path);
+  file.Write("new ");
+  file.Write("content\n");
+  EXPECT_EQ(ReadAll(path), "old content\n") << "written in place before Commit";
+  file.Commit();
+  EXPECT_EQ(ReadAll(path), "new content\n");
+  EXPECT_EQ(Listing(), "summary.json;") << "a temporary was left behind";
+}
+
+TEST_F(AtomicFileTest, WithoutCommitThePathIsUntouchedAndNoTemporaryStays) {
+  const fs::path path = dir_ / "runs.csv";
+  WriteAll(path, "a,b\n1,2\n");
+  {
+    AtomicFile file(path);
+    file.Write("a,b\n3,");  // then an exception, say: destroyed without Commit
+  }
+  EXPECT_EQ(ReadAll(path), "a,b\n1,2\n");
+  EXPECT_EQ(Listing(), "runs.csv;");
+}
+
+// Commit renames a new file onto the path rather than rewriting the old one: a reader that
+// opened the old file before still reads all of it, and the path is a new inode.
+TEST_F(AtomicFileTest, WriteFileAtomicallyReplacesTheFileInsteadOfRewritingIt) {
+  const fs::path path = dir_ / "trajectory.csv";
+  const std::string old_text = "t_s,z_s_m\n0,0\n0.001,1e-05\n";
+  WriteAll(path, old_text);
+  struct stat before {};
+  ASSERT_EQ(::stat(path.c_str(), &before), 0);
+  const int reader = ::open(path.c_str(), O_RDONLY);
+  ASSERT_GE(reader, 0);
+
+  WriteFileAtomically(path, "t_s,z_s_m\n0,0\n");
+
+  std::string seen(old_text.size() + 16, '\0');
+  const ssize_t n = ::read(reader, seen.data(), seen.size());
+  ::close(reader);
+  ASSERT_GE(n, 0);
+  seen.resize(static_cast<std::size_t>(n));
+  EXPECT_EQ(seen, old_text) << "the open file was rewritten in place";
+  struct stat after {};
+  ASSERT_EQ(::stat(path.c_str(), &after), 0);
+  EXPECT_NE(after.st_ino, before.st_ino);
+  EXPECT_EQ(ReadAll(path), "t_s,z_s_m\n0,0\n");
+  EXPECT_EQ(Listing(), "trajectory.csv;");
+}
+
+TEST_F(AtomicFileTest, AFileThatCannotBeOpenedThrowsAndLeavesNothing) {
+  const fs::path path = dir_ / "no_such_folder" / "summary.json";
+  EXPECT_THROW(AtomicFile{path}, std::runtime_error);
+  EXPECT_EQ(Listing(), "");
+}
+
+}  // namespace
+}  // namespace suspsim
