@@ -12,17 +12,20 @@ namespace suspsim {
 namespace {
 
 constexpr std::array<ControllerInfo, 6> kCatalogue{{
-    {ControllerKind::kPassive, "passive", "no actuator: F_v* = F_psi* = 0, faults do not apply"},
+    {ControllerKind::kPassive, "passive", "no actuator: F_v* = F_psi* = 0, faults do not apply",
+     false, ""},
     {ControllerKind::kBackstepping, "backstepping",
-     "two-step backstepping on e = (z_s, psi), error poles -40.05 and -59.95 (errata C)"},
+     "two-step backstepping on e = (z_s, psi), error poles -40.05 and -59.95 (errata C)", true,
+     "backstepping"},
     {ControllerKind::kBacksteppingPpf, "back-ppf",
-     "backstepping on the PPF-transformed error z of eq. (23) (errata C)"},
+     "backstepping on the PPF-transformed error z of eq. (23) (errata C)", true, "back_ppf"},
     {ControllerKind::kAfppfPrinted, "afppf-printed",
-     "the paper's adaptive fuzzy PPF law (30)-(31), (39)-(40) as printed, E3 fixed"},
+     "the paper's adaptive fuzzy PPF law (30)-(31), (39)-(40) as printed, E3 fixed", true, "afppf"},
     {ControllerKind::kAfppf, "afppf",
-     "the adaptive fuzzy PPF law re-derived with consistent units (errata C)"},
+     "the adaptive fuzzy PPF law re-derived with consistent units (errata C)", true, "afppf"},
     {ControllerKind::kAfppfFtc, "afppf-ftc",
-     "fault-tolerant PPF backstepping with an observer of the lumped unknown force (issue 9)"},
+     "fault-tolerant PPF backstepping with an observer of the lumped unknown force", true,
+     "afppf_ftc"},
 }};
 
 }  // namespace
@@ -61,6 +64,13 @@ ControllerKind ParseControllerKind(std::string_view name) {
   }
   throw std::invalid_argument(
       fmt::format("controller = '{}': unknown; allowed: {}", name, allowed));
+}
+
+bool DrivesActuators(ControllerKind kind) noexcept {
+  for (const ControllerInfo& info : kCatalogue) {
+    if (info.kind == kind) return info.drives_actuators;
+  }
+  return false;
 }
 
 std::string_view ControllerName(ControllerKind kind) noexcept {

@@ -1,6 +1,7 @@
 #include "suspsim/paper.h"
 
-#include <chrono>
+#include "suspsim/run_case.h"
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -50,15 +51,13 @@ std::vector<PaperCase> RunPaperCases(const Scenario& scenario, const PaperProgre
       PaperCase c;
       c.controller = info.kind;
       c.fault = fault;
-      const auto t0 = std::chrono::steady_clock::now();
-      c.result = Simulate(s);
-      c.report = MakeRunReport(c.result, s.metric_windows, s.heave_envelope, s.pitch_envelope);
-      c.report.wall_time_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      c.report.scenario = s.name;
+      CaseOptions options;
+      options.keep_trajectory = true;  // the per-run CSVs and the figures
+      CaseRun run = RunCase(s, options);
+      c.result = SimulationResult{std::move(run.trajectory), run.status};
+      c.report = std::move(run.report);
       c.report.controller = std::string(info.name);
       c.report.fault_enabled = fault;
-      c.report.provenance = s.provenance;
       cases.push_back(std::move(c));
       if (progress) progress(static_cast<int>(cases.size()), total, cases.back());
     }

@@ -10,7 +10,7 @@
 
 namespace suspsim {
 
-CaseResult RunCase(const Scenario& scenario, const CaseOptions& options) {
+CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   // inputs first (errors of the scenario), then the outputs (errors of the file system)
   Validate(scenario);
@@ -25,7 +25,7 @@ CaseResult RunCase(const Scenario& scenario, const CaseOptions& options) {
     csv.emplace(options.trajectory_csv, scenario.heave_envelope, scenario.pitch_envelope);
     sinks.push_back(&*csv);
   }
-  CaseResult result;
+  CaseRun result;
   TrajectoryRecorder recorder(result.trajectory);
   if (options.keep_trajectory) sinks.push_back(&recorder);
   SampleFanout fanout(std::move(sinks));

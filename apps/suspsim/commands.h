@@ -27,7 +27,8 @@ struct RunOptions {
   double rtol{0.0};
   double duration_s{0.0};
   std::string arms;                // constant | exact
-  std::vector<std::string> gains;  // NAME=VALUE
+  std::vector<std::string> gains;  // KEY=VALUE, of the controller's table
+  std::vector<std::string> sets;   // KEY=VALUE, any scenario key
   bool quiet{false};
 };
 void AddRunOptions(CLI::App& cmd, RunOptions& options);
@@ -42,6 +43,7 @@ struct PaperOptions {
   std::string out_dir{"paper-out"};
   bool no_figures{false};
   std::string integrator;
+  std::vector<std::string> sets;  // KEY=VALUE, any key of the paper scenario
   bool quiet{false};
 };
 void AddPaperOptions(CLI::App& cmd, PaperOptions& options);

@@ -10,6 +10,7 @@
 #include "suspsim/figures.h"
 #include "suspsim/paper.h"
 #include "suspsim/scenario_io.h"
+#include "suspsim/scenario_overrides.h"
 
 namespace suspsim::cli {
 
@@ -18,6 +19,9 @@ void AddPaperOptions(CLI::App& cmd, PaperOptions& o) {
   cmd.add_flag("--no-figures", o.no_figures, "Skip the gnuplot figures");
   cmd.add_option("--integrator", o.integrator, "dopri5 (default) | rk4 (fixed 1e-4 s)")
       ->check(CLI::IsMember({"dopri5", "rk4"}));
+  cmd.add_option("--set", o.sets,
+                 "Set a key of the paper scenario, KEY=VALUE (repeatable), e.g. "
+                 "simulation.control_period_s=0.001; the scenario written to OUT says so");
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
 }
 
@@ -45,6 +49,13 @@ int Paper(const PaperOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Scenario scenario = BuiltinScenario("paper");
   if (o.integrator == "rk4") scenario.simulation.integrator = IntegratorKind::kRungeKutta4;
+  try {
+    for (const std::string& a : o.sets) ApplySetOverride(scenario, a);
+    Validate(scenario);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "suspsim paper: {}\n", e.what());
+    return kExitBadInput;
+  }
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO) != 0;
 
   std::vector<PaperCase> cases;

@@ -1,4 +1,4 @@
-#include <chrono>
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -8,10 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "suspsim/gain_overrides.h"
 #include "suspsim/output.h"
+#include "suspsim/run_case.h"
 #include "suspsim/scenario.h"
 #include "suspsim/scenario_io.h"
+#include "suspsim/scenario_overrides.h"
 
 namespace suspsim::cli {
 
@@ -41,7 +42,13 @@ void AddRunOptions(CLI::App& cmd, RunOptions& o) {
       ->check(CLI::PositiveNumber);
   cmd.add_option("--arms", o.arms, "Pitch moment arms: constant (eq. 1) | exact (c cos psi)")
       ->check(CLI::IsMember({"constant", "exact"}));
-  cmd.add_option("--gain", o.gains, "Override a gain, NAME=VALUE (repeatable), e.g. k1=50");
+  cmd.add_option("--gain", o.gains,
+                 "Override a gain of the controller, KEY=VALUE (repeatable): a key of its table "
+                 "in the scenario file, e.g. k1_per_s=50 or heave.delta_0=0.05; a key's start up "
+                 "to an underscore is enough when it is unique (k1=50)");
+  cmd.add_option("--set", o.sets,
+                 "Set any scenario key, KEY=VALUE (repeatable, after the options above), e.g. "
+                 "plant.truth.sprung_mass_kg=1400, road.type=bump, faults.heave[0].end_s=8");
   cmd.add_flag("--quiet,-q", o.quiet, "Print nothing but errors");
 }
 
@@ -77,17 +84,18 @@ Scenario BuildRunScenario(const RunOptions& o) {
   if (o.duration_s > 0.0) s.simulation.duration_s = o.duration_s;
   if (o.arms == "exact") s.arms = MomentArms::kExactCos;
   if (o.arms == "constant") s.arms = MomentArms::kConstant;
-  for (const std::string& g : o.gains) ApplyGainOverride(s.controller, g);
+  for (const std::string& g : o.gains) ApplyGainOverride(s, g);
+  for (const std::string& a : o.sets) ApplySetOverride(s, a);
   DropChangedProvenance(s, original);
   return s;
 }
 
-void PrintReport(const RunReport& r) {
+void PrintReport(const RunReport& r, bool drives_actuators) {
   fmt::print("{} / {} / fault {}: {} at t = {:.3f} s ({} steps, {:.1f} ms)\n", r.scenario,
              r.controller,
-             !r.fault_enabled            ? "off"
-             : r.controller == "passive" ? "on (no actuator: no effect)"
-                                         : "on",
+             !r.fault_enabled   ? "off"
+             : drives_actuators ? "on"
+                                : "on (no actuator: no effect)",
              TerminationName(r.status.reason), r.status.t_s, r.status.steps, 1e3 * r.wall_time_s);
   fmt::print("{:>8} {:>12} {:>12} {:>14} {:>14} {:>8} {:>8} {:>8} {:>8}\n", "window", "rms_zs_m",
              "rms_psi_rad", "rms_zs_acc", "rms_psi_acc", "rsd_f", "rsd_r", "rtf_f", "rtf_r");
@@ -100,37 +108,9 @@ void PrintReport(const RunReport& r) {
   }
 }
 
-}  // namespace
-
-int Run(const RunOptions& o) {
-  Scenario scenario;
-  try {
-    scenario = BuildRunScenario(o);
-    Validate(scenario);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "suspsim run: {}\n", e.what());
-    return kExitBadInput;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  SimulationResult result;
-  try {
-    result = Simulate(scenario);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "suspsim run: {}\n", e.what());
-    return kExitBadInput;
-  }
-  RunReport report = MakeRunReport(result, scenario.metric_windows, scenario.heave_envelope,
-                                   scenario.pitch_envelope);
-  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  report.scenario = scenario.name;
-  report.controller = std::string(ControllerName(scenario.controller.kind));
-  report.fault_enabled = !scenario.faults.empty();
-  report.scenario_toml = SaveScenarioToString(scenario);
-  report.provenance = scenario.provenance;
-
-  // The first episodes on stderr; all of them are in summary.json.
+/// The first envelope episodes on stderr; all of them are in summary.json.
+void PrintEnvelopeExits(const std::vector<EnvelopeEpisode>& exits) {
   constexpr std::size_t kEpisodesShown = 5;
-  const auto& exits = report.envelope_exits;
   for (std::size_t i = 0; i < exits.size() && i < kEpisodesShown; ++i) {
     const EnvelopeEpisode& e = exits[i];
     fmt::print(stderr,
@@ -146,16 +126,46 @@ int Run(const RunOptions& o) {
                "every episode in summary.json)\n",
                exits.size(), worst);
   }
+}
+
+}  // namespace
+
+int Run(const RunOptions& o) {
+  Scenario scenario;
+  try {
+    scenario = BuildRunScenario(o);
+    Validate(scenario);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "suspsim run: {}\n", e.what());
+    return kExitBadInput;
+  }
+  const std::filesystem::path dir(o.out_dir);
+  CaseOptions options;
+  options.embed_scenario_toml = true;
+  CaseRun result;
+  try {
+    if (!o.out_dir.empty()) {
+      std::filesystem::create_directories(dir);
+      options.trajectory_csv = dir / "trajectory.csv";
+    }
+    result = RunCase(scenario, options);
+  } catch (const OutputError& e) {
+    fmt::print(stderr, "suspsim run: {}\n", e.what());
+    return kExitCannotWrite;
+  } catch (const std::filesystem::filesystem_error& e) {
+    fmt::print(stderr, "suspsim run: {}\n", e.what());
+    return kExitCannotWrite;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "suspsim run: {}\n", e.what());
+    return kExitBadInput;
+  }
+  const RunReport& report = result.report;
+  PrintEnvelopeExits(report.envelope_exits);
   if (!result.status.ok()) {
     fmt::print(stderr, "suspsim run: simulation stopped early: {}\n", result.status.message);
   }
   if (!o.out_dir.empty()) {
     try {
-      std::filesystem::create_directories(o.out_dir);
-      const std::filesystem::path dir(o.out_dir);
-      WriteFileAtomically(
-          dir / "trajectory.csv",
-          TrajectoryCsv(result.trajectory, scenario.heave_envelope, scenario.pitch_envelope));
       WriteFileAtomically(dir / "summary.json", RunSummaryJson(report));
       WriteFileAtomically(dir / "scenario.toml", report.scenario_toml);
     } catch (const std::exception& e) {
@@ -163,7 +173,7 @@ int Run(const RunOptions& o) {
       return kExitCannotWrite;
     }
   }
-  if (!o.quiet) PrintReport(report);
+  if (!o.quiet) PrintReport(report, DrivesActuators(scenario.controller.kind));
   return result.status.ok() ? kExitOk : kExitStoppedEarly;
 }
 

@@ -56,12 +56,16 @@ struct ControllerInfo {
   ControllerKind kind;
   std::string_view name;         ///< CLI name, e.g. "back-ppf"
   std::string_view description;  ///< one line
+  bool drives_actuators{true};   ///< false for the passive suspension: no fault acts on it
+  std::string_view gains_table;  ///< its gains' table under [controller] ("" for passive)
 };
 /// The six controllers in CLI order: passive, backstepping, back-ppf, afppf-printed, afppf,
 /// afppf-ftc.
 std::span<const ControllerInfo> ControllerCatalogue() noexcept;
 /// Throws std::invalid_argument listing the allowed names.
 ControllerKind ParseControllerKind(std::string_view name);
+/// ControllerInfo::drives_actuators of the kind (false for a value outside the enum).
+bool DrivesActuators(ControllerKind kind) noexcept;
 /// The CLI name; "unknown" for a value outside the enum.
 std::string_view ControllerName(ControllerKind kind) noexcept;
 

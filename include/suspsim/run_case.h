@@ -22,7 +22,7 @@ struct CaseOptions {
   bool embed_scenario_toml{false};  ///< the resolved scenario in the report (summary.json)
 };
 
-struct CaseResult {
+struct CaseRun {
   SimulationStatus status;
   RunReport report;       ///< names, fault flag, status, metrics, exits, provenance, wall time
   Trajectory trajectory;  ///< empty unless options.keep_trajectory
@@ -31,6 +31,6 @@ struct CaseResult {
 /// Runs one case. Throws std::invalid_argument / ScenarioError for a scenario that does not
 /// validate or whose parts cannot be built (a gain a controller rejects, a road file that does
 /// not load), and OutputError (csv_writer.h) when the trajectory file cannot be written.
-CaseResult RunCase(const Scenario& scenario, const CaseOptions& options = {});
+CaseRun RunCase(const Scenario& scenario, const CaseOptions& options = {});
 
 }  // namespace suspsim

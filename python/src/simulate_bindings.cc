@@ -2,7 +2,6 @@
 
 #include <pybind11/stl.h>
 
-#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -13,6 +12,7 @@
 #include "bindings.h"
 #include "result_dict.h"
 #include "suspsim/output.h"
+#include "suspsim/run_case.h"
 #include "suspsim/scenario.h"
 #include "suspsim/scenario_io.h"
 
@@ -41,30 +41,24 @@ py::dict SimulateScenario(const Scenario& base, const std::optional<std::string>
                           const std::optional<std::filesystem::path>& out_dir) {
   const Scenario scenario = RunScenario(base, controller, fault);
   Validate(scenario);
-  SimulationResult result;
-  RunReport report;
+  CaseOptions options;
+  options.keep_trajectory = true;
+  options.embed_scenario_toml = true;
+  CaseRun run;
   {
     py::gil_scoped_release release;
-    const auto t0 = std::chrono::steady_clock::now();
-    result = Simulate(scenario);
-    report = MakeRunReport(result, scenario.metric_windows, scenario.heave_envelope,
-                           scenario.pitch_envelope);
-    report.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    report.scenario = scenario.name;
-    report.controller = std::string(ControllerName(scenario.controller.kind));
-    report.fault_enabled = !scenario.faults.empty();
-    report.scenario_toml = SaveScenarioToString(scenario);
-    report.provenance = scenario.provenance;
     if (out_dir) {
       std::filesystem::create_directories(*out_dir);
-      WriteFileAtomically(
-          *out_dir / "trajectory.csv",
-          TrajectoryCsv(result.trajectory, scenario.heave_envelope, scenario.pitch_envelope));
-      WriteFileAtomically(*out_dir / "summary.json", RunSummaryJson(report));
-      WriteFileAtomically(*out_dir / "scenario.toml", report.scenario_toml);
+      options.trajectory_csv = *out_dir / "trajectory.csv";
+    }
+    run = RunCase(scenario, options);
+    if (out_dir) {
+      WriteFileAtomically(*out_dir / "summary.json", RunSummaryJson(run.report));
+      WriteFileAtomically(*out_dir / "scenario.toml", run.report.scenario_toml);
     }
   }
+  const SimulationResult result{std::move(run.trajectory), run.status};
+  const RunReport& report = run.report;
   return ResultDict(result, report, scenario);
 }
 

@@ -14,6 +14,7 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include "suspsim/run_case.h"
 #include "suspsim/scenario.h"
 
 namespace suspsim::sweep {
@@ -39,21 +40,23 @@ RunResult ExecuteRun(const Study& study, long run) {
     }
     try {
       const Scenario s = CaseScenario(scenario, c);
-      const SimulationResult sim = Simulate(s);
-      r.report = MakeRunReport(sim, s.metric_windows, s.heave_envelope, s.pitch_envelope);
-      r.report.scenario = s.name;
+      // metrics only, streamed: the trajectory is not stored
+      suspsim::CaseRun simulated = RunCase(s);
+      const SimulationStatus& status = simulated.status;
+      r.report = std::move(simulated.report);
+      r.report.provenance.clear();
       r.report.controller = std::string(ControllerName(c.controller));
       r.report.fault_enabled = c.fault;
       r.has_report = true;
-      r.t_end_s = sim.status.t_s;
+      r.t_end_s = status.t_s;
       const double dt = s.simulation.log_period_s;
       for (const EnvelopeEpisode& e : r.report.envelope_exits) {
         (e.channel == "heave" ? r.envelope_exit_heave_s : r.envelope_exit_pitch_s) +=
             e.end_s - e.start_s + dt;
         r.envelope_worst_ratio = std::max(r.envelope_worst_ratio, e.worst_ratio);
       }
-      r.status = std::string(TerminationName(sim.status.reason));
-      if (!sim.status.ok()) r.cause = sim.status.message;
+      r.status = std::string(TerminationName(status.reason));
+      if (!status.ok()) r.cause = status.message;
     } catch (const std::exception& e) {
       // e.g. gains a controller's constructor rejects
       r.status = kStatusInvalid;

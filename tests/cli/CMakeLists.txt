@@ -42,7 +42,7 @@ suspsim_cli_test(run_quiet 0 "!reached_end" "!rms_zs_m"
 suspsim_cli_test(bad_controller 2 "nosuch"
                  "allowed.*passive, backstepping, back-ppf, afppf-printed, afppf"
                  -- ${SUSPSIM_CLI} run --controller nosuch)
-suspsim_cli_test(bad_gain_name 2 "k9" "back-ppf" "allowed.*k1, k2"
+suspsim_cli_test(bad_gain_name 2 "k9" "back-ppf" "allowed.*k1_per_s, k2_per_s, heave.delta_0"
                  -- ${SUSPSIM_CLI} run --gain k9=1 --controller back-ppf)
 suspsim_cli_test(bad_gain_syntax 2 "k1"
                  -- ${SUSPSIM_CLI} run --gain k1 --controller backstepping --duration 0.1)

@@ -120,3 +120,36 @@ foreach(scenario IN LISTS SUSPSIM_BAD_SCENARIOS)
     ]=] _ ${SUSPSIM_CLI} ${scenario} ${CLI_WORK_DIR}/scenario_bad_${stem})
   set_tests_properties(cli.scenario.bad.${stem} PROPERTIES TIMEOUT 60 LABELS cli)
 endforeach()
+
+# ---- --set and --gain: any key by its file name, the same errors as a file ------------------
+add_test(NAME cli.scenario.set_and_gain_by_file_keys
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; dir="$2"
+    rm -rf "$dir"
+    "$cli" run paper --controller afppf-ftc --duration 0.3 --quiet --out "$dir" \
+      --gain barrier_rate_heave_per_s=3.5 --gain k1=41 \
+      --set plant.truth.sprung_mass_kg=1400 --set simulation.integrator=rk4 \
+      --set 'faults.heave[0].start_s=0.1' || { echo "run exited $?"; exit 1; }
+    t="$dir/scenario.toml"
+    grep -q '^barrier_rate_heave_per_s = 3.5$' "$t" || { echo "gain by file key"; exit 1; }
+    grep -q '^k1_per_s = 41.0$' "$t" || { echo "gain by its unique start"; exit 1; }
+    grep -q '^sprung_mass_kg = 1400.0$' "$t" || { echo "set number (provenance dropped)"; exit 1; }
+    grep -q '^integrator = "rk4"$' "$t" || { echo "set choice"; exit 1; }
+    grep -q '^start_s = 0.1$' "$t" || { echo "set in a table array"; exit 1; }
+    exit 0
+  ]=] _ ${SUSPSIM_CLI} ${CLI_WORK_DIR}/set_and_gain)
+set_tests_properties(cli.scenario.set_and_gain_by_file_keys PROPERTIES TIMEOUT 60 LABELS cli)
+suspsim_cli_test(scenario.set_unknown_key 2 "--set" "plant.truth.no_such_kg" "allowed"
+                 -- ${SUSPSIM_CLI} run --set plant.truth.no_such_kg=1 --duration 0.1)
+suspsim_cli_test(scenario.set_text_for_a_number 2 "plant.truth.sprung_mass_kg" "heavy"
+                 -- ${SUSPSIM_CLI} run --set plant.truth.sprung_mass_kg=heavy --duration 0.1)
+suspsim_cli_test(scenario.set_value_out_of_range 2 "plant.truth.sprung_mass_kg" "-5"
+                 -- ${SUSPSIM_CLI} run --set plant.truth.sprung_mass_kg=-5 --duration 0.1)
+suspsim_cli_test(scenario.set_malformed 2 "--set 'duration'" "KEY=VALUE"
+                 -- ${SUSPSIM_CLI} run --set duration --duration 0.1)
+suspsim_cli_test(scenario.gain_ambiguous_start 2 "ambiguous" "barrier_rate_heave_per_s"
+                 -- ${SUSPSIM_CLI} run --controller afppf-ftc --gain barrier=1 --duration 0.1)
+suspsim_cli_test(scenario.paper_set_unknown_key 2 "suspsim paper: " "no_such"
+                 -- ${SUSPSIM_CLI} paper --set simulation.no_such=1 --no-figures --out
+                    ${CLI_WORK_DIR}/paper_set_bad)
