@@ -509,6 +509,8 @@ def main() -> int:
             since = time.time() - 1.0  # object files written after this are the mutation's
             build_log = scratch.logs / f"{m.id}.build.log"
             test_log = scratch.logs / f"{m.id}.test.log"
+            for old_log in scratch.logs.glob(f"{m.id}.*"):  # of an earlier --reuse run
+                old_log.unlink()
             scratch.apply(m)
             try:
                 built = scratch.build_tree(build_log)
