@@ -27,22 +27,13 @@ find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
 find_package(TBB REQUIRED)        # oneTBB: the threads of `suspsim sweep` (library, PRIVATE)
 find_package(MPI COMPONENTS CXX)  # optional: `mpirun suspsim sweep` (CLI only, docs/sweeps.md)
 
-# ---- the library: every .cc under src/ ----------------------------------------------------
-file(GLOB_RECURSE SUSPSIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
-add_library(suspsim ${SUSPSIM_SOURCES})
-add_library(suspsim::suspsim ALIAS suspsim)
-target_include_directories(suspsim PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_compile_features(suspsim PUBLIC cxx_std_20)
-target_link_libraries(suspsim
-  PUBLIC Boost::headers Eigen3::Eigen
-  PRIVATE suspsim_warnings fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-          TBB::tbb)
+# ---- the library, in layers (src/CMakeLists.txt) -------------------------------------------
+add_subdirectory(src)
 
 # ---- the command-line tool -----------------------------------------------------------------
-file(GLOB SUSPSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/suspsim/*.cc)
-add_executable(suspsim_cli ${SUSPSIM_CLI_SOURCES})
+add_executable(suspsim_cli
+  apps/suspsim/main.cc apps/suspsim/dump_command.cc apps/suspsim/paper_command.cc
+  apps/suspsim/run_command.cc apps/suspsim/sweep_command.cc apps/suspsim/mpi_sweep.cc)
 set_target_properties(suspsim_cli PROPERTIES OUTPUT_NAME suspsim)
 target_link_libraries(suspsim_cli PRIVATE suspsim suspsim_warnings fmt::fmt CLI11::CLI11
                                           nlohmann_json::nlohmann_json)

@@ -4,10 +4,11 @@
 //   (RK4 at 1e-4 s); a 15 s back-ppf run <= 10 ms (Dormand-Prince).
 #include <benchmark/benchmark.h>
 
-#include "suspsim/controller_config.h"
-#include "suspsim/metrics.h"
-#include "suspsim/scenario.h"
-#include "suspsim/simulator.h"
+#include "suspsim/control/controller_config.h"
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/simulation/metrics.h"
+#include "suspsim/simulation/scenario.h"
+#include "suspsim/simulation/simulator.h"
 
 namespace {
 

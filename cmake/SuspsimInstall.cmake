@@ -14,9 +14,11 @@ endif()
 set(SUSPSIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/suspsim
     CACHE STRING "Install folder of suspsimConfig.cmake, relative to the prefix")
 
-# suspsim_warnings is linked PRIVATE into the static library, so it appears (link-only, without
-# its compile options) in the exported link interface and must be exported with it.
-install(TARGETS suspsim suspsim_warnings EXPORT suspsimTargets
+# The layers (src/CMakeLists.txt) and the umbrella suspsim. suspsim_warnings is linked PRIVATE
+# into the static libraries, so it appears (link-only, without its compile options) in the
+# exported link interface and must be exported with them.
+set(SUSPSIM_LAYERS suspsim_core suspsim_io suspsim_report suspsim_sweep)
+install(TARGETS suspsim ${SUSPSIM_LAYERS} suspsim_warnings EXPORT suspsimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -29,7 +31,11 @@ install(EXPORT suspsimTargets NAMESPACE suspsim:: FILE suspsimTargets.cmake
 # A static library carries its private dependencies to the consumer's link line, so the package
 # config must find each of them: one find_dependency() per package the library links, derived
 # from the library's link libraries (a dependency another engineer adds is picked up here).
-get_target_property(suspsim_link_libraries suspsim LINK_LIBRARIES)
+set(suspsim_link_libraries "")
+foreach(layer IN LISTS SUSPSIM_LAYERS)
+  get_target_property(layer_libraries ${layer} LINK_LIBRARIES)
+  list(APPEND suspsim_link_libraries ${layer_libraries})
+endforeach()
 set(SUSPSIM_FIND_DEPENDENCIES "")
 foreach(pair IN ITEMS "fmt::=fmt" "tomlplusplus::=tomlplusplus" "nlohmann_json::=nlohmann_json"
                       "Eigen3::=Eigen3 NO_MODULE" "Boost::=Boost" "TBB::=TBB" "OpenMP::=OpenMP"

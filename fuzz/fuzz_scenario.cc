@@ -13,7 +13,7 @@
 #include <string>
 #include <string_view>
 
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 
 namespace {
 

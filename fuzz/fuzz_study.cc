@@ -16,7 +16,7 @@
 #include <string>
 #include <string_view>
 
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 #include "suspsim/sweep/draws.h"
 #include "suspsim/sweep/study.h"
 

@@ -26,12 +26,15 @@ endif()
 # The extension is a shared object, so the static library it links must be position independent.
 # -fno-semantic-interposition keeps GCC inlining and calling the library's functions directly, as
 # without -fPIC (no symbol of a static library is interposed).
-set_target_properties(suspsim PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(suspsim PRIVATE -fno-semantic-interposition)
+foreach(layer suspsim_core suspsim_io suspsim_report suspsim_sweep)
+  set_target_properties(${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${layer} PRIVATE -fno-semantic-interposition)
+endforeach()
 
 set(SUSPSIM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/suspsim)
-file(GLOB SUSPSIM_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-pybind11_add_module(suspsim_python MODULE ${SUSPSIM_PY_SOURCES})
+pybind11_add_module(suspsim_python MODULE
+  src/module.cc src/paper_bindings.cc src/result_dict.cc src/scenario_bindings.cc
+  src/simulate_bindings.cc src/sweep_bindings.cc)
 target_link_libraries(suspsim_python PRIVATE suspsim suspsim_warnings fmt::fmt)
 set_target_properties(suspsim_python PROPERTIES
   OUTPUT_NAME _suspsim

@@ -8,7 +8,7 @@ file(GLOB SUSPSIM_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cc)
 add_executable(suspsim_tests ${SUSPSIM_TEST_SOURCES})
 target_include_directories(suspsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(suspsim_tests PRIVATE suspsim suspsim_warnings GTest::gtest_main GTest::gmock
+target_link_libraries(suspsim_tests PRIVATE suspsim suspsim_warnings Eigen3::Eigen GTest::gtest_main GTest::gmock
                                             fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(suspsim_tests PRIVATE
   SUSPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 
 namespace suspsim::cli {
 

@@ -7,10 +7,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "suspsim/figures.h"
-#include "suspsim/paper.h"
-#include "suspsim/scenario_io.h"
-#include "suspsim/scenario_overrides.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/io/scenario_overrides.h"
+#include "suspsim/report/figures.h"
+#include "suspsim/report/paper.h"
 
 namespace suspsim::cli {
 

@@ -8,11 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "suspsim/output.h"
-#include "suspsim/run_case.h"
-#include "suspsim/scenario.h"
-#include "suspsim/scenario_io.h"
-#include "suspsim/scenario_overrides.h"
+#include "suspsim/io/output.h"
+#include "suspsim/io/run_case.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/io/scenario_overrides.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim::cli {
 

@@ -15,7 +15,7 @@
 
 #include "commands.h"
 #include "mpi_sweep.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 #include "suspsim/sweep/engine.h"
 #include "suspsim/sweep/progress.h"
 #include "suspsim/sweep/runs_csv.h"

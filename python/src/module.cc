@@ -6,7 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include "bindings.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 
 PYBIND11_MODULE(_suspsim, m) {
   m.doc() = "suspsim: half-car active suspension simulator (compiled core)";

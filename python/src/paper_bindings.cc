@@ -10,8 +10,8 @@
 
 #include "bindings.h"
 #include "result_dict.h"
-#include "suspsim/paper.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/report/paper.h"
 
 namespace py = pybind11;
 

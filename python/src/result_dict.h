@@ -4,8 +4,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include "suspsim/output.h"
-#include "suspsim/scenario.h"
+#include "suspsim/io/output.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim::python {
 

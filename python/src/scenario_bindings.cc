@@ -7,9 +7,9 @@
 #include <variant>
 
 #include "bindings.h"
-#include "suspsim/scenario.h"
-#include "suspsim/scenario_edit.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_edit.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace py = pybind11;
 

@@ -1,6 +1,7 @@
 // simulate(): one run, as `suspsim run` does it (same overrides, same files with out_dir).
 
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
 #include <optional>
@@ -11,10 +12,10 @@
 
 #include "bindings.h"
 #include "result_dict.h"
-#include "suspsim/output.h"
-#include "suspsim/run_case.h"
-#include "suspsim/scenario.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/output.h"
+#include "suspsim/io/run_case.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace py = pybind11;
 

@@ -1,9 +1,9 @@
 #pragma once
 // Conversions between the C structs of controller_c.h and the C++ aggregates, field by field.
 
+#include "suspsim/control/controller_config.h"
 #include "suspsim/controller_c.h"
-#include "suspsim/controller_config.h"
-#include "suspsim/half_car.h"
+#include "suspsim/model/half_car.h"
 
 namespace suspsim::c_api {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "suspsim/controller_c.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 
 namespace suspsim::c_api {
 

@@ -1,6 +1,6 @@
 // The controller core of controller_c.h: one suspsim controller with its internal state,
-// stepped in the simulator's sampled-data mode (src/simulator.cc, control_period_s > 0): the
-// derivative computed at one step is held and integrated by forward Euler up to the next.
+// stepped in the simulator's sampled-data mode (src/simulation/simulator.cc, control_period_s > 0):
+// the derivative computed at one step is held and integrated by forward Euler up to the next.
 
 #include "suspsim/controller_c.h"
 
@@ -12,9 +12,8 @@
 
 #include "c_api_convert.h"
 #include "c_api_error.h"
-#include "suspsim/controller_config.h"
-#include "suspsim/scenario.h"
-#include "suspsim/scenario_io.h"
+#include "controller_c_internal.h"
+#include "suspsim/control/controller_config.h"
 
 namespace suspsim::c_api {
 namespace {
@@ -67,8 +66,11 @@ namespace {
 using suspsim::c_api::Fail;
 using suspsim::c_api::Guard;
 
-suspsim_status Create(const suspsim::ControllerConfig& config,
-                      const suspsim::HalfCarParams& nominal, suspsim_controller** out) {
+}  // namespace
+
+suspsim_status suspsim::c_api::CreateController(const suspsim::ControllerConfig& config,
+                                                const suspsim::HalfCarParams& nominal,
+                                                suspsim_controller** out) {
   suspsim::Validate(nominal);
   const suspsim::AnyController controller = suspsim::MakeController(config, nominal);
   *out = new suspsim_controller{suspsim::c_api::MakeCore(controller),
@@ -78,8 +80,6 @@ suspsim_status Create(const suspsim::ControllerConfig& config,
                                 {}};
   return SUSPSIM_OK;
 }
-
-}  // namespace
 
 extern "C" {
 
@@ -98,19 +98,9 @@ suspsim_status suspsim_controller_create(const suspsim_controller_config* config
   *out = nullptr;
   if (config == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "config: NULL");
   if (nominal == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "nominal: NULL");
-  return Guard(
-      [&] { return Create(suspsim::c_api::ToCpp(*config), suspsim::c_api::ToCpp(*nominal), out); });
-}
-
-suspsim_status suspsim_controller_create_from_scenario(const char* name_or_file,
-                                                       suspsim_controller** out) {
-  if (out == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "out: NULL");
-  *out = nullptr;
-  if (name_or_file == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "name_or_file: NULL");
   return Guard([&] {
-    const suspsim::Scenario s = suspsim::ResolveScenario(name_or_file);
-    suspsim::Validate(s);
-    return Create(s.controller, s.nominal, out);
+    return suspsim::c_api::CreateController(suspsim::c_api::ToCpp(*config),
+                                            suspsim::c_api::ToCpp(*nominal), out);
   });
 }
 
@@ -139,10 +129,10 @@ suspsim_status suspsim_controller_step(suspsim_controller* controller, double t_
         }
         auto next_dot = core.state_dot;
         const suspsim::ControlOutput u = core.controller.Compute(y, next, next_dot);
-        const bool passive = controller->kind == suspsim::ControllerKind::kPassive;
         const suspsim::WheelForces w =
-            passive ? suspsim::WheelForces{}
-                    : suspsim::SplitForces(u.command, controller->c_m, controller->d_m);
+            !suspsim::DrivesActuators(controller->kind)
+                ? suspsim::WheelForces{}
+                : suspsim::SplitForces(u.command, controller->c_m, controller->d_m);
         if (!std::isfinite(w.front_N) || !std::isfinite(w.rear_N) ||
             !suspsim::c_api::AllFinite(next) || !suspsim::c_api::AllFinite(next_dot)) {
           return Fail(SUSPSIM_ERROR_NON_FINITE, "step: the controller produced NaN or Inf");

@@ -1,6 +1,6 @@
 // The true plant of a scenario behind plant_c.h: the same chain as the simulator's closed loop
-// (src/simulator.cc) without the actuator lag: virtual faults (eq. 4), the split of eq. (42),
-// saturation, physical faults, the half-car right-hand side.
+// (src/simulation/simulator.cc) without the actuator lag: virtual faults (eq. 4), the split of eq.
+// (42), saturation, physical faults, the half-car right-hand side.
 
 #include "suspsim/plant_c.h"
 
@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "c_api_error.h"
-#include "suspsim/scenario.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/simulation/scenario.h"
 
 struct suspsim_plant {
   suspsim::Plant plant;

@@ -11,8 +11,8 @@
 
 #include <fmt/format.h>
 
-#include "suspsim/scenario_io.h"
-#include "suspsim/validation_error.h"
+#include "suspsim/base/validation_error.h"
+#include "suspsim/io/scenario_io.h"
 
 namespace suspsim::sweep {
 namespace {

@@ -14,8 +14,8 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
-#include "suspsim/run_case.h"
-#include "suspsim/scenario.h"
+#include "suspsim/io/run_case.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim::sweep {
 

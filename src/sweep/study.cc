@@ -4,7 +4,7 @@
 /// and distribution bound is one the scenario accepts, all checked before any run.
 
 #include "suspsim/sweep/study.h"
-#include "../toml_type_name.h"
+#include "io/toml_type_name.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,9 +21,9 @@
 #include <fmt/ranges.h>
 #include <toml++/toml.h>
 
-#include "suspsim/scenario_edit.h"
-#include "suspsim/scenario_io.h"
-#include "suspsim/validation_error.h"
+#include "suspsim/base/validation_error.h"
+#include "suspsim/io/scenario_edit.h"
+#include "suspsim/io/scenario_io.h"
 
 namespace suspsim::sweep {
 namespace {

@@ -12,9 +12,9 @@
 
 #include <fmt/format.h>
 
-#include "suspsim/figures.h"
-#include "suspsim/output.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/output.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/report/figures.h"
 #include "suspsim/sweep/runs_csv.h"
 #include "suspsim/sweep/summary.h"
 #include "suspsim/sweep/sweep_figures.h"

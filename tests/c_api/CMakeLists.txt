@@ -9,6 +9,11 @@ target_compile_options(suspsim_c_api_test PRIVATE -Wall -Wextra -Wpedantic
 add_test(NAME c_api.unit COMMAND suspsim_c_api_test ${PROJECT_SOURCE_DIR})
 set_tests_properties(c_api.unit PROPERTIES TIMEOUT 60 LABELS c_api)
 
+# The ECU example: the controller from its gains, on the core library alone (its link line has
+# nothing else, so a use of the scenario layer would not link).
+add_test(NAME c_api.ecu_controller_example COMMAND suspsim_ecu_controller_c)
+set_tests_properties(c_api.ecu_controller_example PROPERTIES TIMEOUT 60 LABELS c_api)
+
 add_executable(suspsim_compare_csv compare_csv.cc)
 target_link_libraries(suspsim_compare_csv PRIVATE suspsim_warnings)
 

@@ -127,3 +127,9 @@ add_test(NAME cli.no_test_sets_a_pass_regex
   ]=])
 set_tests_properties(cli.no_test_sets_a_pass_regex PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                                                                TIMEOUT 30 LABELS cli)
+
+# The library's layers include only downwards (src/CMakeLists.txt).
+find_program(SUSPSIM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME cli.layers_include_only_downwards
+         COMMAND ${SUSPSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.layers_include_only_downwards PROPERTIES TIMEOUT 30 LABELS cli)

@@ -6,10 +6,11 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "suspsim/controller_config.h"
-#include "suspsim/metrics.h"
-#include "suspsim/scenario.h"
-#include "suspsim/simulator.h"
+#include "suspsim/control/controller_config.h"
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/simulation/metrics.h"
+#include "suspsim/simulation/scenario.h"
+#include "suspsim/simulation/simulator.h"
 
 namespace suspsim {
 namespace {

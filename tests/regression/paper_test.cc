@@ -16,8 +16,9 @@
 
 #include <gtest/gtest.h>
 
-#include "suspsim/output.h"
-#include "suspsim/paper.h"
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/io/output.h"
+#include "suspsim/report/paper.h"
 
 namespace suspsim {
 namespace {

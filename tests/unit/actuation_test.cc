@@ -1,13 +1,14 @@
 // Realistic actuation and sensing: actuator lag, saturation, sensor noise and delay, and the
 // zero-order hold of sampled-data control.
-#include "suspsim/actuation.h"
+#include "suspsim/model/actuation.h"
+#include "suspsim/io/builtin_scenarios.h"
 
 #include <cmath>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "suspsim/scenario.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim {
 namespace {

@@ -12,12 +12,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "suspsim/controller_config.h"
-#include "suspsim/controllers/afppf_ftc.h"
-#include "suspsim/fuzzy_basis.h"
-#include "suspsim/metrics.h"
-#include "suspsim/output.h"
-#include "suspsim/scenario.h"
+#include "suspsim/control/controller_config.h"
+#include "suspsim/control/controllers/afppf_ftc.h"
+#include "suspsim/control/fuzzy_basis.h"
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/io/output.h"
+#include "suspsim/simulation/metrics.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim {
 namespace {

@@ -15,11 +15,12 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "support/count_allocations.h"
-#include "suspsim/actuator_fault.h"
-#include "suspsim/controller_config.h"
-#include "suspsim/half_car.h"
-#include "suspsim/road.h"
-#include "suspsim/scenario.h"
+#include "suspsim/control/controller_config.h"
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/model/actuator_fault.h"
+#include "suspsim/model/half_car.h"
+#include "suspsim/model/road.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim {
 namespace {

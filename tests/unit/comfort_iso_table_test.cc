@@ -32,7 +32,7 @@
 
 #include <gtest/gtest.h>
 
-#include "suspsim/comfort.h"
+#include "suspsim/simulation/comfort.h"
 
 namespace suspsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "suspsim/comfort.h"
+#include "suspsim/simulation/comfort.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -18,10 +18,10 @@
 #include <variant>
 #include <vector>
 
-#include "suspsim/controller_config.h"
-#include "suspsim/fuzzy_basis.h"
-#include "suspsim/half_car.h"
-#include "suspsim/prescribed_performance.h"
+#include "suspsim/control/controller_config.h"
+#include "suspsim/control/fuzzy_basis.h"
+#include "suspsim/control/prescribed_performance.h"
+#include "suspsim/model/half_car.h"
 
 namespace suspsim {
 namespace {

@@ -3,7 +3,7 @@
 // folder, which Commit() renames onto the path; without Commit the temporary is removed and the
 // path is untouched.
 
-#include "suspsim/csv_writer.h"
+#include "suspsim/simulation/csv_writer.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -23,11 +23,11 @@
 
 #include <unistd.h>
 
-#include "suspsim/blocks.h"
-#include "suspsim/closed_loop.h"
-#include "suspsim/csv_writer.h"
-#include "suspsim/simulation_config.h"
-#include "suspsim/window_stats.h"
+#include "suspsim/base/blocks.h"
+#include "suspsim/simulation/closed_loop.h"
+#include "suspsim/simulation/csv_writer.h"
+#include "suspsim/simulation/simulation_config.h"
+#include "suspsim/simulation/window_stats.h"
 
 namespace {
 
@@ -136,14 +136,14 @@ struct Both {
 struct Exact {
   double x0, wn, zeta, wd;
   double X(double t) const {
-    return x0 * std::exp(-zeta * wn * t) *
-           (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t));
+    return x0 * std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta * wn / wd * std::sin(wd * t));
   }
-  double V(double t) const { return -x0 * wn * wn / wd * std::exp(-zeta * wn * t) * std::sin(wd * t); }
+  double V(double t) const {
+    return -x0 * wn * wn / wd * std::exp(-zeta * wn * t) * std::sin(wd * t);
+  }
 };
 
-std::vector<std::vector<double>> ReadCsv(const std::filesystem::path& path,
-                                         std::string* header) {
+std::vector<std::vector<double>> ReadCsv(const std::filesystem::path& path, std::string* header) {
   std::ifstream in(path);
   std::getline(in, *header);
   std::vector<std::vector<double>> rows;
@@ -198,8 +198,7 @@ TEST(CustomBlocksTest, MassSpringWithPdMatchesTheAnalyticSolution) {
     EXPECT_NEAR(s.v_m_per_s, exact.V(s.t_s), 1e-9 * x0 * wn) << "t = " << s.t_s;
     EXPECT_NEAR(s.force_N, -pd.kp_N_per_m * exact.X(s.t_s) - pd.kd_Ns_per_m * exact.V(s.t_s),
                 1e-9 * x0 * (pd.kp_N_per_m + pd.kd_Ns_per_m * wn));
-    EXPECT_NEAR(s.a_m_per_s2 * plant.mass_kg,
-                -plant.stiffness_N_per_m * s.x_m + s.force_N, 1e-12);
+    EXPECT_NEAR(s.a_m_per_s2 * plant.mass_kg, -plant.stiffness_N_per_m * s.x_m + s.force_N, 1e-12);
   }
 
   // the window metrics: RMS and peak over the window's samples of the analytic solution

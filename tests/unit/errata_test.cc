@@ -23,15 +23,16 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "suspsim/actuator_fault.h"
-#include "suspsim/controller_config.h"
-#include "suspsim/fuzzy_basis.h"
-#include "suspsim/half_car.h"
-#include "suspsim/metrics.h"
-#include "suspsim/prescribed_performance.h"
-#include "suspsim/road.h"
-#include "suspsim/scenario.h"
-#include "suspsim/simulator.h"
+#include "suspsim/control/controller_config.h"
+#include "suspsim/control/fuzzy_basis.h"
+#include "suspsim/control/prescribed_performance.h"
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/model/actuator_fault.h"
+#include "suspsim/model/half_car.h"
+#include "suspsim/model/road.h"
+#include "suspsim/simulation/metrics.h"
+#include "suspsim/simulation/scenario.h"
+#include "suspsim/simulation/simulator.h"
 
 namespace suspsim {
 namespace {

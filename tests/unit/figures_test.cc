@@ -1,4 +1,4 @@
-#include "suspsim/figures.h"
+#include "suspsim/report/figures.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -18,9 +18,9 @@
 
 #include <fmt/format.h>
 
-#include "suspsim/half_car.h"
-#include "suspsim/output.h"
-#include "suspsim/trajectory.h"
+#include "suspsim/io/output.h"
+#include "suspsim/model/half_car.h"
+#include "suspsim/simulation/trajectory.h"
 
 namespace suspsim {
 namespace {

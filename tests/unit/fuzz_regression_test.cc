@@ -15,8 +15,8 @@
 
 #include <gtest/gtest.h>
 
-#include "suspsim/road.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/model/road.h"
 #include "suspsim/sweep/draws.h"
 #include "suspsim/sweep/study.h"
 

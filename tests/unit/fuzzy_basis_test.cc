@@ -1,5 +1,5 @@
 // Tests of the fuzzy basis S(X) of eqs. (6)-(8), (11) and errata E8.
-#include "suspsim/fuzzy_basis.h"
+#include "suspsim/control/fuzzy_basis.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Tests of the prescribed performance function (eq. 15) and the error transform (eqs. 17-24,
 // errata E3, E10): the analytic derivatives against central finite differences along a smooth
 // error trajectory, the inverse against the forward transform, and the clamp.
-#include "suspsim/prescribed_performance.h"
+#include "suspsim/control/prescribed_performance.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

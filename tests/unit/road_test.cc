@@ -1,4 +1,4 @@
-#include "suspsim/road.h"
+#include "suspsim/model/road.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -12,8 +12,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "suspsim/scenario.h"
-#include "suspsim/simulator.h"
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/simulation/scenario.h"
+#include "suspsim/simulation/simulator.h"
 
 namespace suspsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "suspsim/scenario_edit.h"
+#include "suspsim/io/scenario_edit.h"
 
 #include <algorithm>
 #include <string>
@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 
 namespace suspsim {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of the scenario files (scenario_io.h, field_list.h): round trips of the built-in and of
 // every shipped scenario, exact number formatting, the documented defaults, provenance, and
 // the bad-input suite of tests/scenarios_bad (each file's first line: "# expect: MESSAGE").
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 
 #include <algorithm>
 #include <bit>
@@ -19,8 +19,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "suspsim/controller_config.h"
-#include "suspsim/field_list.h"
+#include "suspsim/control/controller_config.h"
+#include "suspsim/simulation/field_list.h"
 
 namespace suspsim {
 namespace {

@@ -1,6 +1,7 @@
 // Tests of the simulator: convergence order of both integrators, exact fault windows, the
 // passive controller's immunity to faults, failure reporting, the sample clock, validation.
-#include "suspsim/simulator.h"
+#include "suspsim/simulation/simulator.h"
+#include "suspsim/io/builtin_scenarios.h"
 
 #include <array>
 #include <cmath>
@@ -16,7 +17,7 @@
 #include <gtest/gtest.h>
 #include <boost/numeric/odeint.hpp>
 
-#include "suspsim/scenario.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim {
 namespace {

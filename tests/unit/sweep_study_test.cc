@@ -13,7 +13,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_io.h"
 
 namespace suspsim::sweep {
 namespace {

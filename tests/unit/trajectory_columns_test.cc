@@ -2,7 +2,8 @@
 // column must carry its own quantity. Checked by relations between columns that hold for any
 // run (eqs. 2 and 42 of the force allocation, the RTF definitions), not by stored values.
 
-#include "suspsim/output.h"
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/io/output.h"
 
 #include <cmath>
 #include <cstddef>
@@ -13,8 +14,8 @@
 
 #include <gtest/gtest.h>
 
-#include "suspsim/half_car.h"
-#include "suspsim/scenario.h"
+#include "suspsim/model/half_car.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of ValidationError (its message composed from the parts, the table prefix) and of the
 // keys Validate(Scenario) reports: every one is the dotted key of a scenario file, so the loader
 // finds its line without reading the message.
-#include "suspsim/validation_error.h"
+#include "suspsim/base/validation_error.h"
 
 #include <cmath>
 #include <limits>
@@ -11,9 +11,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "suspsim/scenario.h"
-#include "suspsim/scenario_edit.h"
-#include "suspsim/scenario_io.h"
+#include "suspsim/io/scenario_edit.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim {
 namespace {

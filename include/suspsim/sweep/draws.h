@@ -12,8 +12,8 @@
 #include <utility>
 #include <vector>
 
-#include "suspsim/scenario.h"
-#include "suspsim/scenario_edit.h"
+#include "suspsim/io/scenario_edit.h"
+#include "suspsim/simulation/scenario.h"
 #include "suspsim/sweep/study.h"
 
 namespace suspsim::sweep {

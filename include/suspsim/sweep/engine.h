@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "suspsim/output.h"
+#include "suspsim/io/output.h"
 #include "suspsim/sweep/draws.h"
 #include "suspsim/sweep/study.h"
 

@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
-#include "suspsim/controller_config.h"
-#include "suspsim/scenario.h"
-#include "suspsim/scenario_edit.h"
+#include "suspsim/control/controller_config.h"
+#include "suspsim/io/scenario_edit.h"
+#include "suspsim/simulation/scenario.h"
 
 namespace suspsim::sweep {
 

@@ -1,0 +1,72 @@
+#pragma once
+/// @file controller_config.h
+/// The closed set of controllers, their configuration and the factory.
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "suspsim/control/controllers/adaptive_fuzzy_ppf.h"
+#include "suspsim/control/controllers/afppf_ftc.h"
+#include "suspsim/control/controllers/backstepping.h"
+#include "suspsim/control/controllers/backstepping_ppf.h"
+#include "suspsim/control/controllers/passive.h"
+
+namespace suspsim {
+
+enum class ControllerKind {
+  kPassive,
+  kBackstepping,
+  kBacksteppingPpf,
+  kAfppfPrinted,
+  kAfppf,
+  kAfppfFtc
+};
+
+/// Every controller's gains; only those of `kind` are used.
+struct ControllerConfig {
+  ControllerKind kind{ControllerKind::kPassive};
+  BacksteppingGains backstepping;
+  BacksteppingPpfGains backstepping_ppf;
+  AdaptiveFuzzyPpfGains afppf;
+  AfppfFtcGains afppf_ftc;
+  bool operator==(const ControllerConfig&) const = default;
+};
+
+using AnyController =
+    std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf, AfppfFtc>;
+
+/// Whether a built-in controller drives the actuators. The passive suspension has none: the
+/// simulation composes it with no actuation, so no fault acts on it.
+template <class C>
+inline constexpr bool kDrivesActuators = true;
+template <>
+inline constexpr bool kDrivesActuators<Passive> = false;
+
+/// Validates the gains of every controller, whichever is chosen (a scenario file holds them
+/// all): throws ValidationError (validation_error.h) with the key under the controller's table
+/// ("afppf_ftc.k1_per_s", "back_ppf.heave.beta_lower").
+void Validate(const ControllerConfig& config);
+
+/// Builds the controller from NOMINAL parameters; throws std::invalid_argument on bad gains.
+AnyController MakeController(const ControllerConfig& config, const HalfCarParams& nominal);
+
+struct ControllerInfo {
+  ControllerKind kind;
+  std::string_view name;         ///< CLI name, e.g. "back-ppf"
+  std::string_view description;  ///< one line
+  bool drives_actuators{true};   ///< false for the passive suspension: no fault acts on it
+  std::string_view gains_table;  ///< its gains' table under [controller] ("" for passive)
+};
+/// The six controllers in CLI order: passive, backstepping, back-ppf, afppf-printed, afppf,
+/// afppf-ftc.
+std::span<const ControllerInfo> ControllerCatalogue() noexcept;
+/// Throws std::invalid_argument listing the allowed names.
+ControllerKind ParseControllerKind(std::string_view name);
+/// ControllerInfo::drives_actuators of the kind (false for a value outside the enum).
+bool DrivesActuators(ControllerKind kind) noexcept;
+/// The CLI name; "unknown" for a value outside the enum.
+std::string_view ControllerName(ControllerKind kind) noexcept;
+
+}  // namespace suspsim

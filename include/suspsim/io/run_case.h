@@ -1,0 +1,36 @@
+#pragma once
+/// @file run_case.h
+/// One library call per case, for every front end (the CLI's `run`, the paper reproduction,
+/// the sweep engine, Python): validate the scenario, build its controller and plant, simulate
+/// with every consumer streaming (the window metrics, the envelope exits, the trajectory CSV
+/// if asked for, the stored trajectory if asked for), and report.
+
+#include <filesystem>
+
+#include "suspsim/io/output.h"
+#include "suspsim/simulation/scenario.h"
+#include "suspsim/simulation/simulator.h"
+
+namespace suspsim {
+
+/// What a case writes and keeps besides its report.
+struct CaseOptions {
+  /// When not empty, the trajectory CSV streamed to this file (written to a temporary, renamed
+  /// into place after the run, also when the run stopped early; removed on an exception).
+  std::filesystem::path trajectory_csv;
+  bool keep_trajectory{false};      ///< keep every sample in memory (figures, Python)
+  bool embed_scenario_toml{false};  ///< the resolved scenario in the report (summary.json)
+};
+
+struct CaseRun {
+  SimulationStatus status;
+  RunReport report;       ///< names, fault flag, status, metrics, exits, provenance, wall time
+  Trajectory trajectory;  ///< empty unless options.keep_trajectory
+};
+
+/// Runs one case. Throws std::invalid_argument / ScenarioError for a scenario that does not
+/// validate or whose parts cannot be built (a gain a controller rejects, a road file that does
+/// not load), and OutputError (csv_writer.h) when the trajectory file cannot be written.
+CaseRun RunCase(const Scenario& scenario, const CaseOptions& options = {});
+
+}  // namespace suspsim

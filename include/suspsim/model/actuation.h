@@ -1,0 +1,65 @@
+#pragma once
+/// @file actuation.h
+/// Realistic actuators and sensors, all off by default (and in the `paper` scenario):
+/// force saturation and a first-order lag with a rate limit per physical actuator, and sensor
+/// noise and delay on the measured state. Sampled-data control (zero-order hold) is
+/// SimulationConfig::control_period_s.
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <random>
+
+#include "suspsim/model/half_car.h"
+
+namespace suspsim {
+
+/// One model for both physical actuators (front and rear).
+struct ActuatorConfig {
+  double bandwidth_Hz{0.0};      ///< first-order lag corner; 0: ideal (no lag)
+  double max_force_N{0.0};       ///< |F| saturation of the command; 0: unlimited
+  double max_rate_N_per_s{0.0};  ///< |dF/dt| of the lag state; 0: unlimited (needs a lag)
+  bool operator==(const ActuatorConfig&) const = default;
+  bool has_lag() const noexcept { return bandwidth_Hz > 0.0; }
+};
+/// Throws std::invalid_argument naming the field, value and allowed range.
+void Validate(const ActuatorConfig& actuators);
+
+/// Saturates a command: clamp to +/- max_force_N when a limit is set.
+[[gnu::always_inline]] inline double SaturateForce(const ActuatorConfig& a,
+                                                   double command_N) noexcept {
+  if (a.max_force_N <= 0.0) return command_N;
+  return std::clamp(command_N, -a.max_force_N, a.max_force_N);
+}
+
+/// Lag state derivative: (command - force) 2 pi bandwidth, clamped to +/- max_rate_N_per_s.
+double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force_N) noexcept;
+
+/// Noise and delay on what the controller measures. Both need sampled-data control.
+struct SensorConfig {
+  HalfCarState
+      noise_std{};  ///< standard deviation per state, in the state's unit (m, m/s, rad, rad/s)
+  std::uint64_t seed{1};
+  double delay_s{0.0};  ///< a multiple of the control period
+  bool operator==(const SensorConfig&) const = default;
+  bool has_noise() const noexcept;
+};
+void Validate(const SensorConfig& sensors);
+
+/// Seeded Gaussian noise, identical on every platform (mt19937_64 and Box-Muller by hand, not
+/// the implementation-defined std::normal_distribution).
+class SensorNoise {
+ public:
+  explicit SensorNoise(const SensorConfig& sensors);
+  /// Adds one draw per state (noise_std[i] * N(0, 1)) to x.
+  void Corrupt(HalfCarState& x) noexcept;
+
+ private:
+  double StandardNormal() noexcept;
+  HalfCarState std_;
+  std::mt19937_64 engine_;
+  bool has_spare_{false};
+  double spare_{0.0};
+};
+
+}  // namespace suspsim

@@ -1,0 +1,595 @@
+#pragma once
+/// @file closed_loop.h
+/// The one loop that owns time. It composes the blocks of blocks.h into one right-hand side
+/// over one flat state vector [plant | actuation | controller], integrates it with Boost.Odeint,
+/// steps exactly onto every discontinuity (the road's kinks, the actuation's fault-window edges,
+/// the control instants of sampled-data control), hands a sample to a consumer at a fixed
+/// period, and reports numerical failure as a status with its time: a failure is a result, not
+/// a crash, and the samples before it have been consumed.
+///
+/// The plant makes its own samples: after each logged evaluation the loop calls
+/// plant.MakeSample(SampleParts{...}) and checks IsFinite(sample) (found by argument-dependent
+/// lookup); the sample's `t_s` is then set to the exact log time k * log_period_s.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "suspsim/base/blocks.h"
+#include "suspsim/simulation/simulation_config.h"
+
+namespace suspsim {
+
+/// Sensors of sampled-data control that read the exact state (no noise, no delay).
+template <BlockState X>
+struct ExactStateSensors {
+  using Reading = X;
+  void Start(const X&) noexcept {}
+  X Measure(double, const X& x) noexcept { return x; }
+};
+
+/// The estimator that passes a state reading through: full-state feedback.
+template <BlockState X>
+struct StateFeedback {
+  void Start(const X&) noexcept {}
+  X Estimate(double, const X& reading) noexcept { return reading; }
+};
+
+/// Everything a logged sample is made of, at one instant, for P::MakeSample.
+template <class X, class Road, class Output, class Delivered>
+struct SampleParts {
+  double t_s;
+  const X& x;
+  const X& x_dot;  ///< the plant's state derivative
+  const Road& road;
+  const Output& control;
+  const Delivered& delivered;
+};
+
+namespace detail {
+
+// The texts of the loop's failure statuses (compiled, so that no formatting library appears in
+// this header).
+std::string NonFiniteSampleMessage(double t_s);
+std::string NonFiniteStateMessage(double t_s);
+std::string StepSizeCollapseMessage(double dt_s, double min_step_s, double t_s);
+std::string WallTimeBudgetMessage(double budget_s, double t_s);
+std::string IntegratorErrorMessage(double t_s, const char* what);
+inline constexpr std::string_view kReachedEndMessage = "reached the end of the horizon";
+
+/// odeint's step adjuster without its two `pow` calls for a step at the maximum already: an
+/// accepted step's next size is min(dt * factor, max_dt), where factor > 1 whenever it grows
+/// (error < 0.5: factor >= 0.9 * 0.5^(-1/5)), and dt otherwise; at dt == max_dt both are
+/// max_dt, exactly what this returns. (Most steps of a smooth run are at the maximum.)
+class MaxStepAwareAdjuster : public boost::numeric::odeint::default_step_adjuster<double, double> {
+  using Base = boost::numeric::odeint::default_step_adjuster<double, double>;
+
+ public:
+  explicit MaxStepAwareAdjuster(double max_dt) : Base(max_dt), max_dt_(max_dt) {}
+  double increase_step(double dt, double error, int stepper_order) const {
+    if (dt == max_dt_) return dt;
+    return Base::increase_step(dt, error, stepper_order);
+  }
+
+ private:
+  double max_dt_;  // the base's get_max_dt() is not const
+};
+
+template <std::size_t N>
+bool AllFinite(const std::array<double, N>& v) noexcept {
+  // v * 0 is 0 for finite v and NaN for NaN or +-inf: one branch-free (vectorisable) sum
+  // instead of a search with a test per element, at every step
+  double probe = 0.0;
+  for (const double a : v) probe += a * 0.0;
+  return probe == 0.0;
+}
+
+/// The blocks as one right-hand side over one flat state vector
+/// [plant | actuation | controller].
+template <PlantModel P, Controller C, class L, Actuation A>
+requires ForceAllocation < L, ControlOutputOf<C>,
+typename A::Command > class LoopSystem {
+ public:
+  using X = typename P::State;
+  using Road = typename P::Road;
+  using Output = ControlOutputOf<C>;
+  using Delivered = typename A::Delivered;
+  using Regime = typename A::Regime;
+  using Measurement = typename C::Measurement;
+  static constexpr std::size_t kPlantStates = std::tuple_size_v<X>;
+  static constexpr std::size_t kActuationOffset = kPlantStates;
+  static constexpr std::size_t kControllerOffset =
+      kActuationOffset + std::tuple_size_v<typename A::State>;
+  static constexpr std::size_t kStates = kControllerOffset + std::tuple_size_v<typename C::State>;
+  using State = std::array<double, kStates>;
+
+  /// What a sampled-data controller holds between its instants (zero-order hold).
+  struct Held {
+    Output output;
+    typename C::State state_dot{};
+  };
+  /// What an evaluation yields besides the state derivative: what a logged sample needs.
+  struct Evaluation {
+    Road road;
+    Output control;
+    Delivered delivered;
+  };
+
+  LoopSystem(const P& plant, const C& controller, const L& allocation, const A& actuation)
+      : plant_(plant), controller_(controller), allocation_(allocation), actuation_(actuation) {}
+
+  const P& plant() const noexcept { return plant_; }
+  const C& controller() const noexcept { return controller_; }
+  const A& actuation() const noexcept { return actuation_; }
+
+  State InitialState(const X& x0) const {
+    State xs{};
+    std::copy(x0.begin(), x0.end(), xs.begin());
+    const auto a0 = actuation_.InitialState();
+    std::copy(a0.begin(), a0.end(), xs.begin() + kActuationOffset);
+    const auto c0 = controller_.InitialState();
+    std::copy(c0.begin(), c0.end(), xs.begin() + kControllerOffset);
+    return xs;
+  }
+
+  static X PlantState(const State& xs) noexcept { return Slice<X>(xs, 0); }
+
+  /// The controller on a measurement (at a sampled-data instant).
+  Held ComputeHeld(const Measurement& y, const State& xs) const noexcept {
+    Held h;
+    h.output = controller_.Compute(y, ControllerState(xs), h.state_dot);
+    return h;
+  }
+
+  /// The state derivative dx at (xs, t), and in `*e` (unless null) what else a sample logs.
+  /// `regime` is the actuation's regime, frozen over a step segment at its midpoint, so an RK
+  /// stage that lands exactly on a window edge still sees the segment's regime; logging
+  /// evaluates with the regime at the sample's time. `held` is the zero-order-hold output in
+  /// sampled-data mode, nullptr for continuous-time control on the exact state. dx must not
+  /// alias xs. Always inlined, and every intermediate is a local initialised by its value: with
+  /// e == nullptr (the integrators' right-hand side) nothing but dx is stored.
+  [[gnu::always_inline]] inline void Evaluate(const State& xs, double t, const Regime& regime,
+                                              const Held* held, State& dx,
+                                              Evaluation* e) const noexcept {
+    const X x = PlantState(xs);
+    const Road road = RoadAt(t);
+    typename C::State cs_dot{};
+    const Output control =
+        held != nullptr ? held->output
+                        : controller_.Compute(Measurement{t, x}, ControllerState(xs), cs_dot);
+    if (held != nullptr) cs_dot = held->state_dot;
+    typename A::State as_dot{};
+    const Delivered delivered =
+        actuation_.Deliver(allocation_.Allocate(control), regime, ActuationState(xs), as_dot);
+    const X plant_dx = plant_.Derivatives(x, road, delivered.forces);
+    std::copy(plant_dx.begin(), plant_dx.end(), dx.begin());
+    std::copy(as_dot.begin(), as_dot.end(), dx.begin() + kActuationOffset);
+    std::copy(cs_dot.begin(), cs_dot.end(), dx.begin() + kControllerOffset);
+    if (e != nullptr) {
+      e->road = road;
+      e->control = control;
+      e->delivered = delivered;
+    }
+  }
+
+  /// The plant's sample at (xs, t) from the evaluation there.
+  auto MakeSample(const State& xs, double t, const State& dx, const Evaluation& e) const noexcept {
+    const X x = PlantState(xs);
+    const X x_dot = PlantState(dx);
+    return plant_.MakeSample(
+        SampleParts<X, Road, Output, Delivered>{t, x, x_dot, e.road, e.control, e.delivered});
+  }
+
+ private:
+  template <class T>
+  static T Slice(const State& xs, std::size_t offset) noexcept {
+    T out{};
+    std::copy_n(xs.begin() + offset, std::tuple_size_v<T>, out.begin());
+    return out;
+  }
+  static typename C::State ControllerState(const State& xs) noexcept {
+    return Slice<typename C::State>(xs, kControllerOffset);
+  }
+  static typename A::State ActuationState(const State& xs) noexcept {
+    return Slice<typename A::State>(xs, kActuationOffset);
+  }
+
+  /// plant_.RoadAt(t), remembered for the last two times: the road is a pure function of t and
+  /// the stages revisit times (RK4's two midpoint stages, Dormand-Prince's stage 6 and its FSAL
+  /// derivative at t + h, the sample logged at a step's end), so a hit returns exactly what the
+  /// evaluation would.
+  Road RoadAt(double t) const noexcept {
+    if (t == road_t_[0]) return road_[0];
+    if (t == road_t_[1]) return road_[1];
+    road_slot_ ^= 1;
+    road_t_[road_slot_] = t;
+    road_[road_slot_] = plant_.RoadAt(t);
+    return road_[road_slot_];
+  }
+
+  const P& plant_;
+  const C& controller_;
+  const L& allocation_;
+  const A& actuation_;
+  // the road cache: one system belongs to one run on one thread
+  mutable std::array<double, 2> road_t_{std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN()};
+  mutable std::array<Road, 2> road_{};
+  mutable unsigned road_slot_{0};
+};
+
+/// Owns one run: segments between discontinuities, the sample clock, the sampled-data clock
+/// (sensors, estimator, zero-order hold) and the failure checks.
+template <class System, class Sensors, class Estimator, class Consumer>
+class LoopRun {
+ public:
+  using State = typename System::State;
+  using X = typename System::X;
+  using Held = typename System::Held;
+  using Evaluation = typename System::Evaluation;
+
+  LoopRun(const System& system, Sensors& sensors, Estimator& estimator,
+          const SimulationConfig& config, Consumer& consumer)
+      : system_(system),
+        sensors_(sensors),
+        estimator_(estimator),
+        config_(config),
+        consumer_(consumer),
+        start_(std::chrono::steady_clock::now()) {
+    MakeBreakpoints();
+    num_samples_ =
+        static_cast<long long>(std::floor(config.duration_s / config.log_period_s + 1e-9)) + 1;
+  }
+
+  SimulationStatus Execute(const X& x0) {
+    State xs = system_.InitialState(x0);
+    consumer_.Begin(
+        StreamInfo{system_.controller().SignalNames(), num_samples_, config_.log_period_s});
+    try {
+      if (config_.integrator == IntegratorKind::kRungeKutta4) {
+        Integrate(xs, [this](State& x, double ta, double tb) { return AdvanceRk4(x, ta, tb); });
+      } else {
+        IntegrateDopri(xs);
+      }
+    } catch (const boost::numeric::odeint::odeint_error& e) {
+      Fail(Termination::kStepSizeCollapse, t_, IntegratorErrorMessage(t_, e.what()));
+    }
+    if (status_.ok()) {
+      status_.t_s = last_logged_t_;
+      status_.message = std::string(kReachedEndMessage);
+    }
+    return std::move(status_);
+  }
+
+ private:
+  /// Every instant a step must end on: the actuation's regime edges, the road's kinks, the
+  /// control instants and the horizon, sorted, with points closer than a nanosecond-scale
+  /// tolerance merged (a fault edge on a control instant).
+  void MakeBreakpoints() {
+    const double t_end = config_.duration_s;
+    breakpoints_ = system_.actuation().Breakpoints(t_end);
+    for (double t : system_.plant().Breakpoints(t_end)) breakpoints_.push_back(t);
+    sampled_ = config_.control_period_s > 0.0;
+    if (sampled_) {
+      const auto n = static_cast<long long>(std::ceil(t_end / config_.control_period_s));
+      for (long long k = 1; k < n; ++k) {
+        breakpoints_.push_back(static_cast<double>(k) * config_.control_period_s);
+      }
+    }
+    breakpoints_.push_back(t_end);
+    std::sort(breakpoints_.begin(), breakpoints_.end());
+    std::vector<double> merged;
+    for (double t : breakpoints_) {
+      if (merged.empty() || !Near(t, merged.back())) merged.push_back(t);
+    }
+    merged.back() = t_end;
+    breakpoints_ = std::move(merged);
+  }
+
+  /// Dormand-Prince 5(4) with error control (odeint), steps at most max_step_s.
+  void IntegrateDopri(State& xs) {
+    namespace odeint = boost::numeric::odeint;
+    using Dopri = odeint::runge_kutta_dopri5<State>;
+    using ErrorChecker = odeint::default_error_checker<double, typename Dopri::algebra_type,
+                                                       typename Dopri::operations_type>;
+    using Controlled = odeint::controlled_runge_kutta<Dopri, ErrorChecker, MaxStepAwareAdjuster,
+                                                      odeint::initially_resizer,
+                                                      odeint::explicit_error_stepper_fsal_tag>;
+    // what make_controlled(atol, rtol, max_step, Dopri()) builds, with the adjuster above
+    Controlled controlled(ErrorChecker(config_.absolute_tolerance, config_.relative_tolerance),
+                          MaxStepAwareAdjuster(config_.max_step_s), Dopri());
+    if (config_.log_period_s >= config_.max_step_s) {
+      // Steps no longer than the log period can land on every log time at no extra cost:
+      // the sample is then the step's end and its last stage (FSAL) is reused.
+      Integrate(xs, [this, &controlled](State& x, double ta, double tb) {
+        return AdvanceDopriOntoLogTimes(controlled, x, ta, tb);
+      });
+    } else {
+      // Several samples per step: interpolate them from the dense output (what
+      // make_dense_output(atol, rtol, max_step, Dopri()) builds, with the same adjuster).
+      odeint::dense_output_runge_kutta<Controlled, odeint::explicit_controlled_stepper_fsal_tag>
+          dense(controlled);
+      Integrate(xs, [this, &dense](State& x, double ta, double tb) {
+        return AdvanceDopriDense(dense, x, ta, tb);
+      });
+    }
+  }
+
+  double NextLogTime() const noexcept {
+    return static_cast<double>(next_sample_) * config_.log_period_s;
+  }
+  bool SamplesLeft() const noexcept { return next_sample_ < num_samples_; }
+  static bool Near(double a, double b) noexcept {
+    return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+  }
+  const Held* HeldControl() const noexcept { return sampled_ ? &held_ : nullptr; }
+  double NextControlTime() const noexcept {
+    return static_cast<double>(num_control_samples_) * config_.control_period_s;
+  }
+
+  /// The sampled-data controller at instant t: sensors, estimator, compute, hold.
+  void SampleController(const State& xs, double t) {
+    const auto reading = sensors_.Measure(t, System::PlantState(xs));
+    ++num_control_samples_;
+    const X estimate = estimator_.Estimate(t, reading);
+    held_ = system_.ComputeHeld(typename System::Measurement{t, estimate}, xs);
+  }
+
+  /// Hands the sample at time t to the consumer; false when it is not finite (the run then
+  /// stops).
+  bool Log(const State& xs, double t) {
+    State dx;
+    Evaluation e;
+    system_.Evaluate(xs, t, system_.actuation().RegimeAt(t), HeldControl(), dx, &e);
+    return Log(xs, t, dx, e);
+  }
+  /// The same with the system already evaluated at (xs, t).
+  bool Log(const State& xs, double t, const State& dx, const Evaluation& e) {
+    auto sample = system_.MakeSample(xs, t, dx, e);
+    if (!IsFinite(sample)) {
+      Fail(Termination::kNonFinite, t, NonFiniteSampleMessage(t));
+      return false;
+    }
+    sample.t_s = NextLogTime();
+    last_logged_t_ = sample.t_s;
+    consumer_.Consume(sample);
+    ++next_sample_;
+    return true;
+  }
+
+  /// Segment by segment: update the held control at the segment start, log what is due there,
+  /// then advance (logging samples inside the segment) to the segment end.
+  template <class Advance>
+  void Integrate(State& xs, Advance&& advance) {
+    if (sampled_) {
+      sensors_.Start(System::PlantState(xs));
+      estimator_.Start(System::PlantState(xs));
+    }
+    double t = 0.0;
+    for (double segment_end : breakpoints_) {
+      // The controller runs at its instants k * control_period_s only: a road or fault
+      // breakpoint between two instants starts a segment but keeps the held command (as a
+      // real sampled-data loop, and the C interface's host loop, would).
+      if (sampled_ && Near(t, NextControlTime())) SampleController(xs, t);
+      if (SamplesLeft() && Near(NextLogTime(), t) && !Log(xs, t)) return;
+      regime_ = system_.actuation().RegimeAt(0.5 * (t + segment_end));
+      if (!advance(xs, t, segment_end)) return;
+      t = segment_end;
+    }
+    if (SamplesLeft() && Near(NextLogTime(), t)) Log(xs, t);  // the sample at the horizon
+  }
+
+  auto RightHandSide() {
+    return [this](const State& x, State& dx, double time) {
+      ++status_.rhs_evaluations;
+      system_.Evaluate(x, time, regime_, HeldControl(), dx, nullptr);
+    };
+  }
+
+  bool AdvanceRk4(State& xs, double ta, double tb) {
+    boost::numeric::odeint::runge_kutta4<State> stepper;
+    auto system = RightHandSide();
+    double t = ta;
+    while (!Near(t, tb)) {
+      double target = tb;
+      bool log_due = false;
+      if (SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb) && NextLogTime() > t) {
+        target = NextLogTime();
+        log_due = true;
+      }
+      const double span = target - t;
+      const auto n =
+          static_cast<long long>(std::max(1.0, std::ceil(span / config_.fixed_step_s - 1e-9)));
+      const double h = span / static_cast<double>(n);
+      for (long long i = 0; i < n; ++i) {
+        stepper.do_step(system, xs, t + static_cast<double>(i) * h, h);
+        if (!CheckStep(xs, t + static_cast<double>(i + 1) * h, h)) return false;
+      }
+      t = target;
+      if (log_due && !Log(xs, t)) return false;
+    }
+    return true;
+  }
+
+  /// One adaptive step that does not pass the segment end tb: the road is evaluated at the
+  /// true time, so a step across one of its breakpoints would integrate over a kink.
+  template <class Dense, class Sys>
+  bool StepWithin(Dense& dense, Sys& system, double tb) {
+    const double t = dense.current_time();
+    if (t + dense.current_time_step() > tb) {
+      dense.initialize(dense.current_state(), t, tb - t);
+    }
+    const auto [t_old, t_new] = dense.do_step(system);
+    return CheckStep(dense.current_state(), t_new, t_new - t_old);
+  }
+
+  /// Dormand-Prince from ta to tb with every step ending on a log time or before it: each
+  /// sample is a step's end state, and its evaluation is the step's last (FSAL) stage, kept
+  /// whole, so logging costs no right-hand side of its own (one in seven without this).
+  template <class Controlled>
+  bool AdvanceDopriOntoLogTimes(Controlled& stepper, State& xs, double ta, double tb) {
+    Evaluation last;  // the evaluation of the last stage, at (x_new, t_new) after an accepted step
+    auto system = [this, &last](const State& x, State& dx, double time) {
+      ++status_.rhs_evaluations;
+      system_.Evaluate(x, time, regime_, HeldControl(), dx, &last);
+    };
+    // Two state and derivative buffers, swapped after each accepted step (no copies).
+    std::array<State, 2> x{xs, State{}};
+    std::array<State, 2> dxdt{};
+    std::size_t now = 0;
+    system(x[now], dxdt[now], ta);  // the right-hand side may jump at ta: a fresh derivative
+    double t = ta;
+    double dt = std::min({1e-4, config_.max_step_s, tb - ta});
+    while (!Near(t, tb)) {
+      const bool log_due = SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb);
+      const double target = log_due ? NextLogTime() : tb;
+      while (!Near(t, target)) {
+        if (!DopriStepTowards(stepper, system, x, dxdt, now, t, dt, target)) return false;
+      }
+      if (log_due) {
+        // the last stage of the accepted step was evaluated at exactly (x[now], t)
+        if (!Log(x[now], t, dxdt[now], last)) return false;
+      }
+    }
+    xs = x[now];
+    return true;
+  }
+
+  /// One accepted Dormand-Prince step from t towards target (landing on it when it is near).
+  template <class Controlled, class Sys>
+  bool DopriStepTowards(Controlled& stepper, Sys& system, std::array<State, 2>& x,
+                        std::array<State, 2>& dxdt, std::size_t& now, double& t, double& dt,
+                        double target) {
+    const double remaining = target - t;
+    // Land on the target: shorten a step that would pass it, and stretch one that would
+    // leave a sliver (< 1 % of the step) before it, within the maximum step.
+    const bool clipped = remaining <= dt * 1.01 && remaining <= config_.max_step_s;
+    double h = clipped ? remaining : dt;
+    boost::numeric::odeint::failed_step_checker fail_checker;  // throws after 500 rejected tries
+    const double t_old = t;
+    bool rejected = false;
+    while (stepper.try_step(system, x[now], dxdt[now], t, x[1 - now], dxdt[1 - now], h) ==
+           boost::numeric::odeint::fail) {
+      rejected = true;
+      fail_checker();
+    }
+    now = 1 - now;
+    if (!CheckStep(x[now], t, t - t_old)) return false;
+    // A step shortened to land on the target, accepted at once, says nothing against the
+    // step proposed before it: keep that one (the suggestion after it is based on the
+    // shortened length and would shrink the steps at every log time).
+    dt = clipped && !rejected ? std::max(h, dt) : h;
+    return true;
+  }
+
+  template <class Dense>
+  bool AdvanceDopriDense(Dense& dense, State& xs, double ta, double tb) {
+    auto system = RightHandSide();
+    dense.initialize(xs, ta, std::min({1e-4, config_.max_step_s, tb - ta}));
+    State x_log{};
+    while (SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb)) {
+      const double t_log = NextLogTime();
+      while (dense.current_time() < t_log) {
+        if (!StepWithin(dense, system, tb)) return false;
+      }
+      dense.calc_state(t_log, x_log);
+      if (!Log(x_log, t_log)) return false;
+    }
+    while (dense.current_time() < tb && !Near(dense.current_time(), tb)) {
+      if (!StepWithin(dense, system, tb)) return false;
+    }
+    dense.calc_state(tb, xs);
+    return true;
+  }
+
+  bool CheckStep(const State& xs, double t, double dt) {
+    ++status_.steps;
+    t_ = t;
+    if (!AllFinite(xs)) {
+      Fail(Termination::kNonFinite, t, NonFiniteStateMessage(t));
+      return false;
+    }
+    if (config_.integrator == IntegratorKind::kDormandPrince45 && dt < config_.min_step_s) {
+      Fail(Termination::kStepSizeCollapse, t, StepSizeCollapseMessage(dt, config_.min_step_s, t));
+      return false;
+    }
+    if (config_.wall_time_budget_s > 0.0 && status_.steps % 256 == 0) {
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      if (elapsed > config_.wall_time_budget_s) {
+        Fail(Termination::kWallTimeBudget, t, WallTimeBudgetMessage(config_.wall_time_budget_s, t));
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void Fail(Termination reason, double t, std::string message) {
+    if (status_.reason != Termination::kReachedEnd) return;  // keep the first cause
+    status_.reason = reason;
+    status_.t_s = t;
+    status_.message = std::move(message);
+  }
+
+  const System& system_;
+  Sensors& sensors_;
+  Estimator& estimator_;
+  const SimulationConfig& config_;
+  Consumer& consumer_;
+  std::chrono::steady_clock::time_point start_;
+  std::vector<double> breakpoints_;
+  bool sampled_{false};
+  long long num_control_samples_{0};
+  Held held_{};
+  long long num_samples_{0};
+  long long next_sample_{0};
+  double last_logged_t_{0.0};
+  typename System::Regime regime_{};  // of the current segment
+  double t_{0.0};
+  SimulationStatus status_;
+};
+
+}  // namespace detail
+
+/// Simulates the closed loop of `plant`, `controller`, `allocation` and `actuation` from the
+/// plant state x0 for config.duration_s, handing every logged sample to `consumer` (Begin, then
+/// Consume per sample). In sampled-data control (config.control_period_s > 0) the controller
+/// is given, at each instant, estimator.Estimate(t, sensors.Measure(t, x)) and its output is
+/// held; in continuous-time control the exact state at every stage. The settings must be
+/// valid (Validate(SimulationConfig)); the blocks validate themselves when built.
+template <PlantModel P, Controller C, class L, Actuation A, class S, class E, class K>
+requires ForceAllocation < L, ControlOutputOf<C>,
+typename A::Command >
+    &&SensorModel<S, typename P::State>&& StateEstimator<E, typename S::Reading, typename P::State>
+        SimulationStatus SimulateClosedLoop(const P& plant, const C& controller,
+                                            const L& allocation, const A& actuation, S& sensors,
+                                            E& estimator, const SimulationConfig& config,
+                                            const typename P::State& x0, K& consumer) {
+  using System = detail::LoopSystem<P, C, L, A>;
+  const System system(plant, controller, allocation, actuation);
+  detail::LoopRun<System, S, E, K> run(system, sensors, estimator, config, consumer);
+  return run.Execute(x0);
+}
+
+/// The same with the exact state measured (full-state feedback in sampled-data control too).
+template <PlantModel P, Controller C, class L, Actuation A, class K>
+requires ForceAllocation < L, ControlOutputOf<C>,
+typename A::Command >
+    SimulationStatus SimulateClosedLoop(const P& plant, const C& controller, const L& allocation,
+                                        const A& actuation, const SimulationConfig& config,
+                                        const typename P::State& x0, K& consumer) {
+  ExactStateSensors<typename P::State> sensors;
+  StateFeedback<typename P::State> estimator;
+  return SimulateClosedLoop(plant, controller, allocation, actuation, sensors, estimator, config,
+                            x0, consumer);
+}
+
+}  // namespace suspsim

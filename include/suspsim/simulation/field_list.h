@@ -1,0 +1,307 @@
+#pragma once
+/// @file field_list.h
+/// The one field list per configuration type (one list per type drives load, save, dump and key
+/// enumeration, so they cannot disagree; the idea of Drake's `Serialize`): each
+/// `VisitFields(obj, v)` names every field of `obj` once, with its file key (the field name, so
+/// the key carries the unit), and hands it to a visitor. The same lists drive loading
+/// (src/io/scenario_io.cc, toml++), saving and `suspsim dump`, and key enumeration (provenance).
+/// The file layout they describe is docs/scenario_format.md.
+///
+/// A visitor `v` provides, for a key `k` of the table it stands for:
+///   v.Number(k, double&[, need])               a float (an integer is accepted on loading)
+///   v.Integer(k, int& or std::uint64_t&)       an integer
+///   v.Text(k, std::string&, need)              a string
+///   v.Path(k, std::filesystem::path&, need)    a path (relative ones: to the file's folder)
+///   v.Choice(k, T&, std::span<const NamedValue<T>>[, need])  an enum spelled by name
+///   v.Table(k, obj)  or  v.Table(k, callable(sub_visitor&))  a sub-table
+///   v.TableArray(k, std::vector<T>&)           an array of tables
+///   v.NamedArray(k, std::array<double, N>&, names)   a table of N numbers (or an array)
+///   v.Variant(k, std::variant<...>&, names, need)    tag key k selects the alternative, whose
+///                                                    fields follow in the same table
+/// and a `static constexpr bool kLoading` (true only for the loader, for the one default that
+/// depends on another value: plant.truth defaults to plant.nominal).
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "suspsim/simulation/scenario.h"
+
+namespace suspsim {
+
+/// Whether a key must appear in a file. Every key is optional (missing keys keep their
+/// documented default) except name, road.type, road.csv_path of a measured road,
+/// controller.kind, and start_s, end_s (and a window's name) of each fault or metric window.
+enum class FieldNeed { kOptional, kRequired };
+
+/// One spelling of an enumerated value.
+template <class T>
+struct NamedValue {
+  T value;
+  std::string_view name;
+};
+
+inline constexpr std::array<NamedValue<MomentArms>, 2> kMomentArmsNames{{
+    {MomentArms::kConstant, "constant"},
+    {MomentArms::kExactCos, "exact"},
+}};
+
+inline constexpr std::array<NamedValue<IntegratorKind>, 2> kIntegratorNames{{
+    {IntegratorKind::kDormandPrince45, "dopri5"},
+    {IntegratorKind::kRungeKutta4, "rk4"},
+}};
+
+/// Must match ControllerCatalogue() (checked by a unit test).
+inline constexpr std::array<NamedValue<ControllerKind>, 6> kControllerKindNames{{
+    {ControllerKind::kPassive, "passive"},
+    {ControllerKind::kBackstepping, "backstepping"},
+    {ControllerKind::kBacksteppingPpf, "back-ppf"},
+    {ControllerKind::kAfppfPrinted, "afppf-printed"},
+    {ControllerKind::kAfppf, "afppf"},
+    {ControllerKind::kAfppfFtc, "afppf-ftc"},
+}};
+
+inline constexpr std::array<NamedValue<char>, 8> kIso8608ClassNames{{
+    {'A', "A"},
+    {'B', "B"},
+    {'C', "C"},
+    {'D', "D"},
+    {'E', "E"},
+    {'F', "F"},
+    {'G', "G"},
+    {'H', "H"},
+}};
+
+/// `road.type`, indexed like the alternatives of RoadConfig.
+inline constexpr std::array<std::string_view, 5> kRoadTypeNames{"flat", "sine", "bump", "iso8608",
+                                                                "measured"};
+
+/// Provenance tags a value may carry.
+inline constexpr std::array<std::string_view, 3> kProvenanceSources{"paper", "assumed", "measured"};
+
+template <class V>
+void VisitFields(HalfCarParams& p, V& v) {
+  v.Number("sprung_mass_kg", p.sprung_mass_kg);
+  v.Number("pitch_inertia_kg_m2", p.pitch_inertia_kg_m2);
+  v.Number("unsprung_mass_front_kg", p.unsprung_mass_front_kg);
+  v.Number("unsprung_mass_rear_kg", p.unsprung_mass_rear_kg);
+  v.Number("spring_front_N_per_m", p.spring_front_N_per_m);
+  v.Number("spring_rear_N_per_m", p.spring_rear_N_per_m);
+  v.Number("damper_front_Ns_per_m", p.damper_front_Ns_per_m);
+  v.Number("damper_rear_Ns_per_m", p.damper_rear_Ns_per_m);
+  v.Number("tire_stiffness_front_N_per_m", p.tire_stiffness_front_N_per_m);
+  v.Number("tire_stiffness_rear_N_per_m", p.tire_stiffness_rear_N_per_m);
+  v.Number("tire_damping_front_Ns_per_m", p.tire_damping_front_Ns_per_m);
+  v.Number("tire_damping_rear_Ns_per_m", p.tire_damping_rear_Ns_per_m);
+  v.Number("cg_to_front_axle_m", p.cg_to_front_axle_m);
+  v.Number("cg_to_rear_axle_m", p.cg_to_rear_axle_m);
+  v.Number("stroke_limit_m", p.stroke_limit_m);
+  v.Number("gravity_m_per_s2", p.gravity_m_per_s2);
+}
+
+// ---- road (the wheelbase of bump and ISO 8608 roads is c + d of the true plant: no key) ----
+
+template <class V>
+void VisitFields(FlatRoad&, V&) {}
+
+template <class V>
+void VisitFields(SineRoad& r, V& v) {
+  v.Number("amplitude_m", r.amplitude_m);
+  v.Number("frequency_Hz", r.frequency_Hz);
+  v.Number("rear_phase_rad", r.rear_phase_rad);
+}
+
+template <class V>
+void VisitFields(BumpRoad& r, V& v) {
+  v.Number("height_m", r.height_m);
+  v.Number("length_m", r.length_m);
+  v.Number("speed_m_per_s", r.speed_m_per_s);
+  v.Number("start_s", r.start_s);
+}
+
+template <class V>
+void VisitFields(Iso8608Spec& r, V& v) {
+  v.Choice("class", r.road_class, std::span<const NamedValue<char>>(kIso8608ClassNames));
+  v.Number("speed_m_per_s", r.speed_m_per_s);
+  v.Integer("seed", r.seed);
+  v.Number("length_m", r.length_m);
+  v.Number("n_min_cycle_per_m", r.n_min_cycle_per_m);
+  v.Number("n_max_cycle_per_m", r.n_max_cycle_per_m);
+  v.Integer("num_components", r.num_components);
+  v.Number("spacing_m", r.spacing_m);
+}
+
+template <class V>
+void VisitFields(MeasuredRoadConfig& r, V& v) {
+  v.Path("csv_path", r.csv_path, FieldNeed::kRequired);
+  v.Number("speed_m_per_s", r.speed_m_per_s);
+  v.Number("spacing_m", r.spacing_m);
+}
+
+// ---- faults -----------------------------------------------------------------------------
+
+template <class V>
+void VisitFields(FaultWindow& w, V& v) {
+  v.Number("start_s", w.start_s, FieldNeed::kRequired);
+  v.Number("end_s", w.end_s, FieldNeed::kRequired);
+  v.Number("effectiveness", w.effectiveness);
+  v.Number("bias", w.bias);
+}
+
+template <class V>
+void VisitFields(FaultSchedule& f, V& v) {
+  v.TableArray("heave", f.heave);
+  v.TableArray("pitch", f.pitch);
+  v.TableArray("front", f.front);
+  v.TableArray("rear", f.rear);
+}
+
+// ---- actuators and sensors (all off by default and in the paper) ----------------------
+
+template <class V>
+void VisitFields(ActuatorConfig& a, V& v) {
+  v.Number("bandwidth_Hz", a.bandwidth_Hz);
+  v.Number("max_force_N", a.max_force_N);
+  v.Number("max_rate_N_per_s", a.max_rate_N_per_s);
+}
+
+template <class V>
+void VisitFields(SensorConfig& s, V& v) {
+  v.NamedArray("noise_std", s.noise_std, std::span<const std::string_view>(kStateKeys));
+  v.Integer("seed", s.seed);
+  v.Number("delay_s", s.delay_s);
+}
+
+// ---- controllers ------------------------------------------------------------------------
+
+/// Flattened: delta_0, delta_inf (m for heave, rad for pitch) and rate_per_s of the
+/// performance function sit beside the betas.
+template <class V>
+void VisitFields(PerformanceEnvelope& e, V& v) {
+  v.Number("delta_0", e.delta.delta_0);
+  v.Number("delta_inf", e.delta.delta_inf);
+  v.Number("rate_per_s", e.delta.rate_per_s);
+  v.Number("beta_lower", e.beta_lower);
+  v.Number("beta_upper", e.beta_upper);
+  v.Number("eta_clamp_fraction", e.eta_clamp_fraction);
+}
+
+template <class V>
+void VisitFields(BacksteppingGains& g, V& v) {
+  v.Number("k1_per_s", g.k1_per_s);
+  v.Number("k2_per_s", g.k2_per_s);
+}
+
+template <class V>
+void VisitFields(BacksteppingPpfGains& g, V& v) {
+  v.Number("k1_per_s", g.k1_per_s);
+  v.Number("k2_per_s", g.k2_per_s);
+  v.Table("heave", g.heave);
+  v.Table("pitch", g.pitch);
+}
+
+template <class V>
+void VisitFields(AdaptiveFuzzyPpfGains& g, V& v) {
+  v.Number("k1", g.k1);
+  v.Number("k2", g.k2);
+  v.Number("kappa1_per_s", g.kappa1_per_s);
+  v.Number("kappa2_per_s", g.kappa2_per_s);
+  v.Number("zeta_v", g.zeta_v);
+  v.Number("rho_v", g.rho_v);
+  v.Number("zeta_psi", g.zeta_psi);
+  v.Number("rho_psi", g.rho_psi);
+  v.Table("heave", g.heave);
+  v.Table("pitch", g.pitch);
+}
+
+template <class V>
+void VisitFields(AfppfFtcGains& g, V& v) {
+  v.Number("k1_per_s", g.k1_per_s);
+  v.Number("k2_per_s", g.k2_per_s);
+  v.Number("barrier_rate_heave_per_s", g.barrier_rate_heave_per_s);
+  v.Number("barrier_rate_pitch_per_s", g.barrier_rate_pitch_per_s);
+  v.Number("observer_bandwidth_per_s", g.observer_bandwidth_per_s);
+  v.Number("fuzzy_rate_heave_per_s2", g.fuzzy_rate_heave_per_s2);
+  v.Number("fuzzy_rate_pitch_per_s2", g.fuzzy_rate_pitch_per_s2);
+  v.Number("fuzzy_leakage_per_s", g.fuzzy_leakage_per_s);
+  v.Number("fuzzy_rate_scale_per_s", g.fuzzy_rate_scale_per_s);
+  v.Number("mu_rate_heave", g.mu_rate_heave);
+  v.Number("mu_rate_pitch", g.mu_rate_pitch);
+  v.Number("bias_rate_heave", g.bias_rate_heave);
+  v.Number("bias_rate_pitch", g.bias_rate_pitch);
+  v.Number("mu_min", g.mu_min);
+  v.Table("heave", g.heave);
+  v.Table("pitch", g.pitch);
+}
+
+template <class V>
+void VisitFields(ControllerConfig& c, V& v) {
+  v.Choice("kind", c.kind, std::span<const NamedValue<ControllerKind>>(kControllerKindNames),
+           FieldNeed::kRequired);
+  v.Table("backstepping", c.backstepping);
+  v.Table("back_ppf", c.backstepping_ppf);
+  v.Table("afppf", c.afppf);
+  v.Table("afppf_ftc", c.afppf_ftc);
+}
+
+// ---- simulation, metrics ----------------------------------------------------------------
+
+template <class V>
+void VisitFields(SimulationConfig& c, V& v) {
+  v.Choice("integrator", c.integrator,
+           std::span<const NamedValue<IntegratorKind>>(kIntegratorNames));
+  v.Number("duration_s", c.duration_s);
+  v.Number("fixed_step_s", c.fixed_step_s);
+  v.Number("relative_tolerance", c.relative_tolerance);
+  v.Number("absolute_tolerance", c.absolute_tolerance);
+  v.Number("max_step_s", c.max_step_s);
+  v.Number("min_step_s", c.min_step_s);
+  v.Number("log_period_s", c.log_period_s);
+  v.Number("wall_time_budget_s", c.wall_time_budget_s);
+  v.Number("control_period_s", c.control_period_s);
+}
+
+template <class V>
+void VisitFields(TimeWindow& w, V& v) {
+  v.Text("name", w.name, FieldNeed::kRequired);
+  v.Number("start_s", w.start_s, FieldNeed::kRequired);
+  v.Number("end_s", w.end_s, FieldNeed::kRequired);
+}
+
+// ---- the scenario -----------------------------------------------------------------------
+
+template <class V>
+void VisitFields(Scenario& s, V& v) {
+  v.Text("name", s.name, FieldNeed::kRequired);
+  v.Text("description", s.description, FieldNeed::kOptional);
+  v.Table("plant", [&s](auto& plant) {
+    plant.Choice("arms", s.arms, std::span<const NamedValue<MomentArms>>(kMomentArmsNames));
+    plant.Table("nominal", s.nominal);
+    // The one default that depends on another value: the true plant is the nominal one
+    // unless the file says otherwise, key by key.
+    if constexpr (std::remove_reference_t<decltype(plant)>::kLoading) s.truth = s.nominal;
+    plant.Table("truth", s.truth);
+  });
+  v.Table("road", [&s](auto& road) {
+    road.Variant("type", s.road, std::span<const std::string_view>(kRoadTypeNames),
+                 FieldNeed::kRequired);
+  });
+  v.Table("faults", s.faults);
+  v.Table("actuators", s.actuators);
+  v.Table("sensors", s.sensors);
+  v.Table("controller", s.controller);
+  v.Table("simulation", s.simulation);
+  v.NamedArray("initial_state", s.initial_state, std::span<const std::string_view>(kStateKeys));
+  v.Table("envelope", [&s](auto& envelope) {
+    envelope.Table("heave", s.heave_envelope);
+    envelope.Table("pitch", s.pitch_envelope);
+  });
+  v.Table("metrics", [&s](auto& metrics) { metrics.TableArray("windows", s.metric_windows); });
+}
+
+}  // namespace suspsim

@@ -1,0 +1,198 @@
+#pragma once
+/// @file half_car_blocks.h
+/// The half car's blocks for the loop of closed_loop.h: the plant on its road, the actuators
+/// with their faults, the front/rear split of the controllers' virtual forces, and the
+/// sensors of sampled-data control. simulator.h composes them for the built-in controllers;
+/// a law of one's own composes them the same way.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "suspsim/base/blocks.h"
+#include "suspsim/control/controller.h"
+#include "suspsim/model/actuation.h"
+#include "suspsim/model/actuator_fault.h"
+#include "suspsim/model/detail/half_car_inline.h"
+#include "suspsim/model/half_car.h"
+#include "suspsim/model/road.h"
+#include "suspsim/simulation/trajectory.h"
+
+namespace suspsim {
+
+/// What the half car's actuators deliver, and what a sample logs of it.
+struct HalfCarDelivered {
+  WheelForces forces;           ///< F_uf, F_ur on body and wheels, after every fault
+  VirtualForces applied;        ///< the same as F_v, F_psi with the true axle distances (eq. 2)
+  WheelForces wheel_commands;   ///< asked of the actuators (after the virtual-channel faults)
+  bool saturated_front{false};  ///< the front command exceeded the force limit
+  bool saturated_rear{false};
+};
+
+/// The true half car (eqs. 1-3 with errata E1/E2) on its road. Keeps a reference to the road
+/// profile: the profile must outlive the block.
+class HalfCarPlant {
+ public:
+  using State = HalfCarState;
+  using Road = RoadInput;
+  using Forces = WheelForces;
+  using Sample = suspsim::Sample;
+
+  HalfCarPlant(const HalfCarParams& truth, MomentArms arms, const RoadProfile& road) noexcept
+      : truth_(truth), arms_(arms), road_(road), road_eval_(road) {}
+
+  const HalfCarParams& truth() const noexcept { return truth_; }
+
+  RoadInput RoadAt(double t_s) const noexcept { return road_eval_.Evaluate(t_s); }
+  [[gnu::always_inline]] inline HalfCarState Derivatives(const HalfCarState& x,
+                                                         const RoadInput& road,
+                                                         const WheelForces& u) const noexcept {
+    return detail::DerivativesOf(truth_, arms_, x, road, u);
+  }
+  std::vector<double> Breakpoints(double t_end_s) const { return RoadBreakpoints(road_, t_end_s); }
+
+  /// The logged sample: the plant's outputs with the TRUE parameters, the controller's command
+  /// and signals, and what the actuators delivered.
+  template <class Parts>
+  Sample MakeSample(const Parts& p) const noexcept {
+    Sample s;
+    s.t_s = p.t_s;
+    s.x = p.x;
+    s.zs_ddot_m_per_s2 = p.x_dot[kZsDot];
+    s.pitch_ddot_rad_per_s2 = p.x_dot[kPitchDot];
+    s.road = p.road;
+    s.commanded = p.control.command;
+    s.applied = p.delivered.applied;
+    s.wheels = p.delivered.forces;
+    s.wheel_commands = p.delivered.wheel_commands;
+    s.out = CalcOutputs(truth_, s.x, p.road);
+    s.signals = p.control.signals;
+    s.clamped_heave = p.control.clamped_heave;
+    s.clamped_pitch = p.control.clamped_pitch;
+    s.saturated_front = p.delivered.saturated_front;
+    s.saturated_rear = p.delivered.saturated_rear;
+    return s;
+  }
+
+ private:
+  HalfCarParams truth_;
+  MomentArms arms_;
+  const RoadProfile& road_;
+  PreparedRoad road_eval_;
+};
+
+/// Eq. (42) with the axle distances the controller knows (nominal): the front/rear split of the
+/// commanded heave force and pitch moment.
+struct NominalSplit {
+  double cg_to_front_axle_m{};
+  double cg_to_rear_axle_m{};
+  WheelForces Allocate(const ControlOutput& output) const noexcept {
+    return SplitForces(output.command, cg_to_front_axle_m, cg_to_rear_axle_m);
+  }
+};
+
+/// The allocation of a controller that drives no actuator (the passive suspension).
+struct NoAllocation {
+  WheelForces Allocate(const ControlOutput&) const noexcept { return {}; }
+};
+
+/// The front and rear actuators of the true car: the virtual-channel faults of eq. (4) on what
+/// they realise on the true body, then saturation, the first-order lag with its rate limit and
+/// the faults of the physical actuators.
+class HalfCarActuation {
+ public:
+  using Command = WheelForces;
+  using State = std::array<double, 2>;  ///< lagged F_uf, F_ur (N); zero and unused without lag
+  using Regime = FaultRegime;
+  using Delivered = HalfCarDelivered;
+
+  HalfCarActuation(const ActuatorConfig& actuators, const FaultSchedule& faults,
+                   const HalfCarParams& truth) noexcept
+      : actuators_(actuators),
+        faults_(faults),
+        c_m_(truth.cg_to_front_axle_m),
+        d_m_(truth.cg_to_rear_axle_m) {}
+
+  State InitialState() const noexcept { return {}; }
+  FaultRegime RegimeAt(double t_s) const noexcept { return FaultRegimeAt(faults_, t_s); }
+  std::vector<double> Breakpoints(double t_end_s) const {
+    return FaultBreakpoints(faults_, t_end_s);
+  }
+
+  /// The faults of eq. (4) act on what the actuators realise on the true body,
+  /// F = mu F_realised + phi, and are split back in the true geometry; then saturation, the lag
+  /// and the physical faults. What reaches the body is recombined by eq. (2) with the true
+  /// distances (the plant's own right-hand side does the same).
+  [[gnu::always_inline]] inline HalfCarDelivered Deliver(const WheelForces& command,
+                                                         const FaultRegime& regime,
+                                                         const State& lag,
+                                                         State& lag_dot) const noexcept {
+    WheelForces wheel_commands = command;
+    if (regime.heave.active || regime.pitch.active) {
+      wheel_commands = SplitForces(
+          ApplyVirtualFaults(regime, CombineForces(wheel_commands, c_m_, d_m_)), c_m_, d_m_);
+    }
+    WheelForces delivered{SaturateForce(actuators_, wheel_commands.front_N),
+                          SaturateForce(actuators_, wheel_commands.rear_N)};
+    if (actuators_.has_lag()) {
+      lag_dot[0] = ActuatorForceRate(actuators_, delivered.front_N, lag[0]);
+      lag_dot[1] = ActuatorForceRate(actuators_, delivered.rear_N, lag[1]);
+      delivered = WheelForces{lag[0], lag[1]};
+    } else {
+      lag_dot = {0.0, 0.0};
+    }
+    HalfCarDelivered out;
+    out.forces = ApplyPhysicalFaults(regime, delivered);
+    out.applied = CombineForces(out.forces, c_m_, d_m_);
+    out.wheel_commands = wheel_commands;
+    const double limit = actuators_.max_force_N;
+    out.saturated_front = limit > 0.0 && std::abs(wheel_commands.front_N) > limit;
+    out.saturated_rear = limit > 0.0 && std::abs(wheel_commands.rear_N) > limit;
+    return out;
+  }
+
+ private:
+  ActuatorConfig actuators_;
+  const FaultSchedule& faults_;
+  double c_m_;
+  double d_m_;
+};
+
+/// No actuator (the passive suspension): nothing is delivered, so no fault can act, and the
+/// run is not even segmented at fault edges.
+struct NoActuation {
+  using Command = WheelForces;
+  using State = std::array<double, 0>;
+  struct Regime {};
+  using Delivered = HalfCarDelivered;
+  State InitialState() const noexcept { return {}; }
+  Regime RegimeAt(double) const noexcept { return {}; }
+  std::vector<double> Breakpoints(double) const { return {}; }
+  HalfCarDelivered Deliver(const WheelForces&, const Regime&, const State&, State&) const noexcept {
+    return {};
+  }
+};
+
+/// Sensors of sampled-data control on the half car: the state, delayed by whole control
+/// periods (x(t < 0) = x0) and with seeded Gaussian noise (SensorConfig).
+class HalfCarStateSensors {
+ public:
+  using Reading = HalfCarState;
+  /// control_period_s > 0 when sensors.delay_s > 0 (Validate(Plant, SimulationConfig)).
+  HalfCarStateSensors(const SensorConfig& sensors, double control_period_s);
+  void Start(const HalfCarState& x0) noexcept {
+    initial_ = x0;
+    count_ = 0;
+  }
+  HalfCarState Measure(double t_s, const HalfCarState& x) noexcept;
+
+ private:
+  SensorNoise noise_;
+  long delay_steps_{0};
+  std::vector<HalfCarState> history_;  // the last delay_steps_ + 1 readings, sized once
+  HalfCarState initial_{};
+  long long count_{0};
+};
+
+}  // namespace suspsim

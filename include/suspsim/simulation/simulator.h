@@ -1,0 +1,49 @@
+#pragma once
+/// @file simulator.h
+/// The half car with the built-in controllers, simulated by the loop of closed_loop.h: the
+/// blocks of half_car_blocks.h composed for any alternative of AnyController (visited once,
+/// outside the loop). The passive suspension has no actuator, so no fault acts on it.
+
+#include <string>
+#include <vector>
+
+#include "suspsim/control/controller_config.h"
+#include "suspsim/model/actuation.h"
+#include "suspsim/model/actuator_fault.h"
+#include "suspsim/model/half_car.h"
+#include "suspsim/model/road.h"
+#include "suspsim/simulation/simulation_config.h"
+#include "suspsim/simulation/trajectory.h"
+
+namespace suspsim {
+
+/// What the controller acts on: the TRUE plant, its road and its faults.
+struct Plant {
+  HalfCarParams truth;
+  MomentArms arms{MomentArms::kConstant};
+  RoadProfile road;
+  FaultSchedule faults;
+  ActuatorConfig actuators;  ///< ideal by default
+  SensorConfig sensors;      ///< perfect by default
+};
+
+/// Validates the plant (parameters, faults, actuators, sensors) against the configuration:
+/// sensor noise and delay need sampled-data control, the delay a multiple of its period.
+void Validate(const Plant& plant, const SimulationConfig& config);
+
+struct SimulationResult {
+  Trajectory trajectory;
+  SimulationStatus status;
+};
+
+/// Simulates `controller` (built from nominal parameters) on the true `plant` from x0, handing
+/// every logged sample to `sink`; returns how the run ended. Validates plant and settings first
+/// (throws std::invalid_argument).
+SimulationStatus Simulate(const Plant& plant, const AnyController& controller,
+                          const SimulationConfig& config, const HalfCarState& x0, SampleSink& sink);
+
+/// The same, keeping the whole trajectory.
+SimulationResult Simulate(const Plant& plant, const AnyController& controller,
+                          const SimulationConfig& config, const HalfCarState& x0);
+
+}  // namespace suspsim

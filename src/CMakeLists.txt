@@ -1,0 +1,75 @@
+# The library in layers, each a target of its own, each linking only what it needs; a layer
+# includes only the layers below it (checked by tests/cli's layers test):
+#
+#   suspsim_core    base/ model/ control/ simulation/ and the C controller interface:
+#                   the half car, roads, faults, actuation, controllers, the loop that owns
+#                   time, metrics; Boost.Odeint and fmt only (what an ECU build needs)
+#   suspsim_io      io/: scenario files (toml++), summaries (JSON), RunCase, the C interface's
+#                   scenario functions
+#   suspsim_report  report/: the paper reproduction and its gnuplot figures
+#   suspsim_sweep   sweep/: studies on oneTBB
+#
+# suspsim (suspsim::suspsim) is all of them. The sources are listed, not globbed: a file added
+# to a folder is added here, in the layer it belongs to.
+
+function(suspsim_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC;PRIVATE")
+  add_library(${name} STATIC ${arg_SOURCES})
+  string(REPLACE "suspsim_" "" short ${name})
+  add_library(suspsim::${short} ALIAS ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${short})
+  target_include_directories(${name}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(${name} PUBLIC cxx_std_20)
+  target_link_libraries(${name} PUBLIC ${arg_PUBLIC} PRIVATE suspsim_warnings ${arg_PRIVATE})
+endfunction()
+
+suspsim_layer(suspsim_core
+  SOURCES
+    base/validation_error.cc
+    model/actuation.cc model/actuator_fault.cc model/half_car.cc model/road.cc
+    control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc
+    control/controllers/adaptive_fuzzy_ppf.cc control/controllers/afppf_ftc.cc
+    control/controllers/backstepping.cc control/controllers/backstepping_ppf.cc
+    simulation/closed_loop_messages.cc simulation/comfort.cc simulation/csv_writer.cc
+    simulation/half_car_blocks.cc simulation/metrics.cc simulation/scenario.cc
+    simulation/simulation_validate.cc simulation/simulator.cc
+    c_api/c_api_convert.cc c_api/c_api_error.cc c_api/controller_c.cc
+  PUBLIC Boost::headers
+  PRIVATE fmt::fmt)
+
+suspsim_layer(suspsim_io
+  SOURCES
+    io/builtin_scenarios.cc io/output.cc io/run_case.cc io/scenario_edit.cc io/scenario_io.cc io/scenario_overrides.cc
+    c_api/controller_c_scenario.cc c_api/plant_c.cc
+  PUBLIC suspsim_core
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+suspsim_layer(suspsim_report
+  SOURCES report/figures.cc report/paper.cc report/paper_outputs.cc
+  PUBLIC suspsim_io
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
+suspsim_layer(suspsim_sweep
+  SOURCES
+    sweep/draws.cc sweep/engine.cc sweep/progress.cc sweep/runs_csv.cc sweep/statistics.cc
+    sweep/study.cc sweep/summary.cc sweep/sweep_figures.cc sweep/sweep_output.cc
+  PUBLIC suspsim_report
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json TBB::tbb)
+
+add_library(suspsim INTERFACE)
+add_library(suspsim::suspsim ALIAS suspsim)
+target_link_libraries(suspsim INTERFACE suspsim_core suspsim_io suspsim_report suspsim_sweep)
+
+# Every .cc under src/ must be in a layer above: a file left out would silently not be built.
+file(GLOB_RECURSE suspsim_all_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+foreach(layer suspsim_core suspsim_io suspsim_report suspsim_sweep)
+  get_target_property(listed ${layer} SOURCES)
+  foreach(f IN LISTS listed)
+    list(REMOVE_ITEM suspsim_all_sources ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  endforeach()
+endforeach()
+if(suspsim_all_sources)
+  message(FATAL_ERROR "sources in no layer of src/CMakeLists.txt: ${suspsim_all_sources}")
+endif()

@@ -1,0 +1,257 @@
+#include "suspsim/control/controllers/afppf_ftc.h"
+#include "base/require.h"
+#include "suspsim/model/detail/half_car_inline.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace suspsim {
+namespace {
+
+using detail::RequireNonNegative;
+using detail::RequirePositive;
+
+constexpr std::array<std::string_view, 10> kSignalNames{"z1",
+                                                        "z2",
+                                                        "s1_m_per_s",
+                                                        "s2_rad_per_s",
+                                                        "d_hat1_m_per_s2",
+                                                        "d_hat2_rad_per_s2",
+                                                        "mu_hat1",
+                                                        "mu_hat2",
+                                                        "fuzzy1_m_per_s2",
+                                                        "fuzzy2_rad_per_s2"};
+
+constexpr std::array<std::string_view, std::size_t{2} * AfppfFtc::kChannelStates> kStateNames{
+    "p1",        "mu_dev1",   "phi_hat1",  "theta1_01", "theta1_02", "theta1_03", "theta1_04",
+    "theta1_05", "theta1_06", "theta1_07", "theta1_08", "theta1_09", "theta1_10", "theta1_11",
+    "theta1_12", "theta1_13", "theta1_14", "theta1_15", "theta1_16", "theta1_17", "theta1_18",
+    "theta1_19", "theta1_20", "theta1_21", "theta1_22", "theta1_23", "theta1_24", "theta1_25",
+    "p2",        "mu_dev2",   "phi_hat2",  "theta2_01", "theta2_02", "theta2_03", "theta2_04",
+    "theta2_05", "theta2_06", "theta2_07", "theta2_08", "theta2_09", "theta2_10", "theta2_11",
+    "theta2_12", "theta2_13", "theta2_14", "theta2_15", "theta2_16", "theta2_17", "theta2_18",
+    "theta2_19", "theta2_20", "theta2_21", "theta2_22", "theta2_23", "theta2_24", "theta2_25"};
+
+using detail::FtcChannelConstants;
+
+struct ChannelLaw {
+  double command{};  ///< F* (N or N m)
+  double s{};
+  double d_hat{};
+  double mu_hat{};
+  double fuzzy{};
+};
+
+// the grid of each channel: these centres on both inputs, exp(-(x - c)^2 / 0.25)
+constexpr std::size_t kAxisSets = 5;
+constexpr std::array<double, kAxisSets> kCentres{-1.0, -0.5, 0.0, 0.5, 1.0};
+constexpr double kWidthSq = 0.25;
+static_assert(kAxisSets * kAxisSets == AfppfFtc::kRules);
+
+/// theta^T S(X) of one channel into `fuzzy`, and theta_dot = gamma_f s S - sigma_f theta.
+void FtcFuzzyTerm(const std::optional<FiveRuleDiagonal>& axis, const FuzzyRuleBase& rules,
+                  const FtcChannelConstants& g, double s, const TransformedError& te,
+                  const double* theta, double* theta_dot, double& fuzzy) noexcept {
+  const std::array<double, 2> x_fuzzy{te.eta * g.inv_beta, te.eta_dot * g.inv_rate_scale};
+  const double rate_s = g.fuzzy_rate * s;  // gamma_f s, as the left-to-right product had it
+  // NaN, infinite or huge inputs take the direct grid, whose uniform vector does not factorise
+  const bool tame = std::abs(x_fuzzy[0]) <= 1e100 && std::abs(x_fuzzy[1]) <= 1e100;
+  if (axis && tame) {
+    // the normalised grid basis factorises: exp(-(a - c_i)^2/w - (b - c_j)^2/w) over the sum of
+    // all products is S_i(a) S_j(b), rule index 5 i + j (the last input varies fastest)
+    std::array<double, kAxisSets> first{};
+    std::array<double, kAxisSets> second{};
+    EvaluateBasisPair(*axis, &x_fuzzy[0], &x_fuzzy[1], first.data(), second.data());
+    for (std::size_t i = 0; i < kAxisSets; ++i) {
+      // theta^T S = sum_i S_i(a) (sum_j theta_5i+j S_j(b)): five short independent sums
+      // instead of one dependent chain of 25 additions
+      double row = 0.0;
+      for (std::size_t j = 0; j < kAxisSets; ++j) {
+        row += theta[kAxisSets * i + j] * second[j];
+        // the basis entry S_5i+j = S_i(a) S_j(b) is used right here, never stored
+        theta_dot[kAxisSets * i + j] =
+            rate_s * (first[i] * second[j]) - g.fuzzy_leakage * theta[kAxisSets * i + j];
+      }
+      fuzzy += first[i] * row;
+    }
+    return;
+  }
+  std::array<double, AfppfFtc::kRules> basis{};
+  EvaluateBasis(rules, x_fuzzy.data(), basis.data());
+  for (std::size_t j = 0; j < basis.size(); ++j) {
+    fuzzy += theta[j] * basis[j];
+    theta_dot[j] = rate_s * basis[j] - g.fuzzy_leakage * theta[j];
+  }
+}
+
+/// One channel. `load` is SF (heave) or -M_s (pitch), `v` the measured (unclamped) error
+/// rate. x points at the channel's kChannelStates values.
+ChannelLaw FtcChannel(const TransformedError& te, const FuzzyRuleBase& rules,
+                      const std::optional<FiveRuleDiagonal>& axis, const FtcChannelConstants& g,
+                      double v, double load, const double* x, double* x_dot) noexcept {
+  // 1. PPF backstepping core (Back-PPF, errata C; 1/zeta and delta_dot/delta come with te)
+  const double z_over_zeta = te.z * te.zeta_inverse;
+  const double alpha = te.e * te.rate - g.k1 * z_over_zeta;
+  const double s = te.e_dot - alpha;
+  const double alpha_dot = te.r - g.k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
+  // V = z^2/2 + c_s s^2/2 with c_s = (zeta_inf/omega_b)^2: the cross term is zeta z/c_s
+  const double a_ppf = alpha_dot - g.barrier_weight * te.zeta * te.z - g.k2 * s;
+
+  // 3. fuzzy term on inputs normalised by the envelope: eta/beta and eta_dot/omega_x
+  const double* theta = x + AfppfFtc::kTheta;
+  double* theta_dot = x_dot + AfppfFtc::kTheta;
+  double fuzzy = 0.0;
+  // With gamma_f = 0 (the chosen design) theta_dot = -sigma_f theta keeps theta at 0 from the
+  // zero start, and then theta^T S = 0 for every S: the basis is not needed. The full path
+  // gives the same up to the sign of a zero (and a NaN theta_dot, 0 s S, if s is not finite).
+  // One pass writes that theta_dot and ORs the weights' bits without their sign, 0 exactly when
+  // every weight is +-0 (a NaN is not): integer ORs, which vectorise, unlike 25 compares.
+  std::uint64_t magnitude_bits = 0;
+  for (int j = 0; j < AfppfFtc::kRules; ++j) {
+    theta_dot[j] = -g.fuzzy_leakage * theta[j];
+    magnitude_bits |= std::bit_cast<std::uint64_t>(theta[j]) << 1;
+  }
+  if (g.fuzzy_rate != 0.0 || magnitude_bits != 0) {
+    FtcFuzzyTerm(axis, rules, g, s, te, theta, theta_dot, fuzzy);  // overwrites theta_dot
+  }
+
+  // 2. disturbance observer: d_hat = p + L v, p_dot = -L (d_hat + a_cmd), so that
+  //    d_hat_dot = L (d - d_hat) with d = v_dot - a_cmd the lumped unknown acceleration
+  const bool observer = g.omega_o > 0.0;
+  const double d_hat = observer ? x[AfppfFtc::kP] + g.omega_o * v : 0.0;
+
+  // command: a_cmd = a_ppf - d_hat - f_hat, F_des = l + J a_cmd, F* = (F_des - phi_hat)/mu_hat
+  const double a_cmd = a_ppf - d_hat - fuzzy;
+  const double f_des = load + g.inertia * a_cmd;
+  // the state holds mu_hat - 1 (0 at rest, so that every controller starts from a zero state)
+  const double mu_hat = std::clamp(1.0 + x[AfppfFtc::kMuDev], g.mu_min, 1.0);
+  const double phi_hat = x[AfppfFtc::kPhiHat];
+  const double command = (f_des - phi_hat) / mu_hat;
+  x_dot[AfppfFtc::kP] = observer ? -g.omega_o * (d_hat + a_cmd) : 0.0;
+
+  // 4. effectiveness (projection onto [mu_min, 1]) and bias
+  double mu_rate = g.mu_rate * s * command * g.inv_inertia;
+  const double mu_state = 1.0 + x[AfppfFtc::kMuDev];
+  if ((mu_state <= g.mu_min && mu_rate < 0.0) || (mu_state >= 1.0 && mu_rate > 0.0)) {
+    mu_rate = 0.0;
+  }
+  x_dot[AfppfFtc::kMuDev] = mu_rate;
+  x_dot[AfppfFtc::kPhiHat] = g.bias_rate * s * g.inv_inertia;
+
+  return {.command = command, .s = s, .d_hat = d_hat, .mu_hat = mu_hat, .fuzzy = fuzzy};
+}
+
+/// 1/c_s = (omega_b/zeta_inf)^2, zeta_inf = 1/(beta delta_inf) the slope of z at e = 0 for
+/// t -> inf (beta: the mean of the two bounds)
+double BarrierWeight(const PerformanceEnvelope& env, double omega_b) {
+  const double zeta_inf = 1.0 / (0.5 * (env.beta_lower + env.beta_upper) * env.delta.delta_inf);
+  return (omega_b / zeta_inf) * (omega_b / zeta_inf);
+}
+
+FtcChannelConstants MakeChannel(const PerformanceEnvelope& env, double omega_b, double fuzzy_rate,
+                                double mu_rate, double bias_rate, double inertia,
+                                const AfppfFtcGains& gains) {
+  return {.k1 = gains.k1_per_s,
+          .k2 = gains.k2_per_s,
+          .barrier_weight = BarrierWeight(env, omega_b),
+          .omega_o = gains.observer_bandwidth_per_s,
+          .fuzzy_rate = fuzzy_rate,
+          .fuzzy_leakage = gains.fuzzy_leakage_per_s,
+          .mu_rate = mu_rate,
+          .bias_rate = bias_rate,
+          .mu_min = gains.mu_min,
+          .inv_beta = 1.0 / (0.5 * (env.beta_lower + env.beta_upper)),
+          .inv_rate_scale = 1.0 / gains.fuzzy_rate_scale_per_s,
+          .inertia = inertia,
+          .inv_inertia = 1.0 / inertia};
+}
+
+std::optional<FiveRuleDiagonal> MakeFiveRule(const FuzzyRuleBase& axis) {
+  const std::optional<DiagonalRuleBase> diagonal = MakeDiagonalRuleBase(axis);
+  return diagonal ? MakeFiveRuleDiagonal(*diagonal) : std::nullopt;
+}
+
+FuzzyRuleBase FtcRuleBase() {
+  return GridRuleBase(2, kCentres.data(), static_cast<int>(kCentres.size()), kWidthSq);
+}
+
+}  // namespace
+
+void Validate(const AfppfFtcGains& gains) {
+  RequirePositive(gains.k1_per_s, "k1_per_s");
+  RequirePositive(gains.k2_per_s, "k2_per_s");
+  RequirePositive(gains.barrier_rate_heave_per_s, "barrier_rate_heave_per_s");
+  RequirePositive(gains.barrier_rate_pitch_per_s, "barrier_rate_pitch_per_s");
+  RequireNonNegative(gains.observer_bandwidth_per_s, "observer_bandwidth_per_s");
+  if (gains.observer_bandwidth_per_s > 500.0) {
+    throw ValidationError("observer_bandwidth_per_s",
+                          detail::ValueText(gains.observer_bandwidth_per_s),
+                          "must be <= 500 (the observer pole is at -omega_o)");
+  }
+  RequireNonNegative(gains.fuzzy_rate_heave_per_s2, "fuzzy_rate_heave_per_s2");
+  RequireNonNegative(gains.fuzzy_rate_pitch_per_s2, "fuzzy_rate_pitch_per_s2");
+  RequireNonNegative(gains.fuzzy_leakage_per_s, "fuzzy_leakage_per_s");
+  RequirePositive(gains.fuzzy_rate_scale_per_s, "fuzzy_rate_scale_per_s");
+  RequireNonNegative(gains.mu_rate_heave, "mu_rate_heave");
+  RequireNonNegative(gains.mu_rate_pitch, "mu_rate_pitch");
+  RequireNonNegative(gains.bias_rate_heave, "bias_rate_heave");
+  RequireNonNegative(gains.bias_rate_pitch, "bias_rate_pitch");
+  if (!(gains.mu_min > 0.0 && gains.mu_min <= 1.0)) {
+    throw ValidationError("mu_min", detail::ValueText(gains.mu_min), "must be in (0, 1]");
+  }
+  Validate(gains.heave, "heave");
+  Validate(gains.pitch, "pitch");
+}
+
+AfppfFtc::AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal)
+    : gains_(gains),
+      nominal_(nominal),
+      rules_(FtcRuleBase()),
+      axis_(MakeFiveRule(
+          GridRuleBase(1, kCentres.data(), static_cast<int>(kCentres.size()), kWidthSq))) {
+  Validate(gains_);
+  Validate(nominal_);
+  heave_ =
+      MakeChannel(gains_.heave, gains_.barrier_rate_heave_per_s, gains_.fuzzy_rate_heave_per_s2,
+                  gains_.mu_rate_heave, gains_.bias_rate_heave, nominal_.sprung_mass_kg, gains_);
+  pitch_ = MakeChannel(gains_.pitch, gains_.barrier_rate_pitch_per_s,
+                       gains_.fuzzy_rate_pitch_per_s2, gains_.mu_rate_pitch, gains_.bias_rate_pitch,
+                       nominal_.pitch_inertia_kg_m2, gains_);
+}
+
+AfppfFtc::State AfppfFtc::InitialState() const noexcept { return {}; }
+
+ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s, State& s_dot) const noexcept {
+  // both envelopes at once (one exponential when they decay at the same rate), both
+  // transforms in lockstep
+  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, y.x[kZs],
+                                                  y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
+  const TransformedError& heave = te.first;
+  const TransformedError& pitch = te.second;
+  const BodyLoads loads = detail::SuspensionBodyLoadsOf(nominal_, y.x);
+
+  const ChannelLaw law1 =
+      FtcChannel(heave, rules_, axis_, heave_, y.x[kZsDot], loads.heave_N, s.data(), s_dot.data());
+  const ChannelLaw law2 = FtcChannel(pitch, rules_, axis_, pitch_, y.x[kPitchDot], -loads.pitch_Nm,
+                                     s.data() + kChannelStates, s_dot.data() + kChannelStates);
+
+  ControlOutput out;
+  out.command.heave_N = law1.command;
+  out.command.pitch_Nm = law2.command;
+  out.signals = {heave.z,    pitch.z,     law1.s,      law2.s,     law1.d_hat,
+                 law2.d_hat, law1.mu_hat, law2.mu_hat, law1.fuzzy, law2.fuzzy};
+  out.clamped_heave = heave.clamped;
+  out.clamped_pitch = pitch.clamped;
+  return out;
+}
+
+std::span<const std::string_view> AfppfFtc::SignalNames() const noexcept { return kSignalNames; }
+
+std::span<const std::string_view> AfppfFtc::StateNames() const noexcept { return kStateNames; }
+
+}  // namespace suspsim

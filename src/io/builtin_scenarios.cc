@@ -1,0 +1,83 @@
+#include "suspsim/io/builtin_scenarios.h"
+
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "suspsim/base/units.h"
+#include "suspsim/io/scenario_io.h"
+
+namespace suspsim {
+namespace {
+
+/// docs/paper_scenario.md, value by value.
+Scenario MakePaperScenario() {
+  Scenario s;
+  s.name = "paper";
+  s.description =
+      "Seed paper, section 4: sine road 0.2 m at 2 Hz, rear in anti-phase, 150 kg of "
+      "passengers, +10 % springs, -10 % dampers, fault mu = 0.6 and bias 300 N / 100 N m "
+      "on F_v / F_psi for 5 s <= t < 10 s";
+  s.nominal = HalfCarParams{};  // Table 1
+  s.truth = s.nominal;
+  s.truth.sprung_mass_kg = 1350.0;         // + 150 kg passengers (assumed)
+  s.truth.pitch_inertia_kg_m2 = 675.0;     // + 12.5 % like the mass (assumed)
+  s.truth.spring_front_N_per_m = 16500.0;  // + 10 % (assumed)
+  s.truth.spring_rear_N_per_m = 16500.0;
+  s.truth.damper_front_Ns_per_m = 1350.0;  // - 10 % (assumed)
+  s.truth.damper_rear_Ns_per_m = 1350.0;
+  s.arms = MomentArms::kConstant;
+  s.road = SineRoad{0.2, 2.0, kPi};
+  s.faults.heave = {FaultWindow{5.0, 10.0, 0.6, 300.0}};
+  s.faults.pitch = {FaultWindow{5.0, 10.0, 0.6, 100.0}};
+  s.controller.kind = ControllerKind::kAfppf;
+  s.simulation = SimulationConfig{};  // Dormand-Prince rtol 1e-9, atol 1e-12, 1 ms max step
+  s.heave_envelope = PerformanceEnvelope{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};
+  s.pitch_envelope = PerformanceEnvelope{{kPi / 10.0, kPi / 100.0, 1.2}, 0.98, 0.98, 0.999};
+  s.controller.backstepping_ppf.heave = s.heave_envelope;
+  s.controller.backstepping_ppf.pitch = s.pitch_envelope;
+  s.controller.afppf.heave = s.heave_envelope;
+  s.controller.afppf.pitch = s.pitch_envelope;
+  s.metric_windows = {
+      {"0-15s", 0.0, 15.0}, {"2-15s", 2.0, 15.0}, {"5-10s", 5.0, 10.0}, {"5.5-10s", 5.5, 10.0}};
+  // Provenance: the paper's own value unless docs/paper_scenario.md marks it assumed (ideal
+  // actuators and sensors are the paper's). Solver settings, metric windows, the noise seed,
+  // the eta clamp and the gains of controllers the paper does not have carry no tag.
+  const auto is_paper_controller = [](const std::string& key) {
+    return key.starts_with("controller.backstepping.") || key.starts_with("controller.back_ppf.") ||
+           key.starts_with("controller.afppf.");
+  };
+  for (const std::string& key : ScenarioNumericKeys(s)) {
+    if (key.starts_with("simulation.") || key.starts_with("metrics.") || key == "sensors.seed" ||
+        key.ends_with(".eta_clamp_fraction") ||
+        (key.starts_with("controller.") && !is_paper_controller(key))) {
+      continue;
+    }
+    s.provenance[key] = key.starts_with("initial_state.") ? "assumed" : "paper";
+  }
+  for (const char* key :
+       {"plant.nominal.stroke_limit_m", "plant.truth.stroke_limit_m", "plant.truth.sprung_mass_kg",
+        "plant.truth.pitch_inertia_kg_m2", "plant.truth.spring_front_N_per_m",
+        "plant.truth.spring_rear_N_per_m", "plant.truth.damper_front_Ns_per_m",
+        "plant.truth.damper_rear_Ns_per_m", "faults.heave[0].bias", "faults.pitch[0].bias",
+        "simulation.duration_s", "controller.afppf.heave.beta_lower",
+        "controller.afppf.heave.beta_upper", "controller.afppf.pitch.beta_lower",
+        "controller.afppf.pitch.beta_upper"}) {
+    s.provenance[key] = "assumed";
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string_view> BuiltinScenarioNames() { return {"paper"}; }
+
+Scenario BuiltinScenario(std::string_view name) {
+  if (name == "paper") return MakePaperScenario();
+  throw std::invalid_argument(fmt::format("unknown built-in scenario '{}': allowed are {}", name,
+                                          fmt::join(BuiltinScenarioNames(), ", ")));
+}
+
+}  // namespace suspsim

@@ -1,0 +1,121 @@
+#include "suspsim/io/output.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <unistd.h>
+#include <nlohmann/json.hpp>
+
+namespace suspsim {
+
+std::vector<std::string> TrajectoryColumns() {
+  std::vector<std::string> names;
+  HalfCarColumns({}, {}).VisitFixed(
+      Sample{}, [&](std::string_view name, double) { names.emplace_back(name); });
+  if (names.size() != kNumTrajectoryColumns) {
+    throw std::logic_error("TrajectoryColumns: kNumTrajectoryColumns is out of date");
+  }
+  return names;
+}
+
+std::array<double, kNumTrajectoryColumns> TrajectoryRow(const Sample& s,
+                                                        const PerformanceEnvelope& heave,
+                                                        const PerformanceEnvelope& pitch) {
+  std::array<double, kNumTrajectoryColumns> row{};
+  std::size_t i = 0;
+  HalfCarColumns(heave, pitch).VisitFixed(s, [&](std::string_view, double value) {
+    if (i < row.size()) row[i] = value;
+    ++i;
+  });
+  return row;
+}
+
+std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelope& heave,
+                          const PerformanceEnvelope& pitch) {
+  HalfCarColumns columns(heave, pitch);
+  columns.SetSignalNames(trajectory.signal_names);
+  std::string out;
+  const auto row = [&](const Sample& s, bool header) {
+    bool first = true;
+    columns.Visit(s, [&](std::string_view name, double value) {
+      if (!first) out.push_back(',');
+      if (header) {
+        out.append(name);
+      } else {
+        detail::AppendCsvNumber(out, value);
+      }
+      first = false;
+    });
+    out.push_back('\n');
+  };
+  row(Sample{}, true);
+  for (const Sample& s : trajectory.samples) row(s, false);
+  return out;
+}
+
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::filesystem::path& path,
+                                         const PerformanceEnvelope& heave,
+                                         const PerformanceEnvelope& pitch)
+    : writer_(path, HalfCarColumns(heave, pitch)) {}
+
+RunReport MakeRunReport(const SimulationResult& result, const std::vector<TimeWindow>& windows,
+                        const PerformanceEnvelope& heave, const PerformanceEnvelope& pitch) {
+  RunReport r;
+  r.status = result.status;
+  r.windows = ComputeAllWindowMetrics(result.trajectory, windows);  // comfort filters run once
+  r.envelope_exits = FindEnvelopeExits(result.trajectory, heave, pitch);
+  return r;
+}
+
+std::vector<std::pair<std::string_view, double>> MetricFields(const WindowMetrics& m) {
+  std::vector<std::pair<std::string_view, double>> fields;
+  VisitMetricFields(m,
+                    [&](std::string_view name, double value) { fields.emplace_back(name, value); });
+  return fields;
+}
+
+std::string RunSummaryJson(const RunReport& r) {
+  nlohmann::ordered_json j;
+  j["scenario"] = r.scenario;
+  j["controller"] = r.controller;
+  j["fault"] = r.fault_enabled;
+  j["status"] = {{"reason", std::string(TerminationName(r.status.reason))},
+                 {"ok", r.status.ok()},
+                 {"t_s", r.status.t_s},
+                 {"message", r.status.message},
+                 {"steps", r.status.steps},
+                 {"rhs_evaluations", r.status.rhs_evaluations}};
+  j["wall_time_s"] = r.wall_time_s;
+  auto& windows = j["metrics"];
+  windows = nlohmann::ordered_json::array();
+  for (const WindowMetrics& m : r.windows) {
+    nlohmann::ordered_json w;
+    w["window"] = m.window.name;
+    w["start_s"] = m.window.start_s;
+    w["end_s"] = m.window.end_s;
+    w["num_samples"] = m.num_samples;
+    for (const auto& [name, value] : MetricFields(m)) w[std::string(name)] = value;
+    windows.push_back(w);
+  }
+  auto& exits = j["envelope_exits"];
+  exits = nlohmann::ordered_json::array();
+  for (const EnvelopeEpisode& e : r.envelope_exits) {
+    exits.push_back({{"channel", e.channel},
+                     {"start_s", e.start_s},
+                     {"end_s", e.end_s},
+                     {"worst_excess", e.worst_excess},
+                     {"worst_ratio", e.worst_ratio}});
+  }
+  if (!r.provenance.empty()) {
+    auto& prov = j["provenance"];
+    prov = nlohmann::ordered_json::object();
+    for (const auto& [key, source] : r.provenance) prov[key] = source;
+  }
+  if (!r.scenario_toml.empty()) j["scenario_toml"] = r.scenario_toml;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace suspsim

@@ -1,0 +1,49 @@
+#include "suspsim/io/run_case.h"
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/simulation/metrics.h"
+
+namespace suspsim {
+
+CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // inputs first (errors of the scenario), then the outputs (errors of the file system)
+  Validate(scenario);
+  const AnyController controller = MakeController(scenario.controller, scenario.nominal);
+  const Plant plant = BuildPlant(scenario);
+
+  WindowMetricsSink metrics(scenario.metric_windows);
+  EnvelopeExitSink exits(scenario.heave_envelope, scenario.pitch_envelope);
+  std::vector<SampleSink*> sinks{&metrics, &exits};
+  std::optional<TrajectoryCsvWriter> csv;
+  if (!options.trajectory_csv.empty()) {
+    csv.emplace(options.trajectory_csv, scenario.heave_envelope, scenario.pitch_envelope);
+    sinks.push_back(&*csv);
+  }
+  CaseRun result;
+  TrajectoryRecorder recorder(result.trajectory);
+  if (options.keep_trajectory) sinks.push_back(&recorder);
+  SampleFanout fanout(std::move(sinks));
+
+  result.status = Simulate(plant, controller, scenario.simulation, scenario.initial_state, fanout);
+  if (csv) csv->Commit();
+
+  RunReport& r = result.report;
+  r.status = result.status;
+  r.windows = metrics.Finish();
+  r.envelope_exits = exits.Finish();
+  r.scenario = scenario.name;
+  r.controller = std::string(ControllerName(scenario.controller.kind));
+  r.fault_enabled = !scenario.faults.empty();
+  r.provenance = scenario.provenance;
+  if (options.embed_scenario_toml) r.scenario_toml = SaveScenarioToString(scenario);
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace suspsim

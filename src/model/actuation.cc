@@ -1,0 +1,86 @@
+#include "suspsim/model/actuation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "suspsim/base/units.h"
+#include "suspsim/base/validation_error.h"
+
+namespace suspsim {
+namespace {
+
+// Keys under the owner "actuators" or "sensors": their tables in a scenario file.
+void RequireNonNegative(double v, const char* owner, std::string key) {
+  if (!std::isfinite(v) || v < 0.0) {
+    throw ValidationError({.key = std::move(key),
+                           .value = fmt::format("{}", v),
+                           .problem = "must be finite and >= 0 (0: off)",
+                           .owner = owner});
+  }
+}
+
+}  // namespace
+
+void Validate(const ActuatorConfig& a) {
+  RequireNonNegative(a.bandwidth_Hz, "actuators", "bandwidth_Hz");
+  RequireNonNegative(a.max_force_N, "actuators", "max_force_N");
+  RequireNonNegative(a.max_rate_N_per_s, "actuators", "max_rate_N_per_s");
+  if (a.max_rate_N_per_s > 0.0 && !a.has_lag()) {
+    throw ValidationError({.key = "max_rate_N_per_s",
+                           .value = fmt::format("{}", a.max_rate_N_per_s),
+                           .problem = "a rate limit acts on the actuator lag state; set "
+                                      "actuators.bandwidth_Hz > 0",
+                           .owner = "actuators"});
+  }
+}
+
+double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force_N) noexcept {
+  const double rate = (command_N - force_N) * 2.0 * kPi * a.bandwidth_Hz;
+  if (a.max_rate_N_per_s <= 0.0) return rate;
+  return std::clamp(rate, -a.max_rate_N_per_s, a.max_rate_N_per_s);
+}
+
+bool SensorConfig::has_noise() const noexcept {
+  return std::any_of(noise_std.begin(), noise_std.end(), [](double s) { return s > 0.0; });
+}
+
+void Validate(const SensorConfig& s) {
+  for (std::size_t i = 0; i < s.noise_std.size(); ++i) {
+    if (!std::isfinite(s.noise_std[i]) || s.noise_std[i] < 0.0) {
+      // named by the state, as the scenario file and the trajectory's columns name it
+      throw ValidationError({.key = fmt::format("noise_std.{}", kStateKeys[i]),
+                             .value = fmt::format("{}", s.noise_std[i]),
+                             .problem = "must be finite and >= 0",
+                             .owner = "sensors"});
+    }
+  }
+  RequireNonNegative(s.delay_s, "sensors", "delay_s");
+}
+
+SensorNoise::SensorNoise(const SensorConfig& sensors)
+    : std_(sensors.noise_std), engine_(sensors.seed) {}
+
+double SensorNoise::StandardNormal() noexcept {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  // Box-Muller on two uniforms in (0, 1], each from the top 53 bits of the engine.
+  const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
+  const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
+  const double radius = std::sqrt(-2.0 * std::log(u1));
+  spare_ = radius * std::sin(2.0 * kPi * u2);
+  has_spare_ = true;
+  return radius * std::cos(2.0 * kPi * u2);
+}
+
+void SensorNoise::Corrupt(HalfCarState& x) noexcept {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (std_[i] > 0.0) x[i] += std_[i] * StandardNormal();
+  }
+}
+
+}  // namespace suspsim

@@ -1,0 +1,717 @@
+/// @file road.cc
+/// Road profiles: evaluation (pure, O(1), allocation-free), ISO 8608 synthesis, measured-road
+/// loading and the natural cubic spline shared by both.
+
+#include "suspsim/model/road.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "suspsim/base/units.h"
+#include "suspsim/base/validation_error.h"
+#include "suspsim/model/detail/fast_sincos.h"
+
+namespace suspsim {
+namespace {
+
+constexpr double kTwoPi = 2.0 * kPi;
+constexpr double kIsoN0_cycle_per_m = 0.1;
+constexpr double kMaxSamples = 1e8;
+// A measured road is resampled only to even out its spacing, so a grid far finer than its rows
+// is no information and only memory: 1e7 points (500 km at 5 cm, 240 MB with the spline) is
+// the ceiling. Found by fuzz_road: a 3-row file spanning 1310 km asked for 2.6e7 points and
+// ran into the fuzzer's timeout (tests/fuzz_regressions/road/).
+constexpr double kMaxResampledPoints = 1e7;
+constexpr int kMaxComponents = 1'000'000;
+// components x samples of one ISO 8608 synthesis: 1e10 is about 10 s (the default spec: 1.6e7)
+constexpr double kMaxSynthesisTerms = 1e10;
+
+// ---- evaluation --------------------------------------------------------------------------
+
+/// sin and cos of the rear phase, a constant of the road that every Runge-Kutta stage needs:
+/// the last phase is remembered per thread (the same libm values, without the two calls).
+detail::SinCosValue PhaseSinCos(double phase_rad) noexcept {
+  thread_local double cached_phase_rad = std::numeric_limits<double>::quiet_NaN();
+  thread_local detail::SinCosValue cached{};
+  if (!(phase_rad == cached_phase_rad)) {
+    cached = {std::sin(phase_rad), std::cos(phase_rad)};
+    cached_phase_rad = phase_rad;
+  }
+  return cached;
+}
+
+/// The sine road given sin and cos of its rear phase.
+[[gnu::always_inline]] inline RoadInput EvaluateSine(const SineRoad& road,
+                                                     detail::SinCosValue phase,
+                                                     double t_s) noexcept {
+  // Reduce the phase to one period before the trigonometry, so that long runs keep full
+  // accuracy; the reduced phase in cycles goes to the quadrant-reducing kernel (fast_sincos.h).
+  const double cycles = road.frequency_Hz * t_s;
+  const detail::SinCosValue front = detail::SinCosCycles(cycles - detail::RoundToInteger(cycles));
+  const double s = front.sin;
+  const double c = front.cos;
+  const double sp = phase.sin;
+  const double cp = phase.cos;
+  const double a = road.amplitude_m;
+  const double a_omega = a * kTwoPi * road.frequency_Hz;
+  RoadInput out;
+  out.z_front_m = a * s;
+  out.zdot_front_m_per_s = a_omega * c;
+  // sin(theta + phase) and its derivative by the angle-sum formulas.
+  out.z_rear_m = a * (s * cp + c * sp);
+  out.zdot_rear_m_per_s = a_omega * (c * cp - s * sp);
+  return out;
+}
+
+/// The bump's constants: duration L/V (s), angular rate 2 pi/duration (rad/s), rear delay wb/V (s).
+struct BumpTiming {
+  double duration_s{};
+  double omega_rad_per_s{};
+  double delay_s{};
+};
+BumpTiming TimingOf(const BumpRoad& road) noexcept {
+  const double duration_s = road.length_m / road.speed_m_per_s;
+  return {duration_s, kTwoPi / duration_s, road.wheelbase_m / road.speed_m_per_s};
+}
+
+// Height and velocity of the cosine bump at time tau after the wheel reaches it.
+void EvaluateBumpAt(const BumpRoad& road, const BumpTiming& timing, double tau_s, double* z_m,
+                    double* zdot_m_per_s) {
+  if (tau_s >= 0.0 && tau_s <= timing.duration_s) {
+    const double angle = timing.omega_rad_per_s * tau_s;
+    *z_m = 0.5 * road.height_m * (1.0 - std::cos(angle));
+    *zdot_m_per_s = 0.5 * road.height_m * timing.omega_rad_per_s * std::sin(angle);
+  } else {
+    *z_m = 0.0;
+    *zdot_m_per_s = 0.0;
+  }
+}
+
+RoadInput EvaluateBump(const BumpRoad& road, const BumpTiming& timing, double t_s) noexcept {
+  RoadInput out;
+  const double tau_front_s = t_s - road.start_s;
+  EvaluateBumpAt(road, timing, tau_front_s, &out.z_front_m, &out.zdot_front_m_per_s);
+  EvaluateBumpAt(road, timing, tau_front_s - timing.delay_s, &out.z_rear_m, &out.zdot_rear_m_per_s);
+  return out;
+}
+
+RoadInput EvaluateSampled(const SampledRoad& road, double t_s) noexcept {
+  const double x_front_m = road.speed_m_per_s * t_s;
+  const ProfileSample front = EvaluateProfile(road, x_front_m);
+  const ProfileSample rear = EvaluateProfile(road, x_front_m - road.wheelbase_m);
+  RoadInput out;
+  out.z_front_m = front.height_m;
+  out.z_rear_m = rear.height_m;
+  out.zdot_front_m_per_s = road.speed_m_per_s * front.slope_m_per_m;
+  out.zdot_rear_m_per_s = road.speed_m_per_s * rear.slope_m_per_m;
+  return out;
+}
+
+// ---- validation helpers -------------------------------------------------------------------
+
+// The owner is the type (or the function) the field belongs to, which a scenario replaces by
+// the road's table.
+[[noreturn]] void ThrowField(std::string_view owner, std::string_view field, double value,
+                             std::string_view allowed) {
+  throw ValidationError({.key = std::string(field),
+                         .value = fmt::format("{}", value),
+                         .problem = fmt::format("is invalid; allowed: {}", allowed),
+                         .form = ValidationError::Form::kClause,
+                         .owner = std::string(owner)});
+}
+
+void RequireFinite(std::string_view owner, std::string_view field, double value) {
+  if (!std::isfinite(value)) ThrowField(owner, field, value, "finite");
+}
+void RequirePositive(std::string_view owner, std::string_view field, double value) {
+  if (!(std::isfinite(value) && value > 0.0)) ThrowField(owner, field, value, "finite and > 0");
+}
+void RequireNonNegative(std::string_view owner, std::string_view field, double value) {
+  if (!(std::isfinite(value) && value >= 0.0)) {
+    ThrowField(owner, field, value, "finite and >= 0");
+  }
+}
+
+void ValidateSampled(const SampledRoad& road) {
+  constexpr std::string_view kOwner = "SampledRoad";
+  if (road.height_m.size() < 2) {
+    throw ValidationError(
+        {.key = "height_m",
+         .problem = fmt::format("has {} samples; allowed: at least 2", road.height_m.size()),
+         .form = ValidationError::Form::kClause,
+         .owner = std::string(kOwner)});
+  }
+  RequireFinite(kOwner, "start_m", road.start_m);
+  RequirePositive(kOwner, "spacing_m", road.spacing_m);
+  RequireNonNegative(kOwner, "speed_m_per_s", road.speed_m_per_s);
+  RequireNonNegative(kOwner, "wheelbase_m", road.wheelbase_m);
+  for (std::size_t k = 0; k < road.height_m.size(); ++k) {
+    if (!std::isfinite(road.height_m[k])) {
+      ThrowField(kOwner, fmt::format("height_m[{}]", k), road.height_m[k], "finite");
+    }
+  }
+  if (road.second_derivative_per_m.size() != road.height_m.size()) {
+    throw ValidationError(
+        {.key = "second_derivative_per_m",
+         .problem = fmt::format("has {} entries for {} samples; call PrepareSpline",
+                                road.second_derivative_per_m.size(), road.height_m.size()),
+         .form = ValidationError::Form::kClause,
+         .owner = std::string(kOwner)});
+  }
+}
+
+void AddIfInside(double t_s, double t_end_s, std::vector<double>* times) {
+  if (std::isfinite(t_s) && t_s > 0.0 && t_s < t_end_s) times->push_back(t_s);
+}
+
+// ---- CSV parsing --------------------------------------------------------------------------
+
+std::string_view Trim(std::string_view s) {
+  constexpr std::string_view kSpace = " \t\r\n\v\f";
+  const std::size_t first = s.find_first_not_of(kSpace);
+  if (first == std::string_view::npos) return {};
+  const std::size_t last = s.find_last_not_of(kSpace);
+  return s.substr(first, last - first + 1);
+}
+
+// Parses the whole of `field` as a double (from_chars: locale-independent, no leading '+').
+bool ParseDouble(std::string_view field, double* value) {
+  if (!field.empty() && field.front() == '+') field.remove_prefix(1);
+  if (field.empty()) return false;
+  const char* end = field.data() + field.size();
+  const auto [ptr, ec] = std::from_chars(field.data(), end, *value);
+  return ec == std::errc() && ptr == end;
+}
+
+[[noreturn]] void ThrowAtLine(const std::string& file, std::size_t line, std::string_view what) {
+  throw std::runtime_error(fmt::format("{}:{}: {}", file, line, what));
+}
+
+struct CsvRow {
+  double distance_m;
+  double height_m;
+  std::size_t line;
+};
+
+}  // namespace
+
+// ---- public API ---------------------------------------------------------------------------
+
+ProfileSample EvaluateProfile(const SampledRoad& road, double x_m) noexcept {
+  const std::size_t n = road.height_m.size();
+  if (n == 0) return {};
+  const double* y = road.height_m.data();
+  if (n == 1) return {y[0], 0.0};
+  const double h = road.spacing_m;
+  const double u = (x_m - road.start_m) / h;
+  // Outside [start, end) (and for NaN) hold the end value with zero slope. Right-continuous
+  // in x, like the time-forward integration that uses it: the slope at x = start is the
+  // spline's, at x = end it is zero.
+  if (!(u >= 0.0)) return {y[0], 0.0};
+  const double last_interval = static_cast<double>(n - 1);
+  if (!(u < last_interval)) return {y[n - 1], 0.0};
+
+  std::size_t k = static_cast<std::size_t>(u);  // u in [0, n - 1), so k <= n - 2
+  if (k > n - 2) k = n - 2;
+  const double t = u - static_cast<double>(k);  // in [0, 1]
+  const double s = 1.0 - t;
+  const double y0 = y[k];
+  const double y1 = y[k + 1];
+  double height_m = s * y0 + t * y1;
+  double slope = (y1 - y0) / h;
+  if (road.second_derivative_per_m.size() == n) {
+    // S(x) = s y0 + t y1 + h^2/6 [(s^3 - s) M0 + (t^3 - t) M1]
+    // S'(x) = (y1 - y0)/h + h/6 [-(3 s^2 - 1) M0 + (3 t^2 - 1) M1]
+    const double m0 = road.second_derivative_per_m[k];
+    const double m1 = road.second_derivative_per_m[k + 1];
+    height_m += h * h / 6.0 * ((s * s * s - s) * m0 + (t * t * t - t) * m1);
+    slope += h / 6.0 * ((3.0 * t * t - 1.0) * m1 - (3.0 * s * s - 1.0) * m0);
+  }
+  return {height_m, slope};
+}
+
+RoadInput EvaluateRoad(const RoadProfile& road, double t_s) noexcept {
+  // get_if rather than std::visit: no bad_variant_access path in a noexcept function.
+  if (const auto* sine = std::get_if<SineRoad>(&road)) {
+    return EvaluateSine(*sine, PhaseSinCos(sine->rear_phase_rad), t_s);
+  }
+  if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    return EvaluateBump(*bump, TimingOf(*bump), t_s);
+  }
+  if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
+    return EvaluateSampled(*sampled, t_s);
+  }
+  return {};  // FlatRoad
+}
+
+PreparedRoad::PreparedRoad(const RoadProfile& road) noexcept : road_(&road) {
+  if (const auto* sine = std::get_if<SineRoad>(&road)) {
+    kind_ = Kind::kSine;
+    const detail::SinCosValue phase = PhaseSinCos(sine->rear_phase_rad);
+    phase_sin_ = phase.sin;
+    phase_cos_ = phase.cos;
+  } else if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    kind_ = Kind::kBump;
+    const BumpTiming timing = TimingOf(*bump);
+    bump_duration_s_ = timing.duration_s;
+    bump_rate_rad_per_s_ = timing.omega_rad_per_s;
+    bump_delay_s_ = timing.delay_s;
+  } else if (std::holds_alternative<SampledRoad>(road)) {
+    kind_ = Kind::kSampled;
+  }
+}
+
+RoadInput PreparedRoad::Evaluate(double t_s) const noexcept {
+  switch (kind_) {
+    case Kind::kSine:
+      return EvaluateSine(*std::get_if<SineRoad>(road_), {phase_sin_, phase_cos_}, t_s);
+    case Kind::kBump:
+      return EvaluateBump(*std::get_if<BumpRoad>(road_),
+                          {bump_duration_s_, bump_rate_rad_per_s_, bump_delay_s_}, t_s);
+    case Kind::kSampled: return EvaluateSampled(*std::get_if<SampledRoad>(road_), t_s);
+    case Kind::kFlat: break;
+  }
+  return {};
+}
+
+std::vector<double> RoadBreakpoints(const RoadProfile& road, double t_end_s) {
+  std::vector<double> times;
+  if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    const double duration_s = bump->length_m / bump->speed_m_per_s;
+    const double rear_start_s = bump->start_s + bump->wheelbase_m / bump->speed_m_per_s;
+    AddIfInside(bump->start_s, t_end_s, &times);
+    AddIfInside(bump->start_s + duration_s, t_end_s, &times);
+    AddIfInside(rear_start_s, t_end_s, &times);
+    AddIfInside(rear_start_s + duration_s, t_end_s, &times);
+  } else if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
+    const double v = sampled->speed_m_per_s;
+    if (sampled->height_m.size() >= 2 && v > 0.0) {
+      const double start_m = sampled->start_m;
+      const double end_m =
+          start_m + static_cast<double>(sampled->height_m.size() - 1) * sampled->spacing_m;
+      AddIfInside(start_m / v, t_end_s, &times);
+      AddIfInside(end_m / v, t_end_s, &times);
+      AddIfInside((start_m + sampled->wheelbase_m) / v, t_end_s, &times);
+      AddIfInside((end_m + sampled->wheelbase_m) / v, t_end_s, &times);
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  return times;
+}
+
+void Validate(const RoadProfile& road) {
+  if (const auto* sine = std::get_if<SineRoad>(&road)) {
+    RequireFinite("SineRoad", "amplitude_m", sine->amplitude_m);
+    RequireNonNegative("SineRoad", "frequency_Hz", sine->frequency_Hz);
+    RequireFinite("SineRoad", "rear_phase_rad", sine->rear_phase_rad);
+  } else if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    RequireFinite("BumpRoad", "height_m", bump->height_m);
+    RequirePositive("BumpRoad", "length_m", bump->length_m);
+    RequirePositive("BumpRoad", "speed_m_per_s", bump->speed_m_per_s);
+    RequireFinite("BumpRoad", "start_s", bump->start_s);
+    RequireNonNegative("BumpRoad", "wheelbase_m", bump->wheelbase_m);
+  } else if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
+    ValidateSampled(*sampled);
+  }
+}
+
+namespace {
+
+constexpr std::string_view kIso8608ClassesAllowed = "one of A, B, C, D, E, F, G, H (either case)";
+
+/// 'A' to 'H' for a class in either case, 0 for anything else.
+char UpperIso8608Class(char road_class) {
+  const char upper = (road_class >= 'a' && road_class <= 'h')
+                         ? static_cast<char>(road_class - 'a' + 'A')
+                         : road_class;
+  return (upper >= 'A' && upper <= 'H') ? upper : '\0';
+}
+
+std::string Iso8608ClassText(char road_class) {
+  const bool printable = road_class >= 0x20 && road_class < 0x7f;
+  return printable ? fmt::format("'{}'", road_class)
+                   : fmt::format("code {}", static_cast<int>(road_class));
+}
+
+}  // namespace
+
+double Iso8608ClassCentre_m3(char road_class) {
+  static constexpr double kCentres_m3[] = {16e-6,   64e-6,    256e-6,   1024e-6,
+                                           4096e-6, 16384e-6, 65536e-6, 262144e-6};
+  const char upper = UpperIso8608Class(road_class);
+  if (upper == '\0') {
+    throw std::invalid_argument(fmt::format("ISO 8608 road class {} is invalid; allowed: {}",
+                                            Iso8608ClassText(road_class), kIso8608ClassesAllowed));
+  }
+  return kCentres_m3[upper - 'A'];
+}
+
+void Validate(const Iso8608Spec& spec) {
+  constexpr std::string_view kOwner = "Iso8608Spec";
+  if (UpperIso8608Class(spec.road_class) == '\0') {
+    throw ValidationError(
+        {.key = "class",
+         .value = Iso8608ClassText(spec.road_class),
+         .problem = fmt::format("is invalid; allowed: {}", kIso8608ClassesAllowed),
+         .form = ValidationError::Form::kClause,
+         .owner = std::string(kOwner)});
+  }
+  RequirePositive(kOwner, "speed_m_per_s", spec.speed_m_per_s);
+  RequirePositive(kOwner, "length_m", spec.length_m);
+  RequirePositive(kOwner, "spacing_m", spec.spacing_m);
+  RequireNonNegative(kOwner, "wheelbase_m", spec.wheelbase_m);
+  if (!(spec.wheelbase_m < spec.length_m)) {
+    ThrowField(kOwner, "wheelbase_m", spec.wheelbase_m,
+               fmt::format("less than length_m = {}", spec.length_m));
+  }
+  RequirePositive(kOwner, "n_min_cycle_per_m", spec.n_min_cycle_per_m);
+  RequirePositive(kOwner, "n_max_cycle_per_m", spec.n_max_cycle_per_m);
+  if (!(spec.n_max_cycle_per_m > spec.n_min_cycle_per_m)) {
+    ThrowField(kOwner, "n_max_cycle_per_m", spec.n_max_cycle_per_m,
+               fmt::format("greater than n_min_cycle_per_m = {}", spec.n_min_cycle_per_m));
+  }
+  const double nyquist_cycle_per_m = 0.5 / spec.spacing_m;
+  if (!(spec.n_max_cycle_per_m <= nyquist_cycle_per_m)) {
+    ThrowField(kOwner, "n_max_cycle_per_m", spec.n_max_cycle_per_m,
+               fmt::format("<= 1 / (2 spacing_m) = {} (Nyquist)", nyquist_cycle_per_m));
+  }
+  if (spec.num_components < 1 || spec.num_components > kMaxComponents) {
+    throw ValidationError({.key = "num_components",
+                           .value = fmt::format("{}", spec.num_components),
+                           .problem = fmt::format("is invalid; allowed: 1 to {}", kMaxComponents),
+                           .form = ValidationError::Form::kClause,
+                           .owner = std::string(kOwner)});
+  }
+  if (!(spec.length_m / spec.spacing_m <= kMaxSamples)) {
+    ThrowField(
+        kOwner, "spacing_m", spec.spacing_m,
+        fmt::format(">= length_m / 1e8 = {} (at most 1e8 samples)", spec.length_m / kMaxSamples));
+  }
+  // The synthesis costs one phasor rotation per component and sample (about 1 ns): cap the
+  // product, so that a valid spec cannot ask for hours of work before a run starts.
+  const double terms = static_cast<double>(spec.num_components) * spec.length_m / spec.spacing_m;
+  if (!(terms <= kMaxSynthesisTerms)) {
+    throw ValidationError(
+        {.key = "num_components",
+         .value = fmt::format("{}", spec.num_components),
+         .problem = fmt::format("is invalid for length_m / spacing_m = {:.6g} samples: {:.3g} "
+                                "component-samples; allowed: at most {:.0e} (fewer components, a "
+                                "shorter road or a coarser spacing)",
+                                spec.length_m / spec.spacing_m, terms, kMaxSynthesisTerms),
+         .form = ValidationError::Form::kClause,
+         .owner = std::string(kOwner)});
+  }
+}
+
+SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
+  Validate(spec);
+  const double gd_n0_m3 = Iso8608ClassCentre_m3(spec.road_class);
+  const double h = spec.spacing_m;
+  // Samples at s = k h for k = 0..n-1, up to length_m (with a relative tolerance, so that
+  // 400 / 0.05 gives 8001 samples whatever the rounding of the division).
+  const auto num_samples =
+      static_cast<std::size_t>(std::floor(spec.length_m / h * (1.0 + 1e-12))) + 1;
+
+  SampledRoad road;
+  road.start_m = -spec.wheelbase_m;
+  road.spacing_m = h;
+  road.speed_m_per_s = spec.speed_m_per_s;
+  road.wheelbase_m = spec.wheelbase_m;
+  road.height_m.assign(num_samples, 0.0);
+
+  const int num_components = spec.num_components;
+  const double dn =
+      (spec.n_max_cycle_per_m - spec.n_min_cycle_per_m) / static_cast<double>(num_components);
+  // Draw every phase first, in component order, so that the stream does not depend on how the
+  // sum is evaluated below.
+  std::mt19937_64 gen(spec.seed);
+  std::vector<double> phase_rad(static_cast<std::size_t>(num_components));
+  for (double& phase : phase_rad) phase = static_cast<double>(gen() >> 11) * 0x1.0p-53 * kTwoPi;
+
+  // Each cosine is advanced along the grid by rotating its phasor (exact in exact arithmetic)
+  // and re-anchored with std::cos/std::sin every kAnchor samples, so the rounding drift stays
+  // at the 1e-15 m level at a fraction of the cost of a cosine per sample. kLanes components
+  // are advanced together for instruction-level parallelism; their sum is added in a fixed
+  // order, so the result does not depend on the compiler's vectorisation.
+  constexpr std::size_t kAnchor = 256;
+  constexpr int kLanes = 8;  // the pairwise sum below is written for 8
+  double* out = road.height_m.data();
+  for (int i0 = 0; i0 < num_components; i0 += kLanes) {
+    double n_i[kLanes] = {};
+    double amplitude_m[kLanes] = {};  // zero for the padding lanes of the last block
+    double phase[kLanes] = {};
+    double cos_step[kLanes];
+    double sin_step[kLanes];
+    for (int j = 0; j < kLanes; ++j) {
+      const int i = i0 + j;
+      if (i < num_components) {
+        n_i[j] = spec.n_min_cycle_per_m + (static_cast<double>(i) + 0.5) * dn;
+        const double ratio = n_i[j] / kIsoN0_cycle_per_m;
+        amplitude_m[j] = std::sqrt(2.0 * gd_n0_m3 / (ratio * ratio) * dn);
+        phase[j] = phase_rad[static_cast<std::size_t>(i)];
+      }
+      cos_step[j] = std::cos(kTwoPi * n_i[j] * h);
+      sin_step[j] = std::sin(kTwoPi * n_i[j] * h);
+    }
+    for (std::size_t k0 = 0; k0 < num_samples; k0 += kAnchor) {
+      double c[kLanes];
+      double s[kLanes];
+      for (int j = 0; j < kLanes; ++j) {
+        // Phase at sample k0, reduced to one cycle before scaling by 2 pi.
+        const double cycles = n_i[j] * (static_cast<double>(k0) * h);
+        const double angle = kTwoPi * (cycles - std::floor(cycles)) + phase[j];
+        c[j] = amplitude_m[j] * std::cos(angle);
+        s[j] = amplitude_m[j] * std::sin(angle);
+      }
+      const std::size_t k1 = std::min(num_samples, k0 + kAnchor);
+      for (std::size_t k = k0; k < k1; ++k) {
+        // Pairwise sum (fixed order, short dependency chain).
+        out[k] += ((c[0] + c[1]) + (c[2] + c[3])) + ((c[4] + c[5]) + (c[6] + c[7]));
+        for (int j = 0; j < kLanes; ++j) {
+          const double c_next = c[j] * cos_step[j] - s[j] * sin_step[j];
+          s[j] = s[j] * cos_step[j] + c[j] * sin_step[j];
+          c[j] = c_next;
+        }
+      }
+    }
+  }
+  PrepareSpline(road);
+  return road;
+}
+
+namespace {
+
+// A header line: its first field is not a number.
+bool IsHeader(std::string_view content) {
+  const std::size_t comma = content.find(',');
+  double ignored = 0.0;
+  return !ParseDouble(Trim(comma == std::string_view::npos ? content : content.substr(0, comma)),
+                      &ignored);
+}
+
+// One data line "distance_m,height_m" (trimmed, not a comment or the header); throws naming the
+// line unless it is two finite numbers.
+CsvRow ParseRoadRow(std::string_view content, const std::string& file, std::size_t line) {
+  const std::size_t comma = content.find(',');
+  if (comma == std::string_view::npos) {
+    ThrowAtLine(file, line,
+                fmt::format("expected 2 comma-separated fields distance_m,height_m, found 1 "
+                            "('{}')",
+                            content));
+  }
+  const std::string_view rest = content.substr(comma + 1);
+  if (rest.find(',') != std::string_view::npos) {
+    ThrowAtLine(file, line, "expected 2 comma-separated fields distance_m,height_m, found more");
+  }
+  const std::string_view first = Trim(content.substr(0, comma));
+  const std::string_view second = Trim(rest);
+  double distance_m = 0.0;
+  if (!ParseDouble(first, &distance_m)) {
+    ThrowAtLine(
+        file, line,
+        fmt::format("distance '{}' is not a number; allowed: a finite decimal number", first));
+  }
+  double height_m = 0.0;
+  if (!ParseDouble(second, &height_m)) {
+    ThrowAtLine(
+        file, line,
+        fmt::format("height '{}' is not a number; allowed: a finite decimal number", second));
+  }
+  if (!std::isfinite(distance_m)) {
+    ThrowAtLine(file, line, fmt::format("distance {} is not finite; allowed: finite", distance_m));
+  }
+  if (!std::isfinite(height_m)) {
+    ThrowAtLine(file, line, fmt::format("height {} is not finite; allowed: finite", height_m));
+  }
+  return {distance_m, height_m, line};
+}
+
+// The data rows of a measured-road CSV: blank lines and # comments are skipped, and so is a
+// first line that is a header. Throws naming the line unless the distances increase strictly
+// over at least 2 rows.
+std::vector<CsvRow> ReadRoadRows(std::istream& in, const std::string& file) {
+  std::vector<CsvRow> rows;
+  std::string text;
+  std::size_t line = 0;
+  bool header_possible = true;
+  while (std::getline(in, text)) {
+    ++line;
+    const std::string_view content = Trim(text);
+    if (content.empty() || content.front() == '#') continue;
+    if (header_possible) {
+      header_possible = false;
+      if (IsHeader(content)) continue;
+    }
+    const CsvRow row = ParseRoadRow(content, file, line);
+    if (!rows.empty() && !(row.distance_m > rows.back().distance_m)) {
+      ThrowAtLine(file, line,
+                  fmt::format("distance {} m is not greater than {} m on line {}; distances "
+                              "must be strictly increasing",
+                              row.distance_m, rows.back().distance_m, rows.back().line));
+    }
+    rows.push_back(row);
+  }
+  if (in.bad()) ThrowAtLine(file, line, "read error");
+  if (rows.empty()) {
+    ThrowAtLine(file, std::max<std::size_t>(line, 1),
+                "no data rows; at least 2 rows distance_m,height_m are required");
+  }
+  if (rows.size() < 2) {
+    ThrowAtLine(file, rows.front().line,
+                "only 1 data row; at least 2 rows distance_m,height_m are required");
+  }
+  return rows;
+}
+
+double MeanInterval_m(const std::vector<CsvRow>& rows) {
+  const double span_m = rows.back().distance_m - rows.front().distance_m;
+  return span_m / static_cast<double>(rows.size() - 1);
+}
+
+// Rows whose intervals all equal the mean one (to 1e-6 of it) are the samples themselves.
+bool EvenlySpaced(const std::vector<CsvRow>& rows) {
+  const double mean_interval_m = MeanInterval_m(rows);
+  bool uniform = true;
+  for (std::size_t k = 1; k < rows.size() && uniform; ++k) {
+    const double interval_m = rows[k].distance_m - rows[k - 1].distance_m;
+    uniform = std::abs(interval_m - mean_interval_m) <= 1e-6 * mean_interval_m;
+  }
+  return uniform;
+}
+
+// The heights interpolated linearly onto a grid of `spacing_m` from the first distance; throws
+// naming the last line when the grid would have fewer than 2 or more than 1e7 points.
+std::vector<double> ResampleRows(const std::vector<CsvRow>& rows, double spacing_m,
+                                 const std::string& file) {
+  const double start_m = rows.front().distance_m;
+  const double span_m = rows.back().distance_m - start_m;
+  if (!(span_m / spacing_m <= kMaxResampledPoints)) {
+    ThrowAtLine(file, rows.back().line,
+                fmt::format("distances span {} m, more than 1e7 resampled points at spacing_m = "
+                            "{} m",
+                            span_m, spacing_m));
+  }
+  const auto num_samples =
+      static_cast<std::size_t>(std::floor(span_m / spacing_m * (1.0 + 1e-12))) + 1;
+  if (num_samples < 2) {
+    ThrowAtLine(file, rows.back().line,
+                fmt::format("distances span {} m, less than spacing_m = {} m; at least 2 "
+                            "resampled points are required",
+                            span_m, spacing_m));
+  }
+  // Walking the rows once: rows[j].distance_m <= x < rows[j + 1].distance_m.
+  std::vector<double> height_m(num_samples);
+  std::size_t j = 0;
+  for (std::size_t k = 0; k < num_samples; ++k) {
+    const double x_m = start_m + static_cast<double>(k) * spacing_m;
+    while (j + 2 < rows.size() && rows[j + 1].distance_m <= x_m) ++j;
+    const CsvRow& a = rows[j];
+    const CsvRow& b = rows[j + 1];
+    const double w = std::clamp((x_m - a.distance_m) / (b.distance_m - a.distance_m), 0.0, 1.0);
+    height_m[k] = a.height_m + w * (b.height_m - a.height_m);
+  }
+  return height_m;
+}
+
+// The CSV reader behind LoadMeasuredRoad and ParseMeasuredRoad; `file` names the source in
+// messages. The parameters are checked by the callers.
+SampledRoad ReadMeasuredRoad(std::istream& in, const std::string& file, double speed_m_per_s,
+                             double wheelbase_m, double spacing_m) {
+  const std::vector<CsvRow> rows = ReadRoadRows(in, file);
+  SampledRoad road;
+  road.start_m = rows.front().distance_m;
+  road.speed_m_per_s = speed_m_per_s;
+  road.wheelbase_m = wheelbase_m;
+  if (EvenlySpaced(rows)) {
+    road.spacing_m = MeanInterval_m(rows);
+    road.height_m.reserve(rows.size());
+    for (const CsvRow& row : rows) road.height_m.push_back(row.height_m);
+  } else {
+    road.spacing_m = spacing_m;
+    road.height_m = ResampleRows(rows, spacing_m, file);
+  }
+  PrepareSpline(road);
+  return road;
+}
+
+void CheckMeasuredRoadParameters(double speed_m_per_s, double wheelbase_m, double spacing_m) {
+  RequireNonNegative("LoadMeasuredRoad", "speed_m_per_s", speed_m_per_s);
+  RequireNonNegative("LoadMeasuredRoad", "wheelbase_m", wheelbase_m);
+  RequirePositive("LoadMeasuredRoad", "spacing_m", spacing_m);
+}
+
+}  // namespace
+
+void ValidateMeasuredRoadParameters(double speed_m_per_s, double wheelbase_m, double spacing_m) {
+  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
+}
+
+SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed_m_per_s,
+                             double wheelbase_m, double spacing_m) {
+  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
+  const std::string file = csv_path.string();
+  std::ifstream in(csv_path);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", file));
+  return ReadMeasuredRoad(in, file, speed_m_per_s, wheelbase_m, spacing_m);
+}
+
+SampledRoad ParseMeasuredRoad(std::string_view csv_text, std::string_view source_name,
+                              double speed_m_per_s, double wheelbase_m, double spacing_m) {
+  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
+  std::istringstream in{std::string(csv_text)};
+  return ReadMeasuredRoad(in, std::string(source_name), speed_m_per_s, wheelbase_m, spacing_m);
+}
+
+void PrepareSpline(SampledRoad& road) {
+  const std::size_t n = road.height_m.size();
+  if (n < 2) {
+    throw std::invalid_argument(
+        fmt::format("PrepareSpline: SampledRoad.height_m has {} samples; allowed: at least 2", n));
+  }
+  if (!(std::isfinite(road.spacing_m) && road.spacing_m > 0.0)) {
+    ThrowField("SampledRoad", "spacing_m", road.spacing_m, "finite and > 0");
+  }
+  const std::vector<double>& y = road.height_m;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!std::isfinite(y[k])) {
+      ThrowField("SampledRoad", fmt::format("height_m[{}]", k), y[k], "finite");
+    }
+  }
+  std::vector<double>& m = road.second_derivative_per_m;
+  m.assign(n, 0.0);  // natural ends: M_0 = M_{n-1} = 0
+  if (n == 2) return;
+
+  // Interior equations, i = 1..n-2:  M_{i-1} + 4 M_i + M_{i+1} = 6 (y_{i+1} - 2 y_i + y_{i-1}) /
+  // h^2. Thomas algorithm: forward sweep storing the modified super-diagonal in `c_prime` and the
+  // modified right-hand side in m, then back substitution. Diagonally dominant, so stable.
+  const double scale = 6.0 / (road.spacing_m * road.spacing_m);
+  std::vector<double> c_prime(n, 0.0);
+  double previous_c = 0.0;  // c'_{i-1}; zero for the first interior row
+  double previous_d = 0.0;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double rhs = scale * (y[i + 1] - 2.0 * y[i] + y[i - 1]);
+    const double denominator = 4.0 - previous_c;
+    c_prime[i] = 1.0 / denominator;
+    m[i] = (rhs - previous_d) / denominator;
+    previous_c = c_prime[i];
+    previous_d = m[i];
+  }
+  for (std::size_t i = n - 2; i >= 1; --i) {
+    m[i] -= c_prime[i] * m[i + 1];  // m[n-1] = 0 closes the last row
+  }
+}
+
+}  // namespace suspsim

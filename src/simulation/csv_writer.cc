@@ -1,0 +1,69 @@
+#include "suspsim/simulation/csv_writer.h"
+
+#include <iterator>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace suspsim {
+
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)) {
+  tmp_ = path_;
+  tmp_ += fmt::format(".tmp{}", static_cast<long>(::getpid()));
+  file_ = std::fopen(tmp_.c_str(), "wb");
+  if (file_ == nullptr) {
+    throw OutputError(fmt::format("{}: cannot open for writing", tmp_.string()));
+  }
+}
+
+AtomicFile::~AtomicFile() { Abandon(); }
+
+void AtomicFile::Abandon() noexcept {
+  if (file_ == nullptr) return;
+  std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ec;
+  std::filesystem::remove(tmp_, ec);
+}
+
+void AtomicFile::Write(std::string_view bytes) {
+  if (file_ == nullptr) throw std::logic_error("AtomicFile: write after commit");
+  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    Abandon();
+    throw OutputError(fmt::format("{}: write failed", tmp_.string()));
+  }
+}
+
+void AtomicFile::Commit() {
+  if (file_ == nullptr) throw std::logic_error("AtomicFile: committed twice");
+  const bool flushed = std::fflush(file_) == 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  std::error_code ec;
+  if (!flushed || !closed) {
+    std::filesystem::remove(tmp_, ec);
+    throw OutputError(fmt::format("{}: write failed", tmp_.string()));
+  }
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) {
+    std::filesystem::remove(tmp_, ec);
+    throw OutputError(fmt::format("{}: cannot rename into place", path_.string()));
+  }
+}
+
+void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
+  AtomicFile file(path);
+  file.Write(content);
+  file.Commit();
+}
+
+namespace detail {
+
+void AppendCsvNumber(std::string& out, double value) {
+  fmt::format_to(std::back_inserter(out), "{:.10g}", value);
+}
+
+}  // namespace detail
+}  // namespace suspsim

@@ -1,0 +1,144 @@
+#include "suspsim/simulation/scenario.h"
+#include "base/quoted.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "suspsim/base/validation_error.h"
+#include "suspsim/simulation/field_list.h"
+
+namespace suspsim {
+namespace {
+
+/// The spec BuildRoad synthesises: the true wheelbase, long enough for the run.
+Iso8608Spec BuiltIso8608Spec(Iso8608Spec spec, double wheelbase_m, double duration_s) {
+  spec.wheelbase_m = wheelbase_m;
+  spec.length_m = std::max(spec.length_m, spec.speed_m_per_s * duration_s + wheelbase_m + 1.0);
+  return spec;
+}
+
+/// The road as BuildRoad will build it, but without reading a measured road's file (the
+/// loader reads it); the keys are those of the road table.
+void ValidateRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s) {
+  const double wheelbase_m = truth.cg_to_front_axle_m + truth.cg_to_rear_axle_m;
+  if (const auto* sine = std::get_if<SineRoad>(&road)) {
+    Validate(RoadProfile{*sine});
+  } else if (const auto* bump = std::get_if<BumpRoad>(&road)) {
+    BumpRoad built = *bump;
+    built.wheelbase_m = wheelbase_m;
+    Validate(RoadProfile{built});
+  } else if (const auto* iso = std::get_if<Iso8608Spec>(&road)) {
+    // checked before the extension, which would hide a bad length
+    if (!(std::isfinite(iso->length_m) && iso->length_m > 0.0)) {
+      throw ValidationError({.key = "length_m",
+                             .value = fmt::format("{}", iso->length_m),
+                             .problem = "is invalid; allowed: finite and > 0 (extended to cover "
+                                        "the run when shorter)",
+                             .form = ValidationError::Form::kClause});
+    }
+    Validate(BuiltIso8608Spec(*iso, wheelbase_m, duration_s));
+  } else if (const auto* measured = std::get_if<MeasuredRoadConfig>(&road)) {
+    ValidateMeasuredRoadParameters(measured->speed_m_per_s, wheelbase_m, measured->spacing_m);
+  }
+}
+
+void ValidateInitialState(const HalfCarState& x) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i])) {
+      throw ValidationError({.key = std::string(kStateKeys[i]),
+                             .value = fmt::format("{}", x[i]),
+                             .problem = "is invalid; allowed: finite",
+                             .form = ValidationError::Form::kClause});
+    }
+  }
+}
+
+/// Keys under metrics.windows.
+void ValidateWindows(const std::vector<TimeWindow>& windows) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const TimeWindow& w = windows[i];
+    const std::string item = fmt::format("[{}]", i);
+    if (w.name.empty()) {
+      throw ValidationError(item + ".name", "", "empty name; allowed: a non-empty string");
+    }
+    if (!names.insert(w.name).second) {
+      throw ValidationError(item + ".name", "",
+                            fmt::format("{} names an earlier window too; allowed: a name used once",
+                                        detail::Quoted(w.name)));
+    }
+    if (!(std::isfinite(w.start_s) && w.start_s >= 0.0)) {
+      throw ValidationError({.key = item + ".start_s",
+                             .value = fmt::format("{}", w.start_s),
+                             .problem = "is invalid; allowed: finite and >= 0",
+                             .form = ValidationError::Form::kClause});
+    }
+    if (!(std::isfinite(w.end_s) && w.end_s > w.start_s)) {
+      throw ValidationError(
+          {.key = item + ".end_s",
+           .value = fmt::format("{}", w.end_s),
+           .problem =
+               fmt::format("is not after start_s = {}; allowed: finite and > start_s", w.start_s),
+           .form = ValidationError::Form::kClause});
+    }
+  }
+}
+
+}  // namespace
+
+void Validate(const Scenario& s) {
+  // Each part under its table in a scenario file (field_list.h), in the file's order.
+  ValidateIn("plant.nominal", [&] { Validate(s.nominal); });
+  ValidateIn("plant.truth", [&] { Validate(s.truth); });
+  ValidateIn("road", [&] { ValidateRoad(s.road, s.truth, s.simulation.duration_s); });
+  ValidateIn("faults", [&] { Validate(s.faults); });
+  ValidateIn("controller", [&] { Validate(s.controller); });
+  ValidateIn("actuators", [&] { Validate(s.actuators); });
+  ValidateIn("sensors", [&] { Validate(s.sensors); });
+  ValidateIn("simulation", [&] { Validate(s.simulation); });
+  // The sensors against the control period: the parts are valid by now, so only these
+  // cross-checks can throw, and their keys are already scenario paths.
+  Validate(Plant{s.truth, s.arms, FlatRoad{}, s.faults, s.actuators, s.sensors}, s.simulation);
+  ValidateIn("initial_state", [&] { ValidateInitialState(s.initial_state); });
+  ValidateIn("envelope.heave", [&] { Validate(s.heave_envelope, ""); });
+  ValidateIn("envelope.pitch", [&] { Validate(s.pitch_envelope, ""); });
+  ValidateIn("metrics.windows", [&] { ValidateWindows(s.metric_windows); });
+}
+
+RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s) {
+  const double wheelbase = truth.cg_to_front_axle_m + truth.cg_to_rear_axle_m;
+  struct Builder {
+    double wheelbase;
+    double duration_s;
+    RoadProfile operator()(const FlatRoad& r) const { return r; }
+    RoadProfile operator()(const SineRoad& r) const { return r; }
+    RoadProfile operator()(BumpRoad r) const {
+      r.wheelbase_m = wheelbase;
+      return r;
+    }
+    RoadProfile operator()(const Iso8608Spec& spec) const {
+      return MakeIso8608Road(BuiltIso8608Spec(spec, wheelbase, duration_s));
+    }
+    RoadProfile operator()(const MeasuredRoadConfig& m) const {
+      return LoadMeasuredRoad(m.csv_path, m.speed_m_per_s, wheelbase, m.spacing_m);
+    }
+  };
+  return std::visit(Builder{wheelbase, duration_s}, road);
+}
+
+Plant BuildPlant(const Scenario& s) {
+  return Plant{s.truth,  s.arms,      BuildRoad(s.road, s.truth, s.simulation.duration_s),
+               s.faults, s.actuators, s.sensors};
+}
+
+SimulationResult Simulate(const Scenario& s) {
+  Validate(s);
+  const AnyController controller = MakeController(s.controller, s.nominal);
+  return Simulate(BuildPlant(s), controller, s.simulation, s.initial_state);
+}
+
+}  // namespace suspsim

@@ -1,0 +1,90 @@
+#include "suspsim/simulation/simulator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "suspsim/base/validation_error.h"
+
+namespace suspsim {
+namespace {
+
+// A sample is about 360 bytes: 1e7 of them (2.8 h at the paper's 1 kHz) are 3.6 GB of trajectory,
+// the most a run may log.
+constexpr double kMaxLoggedSamples = 1e7;
+
+// The keys are the settings' own, under the owner "simulation" (their table in a scenario
+// file), except the plant's cross-checks below, whose keys are already paths in a scenario.
+ValidationError SettingError(std::string key, double value, std::string problem) {
+  return ValidationError({.key = std::move(key),
+                          .value = fmt::format("{}", value),
+                          .problem = std::move(problem),
+                          .owner = "simulation"});
+}
+
+void RequirePositive(double v, const char* field) {
+  if (!std::isfinite(v) || v <= 0.0) throw SettingError(field, v, "must be finite and > 0");
+}
+
+}  // namespace
+
+void Validate(const SimulationConfig& c) {
+  RequirePositive(c.duration_s, "duration_s");
+  RequirePositive(c.fixed_step_s, "fixed_step_s");
+  RequirePositive(c.relative_tolerance, "relative_tolerance");
+  RequirePositive(c.absolute_tolerance, "absolute_tolerance");
+  RequirePositive(c.max_step_s, "max_step_s");
+  RequirePositive(c.min_step_s, "min_step_s");
+  RequirePositive(c.log_period_s, "log_period_s");
+  if (c.log_period_s > c.duration_s) {
+    throw SettingError("log_period_s", c.log_period_s,
+                       fmt::format("must not exceed duration_s = {}", c.duration_s));
+  }
+  if (c.duration_s / c.log_period_s > kMaxLoggedSamples) {
+    throw SettingError(
+        "log_period_s", c.log_period_s,
+        fmt::format("{:.3g} samples over duration_s = {} would take {:.3g} GB; allowed: at most "
+                    "{:.0e} samples (a longer log period or a shorter run)",
+                    c.duration_s / c.log_period_s, c.duration_s,
+                    c.duration_s / c.log_period_s * static_cast<double>(sizeof(Sample)) * 1e-9,
+                    kMaxLoggedSamples));
+  }
+  if (!std::isfinite(c.wall_time_budget_s) || c.wall_time_budget_s < 0.0) {
+    throw SettingError("wall_time_budget_s", c.wall_time_budget_s,
+                       "must be finite and >= 0 (0: no budget)");
+  }
+  if (!std::isfinite(c.control_period_s) || c.control_period_s < 0.0 ||
+      c.control_period_s > c.duration_s) {
+    throw SettingError(
+        "control_period_s", c.control_period_s,
+        fmt::format("must be in [0, duration_s = {}] (0: continuous)", c.duration_s));
+  }
+  if (c.control_period_s > 0.0 && c.duration_s / c.control_period_s > 1e8) {
+    throw SettingError("control_period_s", c.control_period_s, "more than 1e8 control instants");
+  }
+}
+
+void Validate(const Plant& plant, const SimulationConfig& config) {
+  Validate(config);
+  Validate(plant.truth);
+  Validate(plant.faults);
+  Validate(plant.actuators);
+  Validate(plant.sensors);
+  const bool sampled = config.control_period_s > 0.0;
+  if (!sampled && (plant.sensors.has_noise() || plant.sensors.delay_s > 0.0)) {
+    throw ValidationError("sensors", "",
+                          "noise and delay act on sampled measurements; set "
+                          "simulation.control_period_s > 0");
+  }
+  if (sampled && plant.sensors.delay_s > 0.0) {
+    const double steps = plant.sensors.delay_s / config.control_period_s;
+    if (std::abs(steps - std::round(steps)) > 1e-6) {
+      throw ValidationError("sensors.delay_s", fmt::format("{}", plant.sensors.delay_s),
+                            fmt::format("must be a multiple of simulation.control_period_s = {}",
+                                        config.control_period_s));
+    }
+  }
+}
+
+}  // namespace suspsim
