@@ -1,13 +1,13 @@
 #pragma once
 /// @file fast_sincos.h
-/// Implementation detail (not part of the API): sin and cos of one argument together, for the two hot spots of the right-hand side
-/// (the pitch geometry of E1/E2 and the sine road). libm's sincos costs about 170 instructions
-/// per call (argument classification, rounding-mode save and restore, its own reduction), which
-/// was 40 % of a passive paper run. Here the argument is reduced by the caller (small pitch
-/// angles need none; the road's phase is reduced exactly to a quadrant) and the kernels are the
-/// fdlibm minimax polynomials on [-pi/4, pi/4] (k_sin.c, k_cos.c, error below 1 ulp), so both
-/// values cost about 30 instructions. tests/unit/fast_sincos_speed_test.cc checks them against
-/// std::sin and std::cos.
+/// Implementation detail (not part of the API): sin and cos of one argument together, for the two
+/// hot spots of the right-hand side (the pitch geometry of E1/E2 and the sine road). libm's sincos
+/// costs about 170 instructions per call (argument classification, rounding-mode save and restore,
+/// its own reduction), which was 40 % of a passive paper run. Here the argument is reduced by the
+/// caller (small pitch angles need none; the road's phase is reduced exactly to a quadrant) and the
+/// kernels are the fdlibm minimax polynomials on [-pi/4, pi/4] (k_sin.c, k_cos.c, error below 1
+/// ulp), so both values cost about 30 instructions. tests/unit/fast_sincos_speed_test.cc checks
+/// them against std::sin and std::cos.
 
 #include <cmath>
 
