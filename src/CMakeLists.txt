@@ -28,7 +28,8 @@ endfunction()
 suspsim_layer(suspsim_core
   SOURCES
     base/validation_error.cc
-    model/actuation.cc model/actuator_fault.cc model/half_car.cc model/road.cc
+    model/actuation.cc model/actuator_fault.cc model/half_car.cc model/plant_physics.cc
+    model/road.cc
     control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc
     control/controllers/adaptive_fuzzy_ppf.cc control/controllers/afppf_ftc.cc
     control/controllers/backstepping.cc control/controllers/backstepping_ppf.cc

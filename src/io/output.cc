@@ -34,8 +34,8 @@ std::array<double, kNumTrajectoryColumns> TrajectoryRow(const Sample& s,
 }
 
 std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelope& heave,
-                          const PerformanceEnvelope& pitch) {
-  HalfCarColumns columns(heave, pitch);
+                          const PerformanceEnvelope& pitch, bool physics_columns) {
+  HalfCarColumns columns(heave, pitch, physics_columns);
   columns.SetSignalNames(trajectory.signal_names);
   std::string out;
   const auto row = [&](const Sample& s, bool header) {
@@ -58,8 +58,8 @@ std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelop
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::filesystem::path& path,
                                          const PerformanceEnvelope& heave,
-                                         const PerformanceEnvelope& pitch)
-    : writer_(path, HalfCarColumns(heave, pitch)) {}
+                                         const PerformanceEnvelope& pitch, bool physics_columns)
+    : writer_(path, HalfCarColumns(heave, pitch, physics_columns)) {}
 
 RunReport MakeRunReport(const SimulationResult& result, const std::vector<TimeWindow>& windows,
                         const PerformanceEnvelope& heave, const PerformanceEnvelope& pitch) {
@@ -113,6 +113,16 @@ std::string RunSummaryJson(const RunReport& r) {
     auto& prov = j["provenance"];
     prov = nlohmann::ordered_json::object();
     for (const auto& [key, source] : r.provenance) prov[key] = source;
+  }
+  if (r.plant_events) {
+    auto& plant = j["plant_events"];
+    for (const auto& [name, w] :
+         {std::pair{"front", r.plant_events->front}, std::pair{"rear", r.plant_events->rear}}) {
+      plant[name] = {{"airborne_time_s", w.airborne_time_s},
+                     {"liftoff_episodes", w.liftoff_episodes},
+                     {"end_stop_time_s", w.stop_time_s},
+                     {"peak_end_stop_force_N", w.peak_stop_force_N}};
+    }
   }
   if (!r.scenario_toml.empty()) j["scenario_toml"] = r.scenario_toml;
   return j.dump(2) + "\n";

@@ -19,10 +19,13 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
 
   WindowMetricsSink metrics(scenario.metric_windows);
   EnvelopeExitSink exits(scenario.heave_envelope, scenario.pitch_envelope);
+  PlantEventSink plant_events;
+  const bool physics = scenario.physics.changes_dynamics();
   std::vector<SampleSink*> sinks{&metrics, &exits};
+  if (physics) sinks.push_back(&plant_events);
   std::optional<TrajectoryCsvWriter> csv;
   if (!options.trajectory_csv.empty()) {
-    csv.emplace(options.trajectory_csv, scenario.heave_envelope, scenario.pitch_envelope);
+    csv.emplace(options.trajectory_csv, scenario.heave_envelope, scenario.pitch_envelope, physics);
     sinks.push_back(&*csv);
   }
   CaseRun result;
@@ -41,6 +44,7 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   r.controller = std::string(ControllerName(scenario.controller.kind));
   r.fault_enabled = !scenario.faults.empty();
   r.provenance = scenario.provenance;
+  if (physics) r.plant_events = plant_events.events();
   if (options.embed_scenario_toml) r.scenario_toml = SaveScenarioToString(scenario);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

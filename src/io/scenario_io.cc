@@ -31,6 +31,8 @@ namespace suspsim {
 // A field added to one of these aggregates must be added to its VisitFields (field_list.h)
 // too; these sizes (LP64) make the build say so.
 static_assert(sizeof(HalfCarParams) == 16 * sizeof(double), "update VisitFields(HalfCarParams)");
+static_assert(sizeof(PlantPhysics) == 2 * sizeof(int) + 5 * sizeof(double),
+              "update VisitFields(PlantPhysics)");
 static_assert(sizeof(SineRoad) == 3 * sizeof(double), "update VisitFields(SineRoad)");
 static_assert(sizeof(BumpRoad) == 5 * sizeof(double), "update VisitFields(BumpRoad)");
 static_assert(sizeof(Iso8608Spec) == 9 * sizeof(double), "update VisitFields(Iso8608Spec)");

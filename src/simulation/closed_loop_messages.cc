@@ -29,6 +29,10 @@ std::string IntegratorErrorMessage(double t_s, const char* what) {
   return fmt::format("integrator could not adjust the step at t = {:.9g} s: {}", t_s, what);
 }
 
+std::string PhysicallyInvalidMessage(const std::string& what, double t_s) {
+  return fmt::format("physically invalid at t = {:.9g} s: {}", t_s, what);
+}
+
 }  // namespace suspsim::detail
 
 namespace suspsim {
@@ -39,6 +43,7 @@ std::string_view TerminationName(Termination t) noexcept {
     case Termination::kNonFinite: return "non_finite";
     case Termination::kStepSizeCollapse: return "step_size_collapse";
     case Termination::kWallTimeBudget: return "wall_time_budget";
+    case Termination::kPhysicallyInvalid: return "physically_invalid";
   }
   return "unknown";
 }

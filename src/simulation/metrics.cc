@@ -167,6 +167,22 @@ std::vector<EnvelopeEpisode> FindEnvelopeExits(const Trajectory& trajectory,
   return sink.Finish();
 }
 
+void PlantEventSink::Consume(const Sample& s) {
+  const auto wheel = [this](WheelEvents& w, bool airborne, bool& was_airborne, double stop_N) {
+    if (airborne) {
+      w.airborne_time_s += dt_;
+      if (!was_airborne) ++w.liftoff_episodes;
+    }
+    was_airborne = airborne;
+    if (stop_N != 0.0) {
+      w.stop_time_s += dt_;
+      w.peak_stop_force_N = std::max(w.peak_stop_force_N, std::abs(stop_N));
+    }
+  };
+  wheel(events_.front, s.airborne_front, was_airborne_front_, s.stop_front_N);
+  wheel(events_.rear, s.airborne_rear, was_airborne_rear_, s.stop_rear_N);
+}
+
 double PercentReduction(double value, double reference) noexcept {
   return reference != 0.0 ? 100.0 * (1.0 - value / reference) : 0.0;
 }

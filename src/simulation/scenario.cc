@@ -94,6 +94,7 @@ void Validate(const Scenario& s) {
   // Each part under its table in a scenario file (field_list.h), in the file's order.
   ValidateIn("plant.nominal", [&] { Validate(s.nominal); });
   ValidateIn("plant.truth", [&] { Validate(s.truth); });
+  ValidateIn("plant", [&] { Validate(s.physics); });
   ValidateIn("road", [&] { ValidateRoad(s.road, s.truth, s.simulation.duration_s); });
   ValidateIn("faults", [&] { Validate(s.faults); });
   ValidateIn("controller", [&] { Validate(s.controller); });
@@ -102,7 +103,8 @@ void Validate(const Scenario& s) {
   ValidateIn("simulation", [&] { Validate(s.simulation); });
   // The sensors against the control period: the parts are valid by now, so only these
   // cross-checks can throw, and their keys are already scenario paths.
-  Validate(Plant{s.truth, s.arms, FlatRoad{}, s.faults, s.actuators, s.sensors}, s.simulation);
+  Validate(Plant{s.truth, s.arms, s.physics, FlatRoad{}, s.faults, s.actuators, s.sensors},
+           s.simulation);
   ValidateIn("initial_state", [&] { ValidateInitialState(s.initial_state); });
   ValidateIn("envelope.heave", [&] { Validate(s.heave_envelope, ""); });
   ValidateIn("envelope.pitch", [&] { Validate(s.pitch_envelope, ""); });
@@ -131,8 +133,9 @@ RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double
 }
 
 Plant BuildPlant(const Scenario& s) {
-  return Plant{s.truth,  s.arms,      BuildRoad(s.road, s.truth, s.simulation.duration_s),
-               s.faults, s.actuators, s.sensors};
+  return Plant{
+      s.truth,  s.arms,      s.physics, BuildRoad(s.road, s.truth, s.simulation.duration_s),
+      s.faults, s.actuators, s.sensors};
 }
 
 SimulationResult Simulate(const Scenario& s) {

@@ -68,6 +68,7 @@ void Validate(const SimulationConfig& c) {
 void Validate(const Plant& plant, const SimulationConfig& config) {
   Validate(config);
   Validate(plant.truth);
+  Validate(plant.physics);
   Validate(plant.faults);
   Validate(plant.actuators);
   Validate(plant.sensors);

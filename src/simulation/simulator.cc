@@ -17,7 +17,7 @@ template <class C, class Allocation, class Actuation>
 SimulationStatus SimulateWith(const Plant& plant, const C& controller, const Allocation& allocation,
                               const Actuation& actuation, const SimulationConfig& config,
                               const HalfCarState& x0, SampleSink& sink) {
-  const HalfCarPlant vehicle(plant.truth, plant.arms, plant.road);
+  const HalfCarPlant vehicle(plant.truth, plant.arms, plant.road, plant.physics);
   HalfCarStateSensors sensors(plant.sensors, config.control_period_s);
   StateFeedback<HalfCarState> estimator;
   return SimulateClosedLoop(vehicle, controller, allocation, actuation, sensors, estimator, config,

@@ -1396,6 +1396,10 @@ TEST(ErrataC, ConsistentLawHasNoRestoringForceAtTheClamp) {
     s.controller.kind = kind;
     s.simulation.duration_s = 3.0;
     s.initial_state[kZs] = 0.08;
+    // The start far outside the funnel asks for tens of MN at t = 0 and throws the wheels 0.6 m:
+    // the point of the test, so the plant's validity limits are off.
+    s.physics.validity_force_N = 0.0;
+    s.physics.validity_deflection_factor = 0.0;
     const SimulationResult r = Simulate(s);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     const auto exits = FindEnvelopeExits(r.trajectory, s.heave_envelope, s.pitch_envelope);

@@ -125,6 +125,8 @@ TEST(RobustnessTest, ZeroDampingRunsToTheEnd) {
   plant.truth.damper_rear_Ns_per_m = 0.0;
   plant.truth.tire_damping_front_Ns_per_m = 0.0;
   plant.truth.tire_damping_rear_Ns_per_m = 0.0;
+  // The undamped rear travels 0.6 m, twice the stroke: a numerics test, so no validity limit.
+  plant.physics.validity_deflection_factor = 0.0;
   const SimulationConfig config = Config(3.0);
   const TimedResult r = RunTimed(plant, config);
   ExpectCleanOutcome(r, config);

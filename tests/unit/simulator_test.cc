@@ -269,6 +269,9 @@ TEST(SimulatorTest, UnstableIntegrationIsReportedAsNonFinite) {
   s.simulation.integrator = IntegratorKind::kRungeKutta4;
   s.simulation.fixed_step_s = 0.1;
   s.simulation.log_period_s = 0.1;
+  // The validity limits would stop the growth long before it overflows: off, to see the overflow.
+  s.physics.validity_deflection_factor = 0.0;
+  s.physics.validity_force_N = 0.0;
   const SimulationResult r = Simulate(s);
   EXPECT_EQ(r.status.reason, Termination::kNonFinite);
   EXPECT_FALSE(r.status.ok());

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,13 +39,13 @@ std::array<double, kNumTrajectoryColumns> TrajectoryRow(const Sample& s,
 /// (TrajectoryCsvWriter) writes: one row per sample; columns are TrajectoryColumns() then the
 /// controller's signal names.
 std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelope& heave,
-                          const PerformanceEnvelope& pitch);
+                          const PerformanceEnvelope& pitch, bool physics_columns = false);
 
 /// Streams the trajectory CSV into a file (written to a temporary and renamed by Commit()).
 class TrajectoryCsvWriter final : public SampleSink {
  public:
   TrajectoryCsvWriter(const std::filesystem::path& path, const PerformanceEnvelope& heave,
-                      const PerformanceEnvelope& pitch);
+                      const PerformanceEnvelope& pitch, bool physics_columns = false);
   void Begin(const StreamInfo& info) override { writer_.Begin(info); }
   void Consume(const Sample& s) override { writer_.Consume(s); }
   void Commit() { writer_.Commit(); }
@@ -66,6 +67,8 @@ struct RunReport {
   /// Where each value comes from (dotted key -> paper | assumed | measured), repeated from the
   /// scenario so that a reader sees which numbers the paper gave.
   std::map<std::string, std::string> provenance;
+  /// Lift-off and end-stop events, when the plant has real-car physics.
+  std::optional<PlantEvents> plant_events;
 };
 
 /// Metrics, status and envelope exits of `result` over `windows`.

@@ -9,7 +9,9 @@
 ///
 /// The plant makes its own samples: after each logged evaluation the loop calls
 /// plant.MakeSample(SampleParts{...}) and checks IsFinite(sample) (found by argument-dependent
-/// lookup); the sample's `t_s` is then set to the exact log time k * log_period_s.
+/// lookup) and, if the plant has it, plant.PhysicalViolation(sample) (a non-empty text stops the
+/// run as physically invalid); the sample's `t_s` is then set to the exact log time
+/// k * log_period_s.
 
 #include <algorithm>
 #include <chrono>
@@ -63,6 +65,7 @@ std::string NonFiniteStateMessage(double t_s);
 std::string StepSizeCollapseMessage(double dt_s, double min_step_s, double t_s);
 std::string WallTimeBudgetMessage(double budget_s, double t_s);
 std::string IntegratorErrorMessage(double t_s, const char* what);
+std::string PhysicallyInvalidMessage(const std::string& what, double t_s);
 inline constexpr std::string_view kReachedEndMessage = "reached the end of the horizon";
 
 /// odeint's step adjuster without its two `pow` calls for a step at the maximum already: an
@@ -357,6 +360,14 @@ class LoopRun {
     if (!IsFinite(sample)) {
       Fail(Termination::kNonFinite, t, NonFiniteSampleMessage(t));
       return false;
+    }
+    // A plant that knows where its model stops being physical says so at each logged sample.
+    if constexpr (requires { system_.plant().PhysicalViolation(sample); }) {
+      std::string violation = system_.plant().PhysicalViolation(sample);
+      if (!violation.empty()) {
+        Fail(Termination::kPhysicallyInvalid, t, PhysicallyInvalidMessage(violation, t));
+        return false;
+      }
     }
     sample.t_s = NextLogTime();
     last_logged_t_ = sample.t_s;

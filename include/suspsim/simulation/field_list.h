@@ -77,12 +77,34 @@ inline constexpr std::array<NamedValue<char>, 8> kIso8608ClassNames{{
     {'H', "H"},
 }};
 
+inline constexpr std::array<NamedValue<TireContact>, 2> kTireContactNames{{
+    {TireContact::kBilateral, "bilateral"},
+    {TireContact::kUnilateral, "unilateral"},
+}};
+
+inline constexpr std::array<NamedValue<EndStops>, 2> kEndStopNames{{
+    {EndStops::kNone, "none"},
+    {EndStops::kProgressive, "progressive"},
+}};
+
 /// `road.type`, indexed like the alternatives of RoadConfig.
 inline constexpr std::array<std::string_view, 5> kRoadTypeNames{"flat", "sine", "bump", "iso8608",
                                                                 "measured"};
 
 /// Provenance tags a value may carry.
 inline constexpr std::array<std::string_view, 3> kProvenanceSources{"paper", "assumed", "measured"};
+
+/// Flattened into the `plant` table beside `arms`.
+template <class V>
+void VisitFields(PlantPhysics& p, V& v) {
+  v.Choice("tire_contact", p.tire, std::span<const NamedValue<TireContact>>(kTireContactNames));
+  v.Choice("end_stops", p.end_stops, std::span<const NamedValue<EndStops>>(kEndStopNames));
+  v.Number("end_stop_stiffness_N_per_m", p.end_stop_stiffness_N_per_m);
+  v.Number("end_stop_cubic_N_per_m3", p.end_stop_cubic_N_per_m3);
+  v.Number("end_stop_damping_Ns_per_m", p.end_stop_damping_Ns_per_m);
+  v.Number("validity_deflection_factor", p.validity_deflection_factor);
+  v.Number("validity_force_N", p.validity_force_N);
+}
 
 template <class V>
 void VisitFields(HalfCarParams& p, V& v) {
@@ -281,6 +303,7 @@ void VisitFields(Scenario& s, V& v) {
   v.Text("description", s.description, FieldNeed::kOptional);
   v.Table("plant", [&s](auto& plant) {
     plant.Choice("arms", s.arms, std::span<const NamedValue<MomentArms>>(kMomentArmsNames));
+    VisitFields(s.physics, plant);
     plant.Table("nominal", s.nominal);
     // The one default that depends on another value: the true plant is the nominal one
     // unless the file says otherwise, key by key.

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "suspsim/base/blocks.h"
@@ -16,6 +17,7 @@
 #include "suspsim/model/actuator_fault.h"
 #include "suspsim/model/detail/half_car_inline.h"
 #include "suspsim/model/half_car.h"
+#include "suspsim/model/plant_physics.h"
 #include "suspsim/model/road.h"
 #include "suspsim/simulation/trajectory.h"
 
@@ -30,8 +32,9 @@ struct HalfCarDelivered {
   bool saturated_rear{false};
 };
 
-/// The true half car (eqs. 1-3 with errata E1/E2) on its road. Keeps a reference to the road
-/// profile: the profile must outlive the block.
+/// The true half car (eqs. 1-3 with errata E1/E2) on its road, with the physics of a real car
+/// if asked for (plant_physics.h: unilateral tires, end stops, the validity limits). Keeps a
+/// reference to the road profile: the profile must outlive the block.
 class HalfCarPlant {
  public:
   using State = HalfCarState;
@@ -39,21 +42,33 @@ class HalfCarPlant {
   using Forces = WheelForces;
   using Sample = suspsim::Sample;
 
-  HalfCarPlant(const HalfCarParams& truth, MomentArms arms, const RoadProfile& road) noexcept
-      : truth_(truth), arms_(arms), road_(road), road_eval_(road) {}
+  HalfCarPlant(const HalfCarParams& truth, MomentArms arms, const RoadProfile& road,
+               const PlantPhysics& physics = {}) noexcept
+      : truth_(truth),
+        arms_(arms),
+        road_(road),
+        road_eval_(road),
+        physics_(physics),
+        static_load_(StaticWheelLoads(truth)),
+        physical_(physics.changes_dynamics()) {}
 
   const HalfCarParams& truth() const noexcept { return truth_; }
+  const PlantPhysics& physics() const noexcept { return physics_; }
 
   RoadInput RoadAt(double t_s) const noexcept { return road_eval_.Evaluate(t_s); }
   [[gnu::always_inline]] inline HalfCarState Derivatives(const HalfCarState& x,
                                                          const RoadInput& road,
                                                          const WheelForces& u) const noexcept {
+    if (physical_) {
+      return detail::PhysicalDerivativesOf(truth_, physics_, static_load_, arms_, x, road, u);
+    }
     return detail::DerivativesOf(truth_, arms_, x, road, u);
   }
   std::vector<double> Breakpoints(double t_end_s) const { return RoadBreakpoints(road_, t_end_s); }
 
-  /// The logged sample: the plant's outputs with the TRUE parameters, the controller's command
-  /// and signals, and what the actuators delivered.
+  /// The logged sample: the plant's outputs with the TRUE parameters (the tire forces the road
+  /// takes, the stop forces), the controller's command and signals, and what the actuators
+  /// delivered.
   template <class Parts>
   Sample MakeSample(const Parts& p) const noexcept {
     Sample s;
@@ -72,14 +87,38 @@ class HalfCarPlant {
     s.clamped_pitch = p.control.clamped_pitch;
     s.saturated_front = p.delivered.saturated_front;
     s.saturated_rear = p.delivered.saturated_rear;
+    if (physical_) AddPhysics(s);
     return s;
   }
 
+  /// Why the sample is beyond what the model means (empty when it is not): a deflection beyond
+  /// validity_deflection_factor z_M without end stops, or an actuator force beyond
+  /// validity_force_N.
+  std::string PhysicalViolation(const Sample& s) const;
+
  private:
+  void AddPhysics(Sample& s) const noexcept {
+    const detail::PhysicalForces f =
+        detail::PhysicalForcesOf(truth_, physics_, static_load_, s.x, s.out.suspension, s.road);
+    s.stop_front_N = f.stop_front_N;
+    s.stop_rear_N = f.stop_rear_N;
+    s.airborne_front = f.tire.front_N >= static_load_.front_N;
+    s.airborne_rear = f.tire.rear_N >= static_load_.rear_N;
+    s.out.tire_front_N = f.tire.front_N;
+    s.out.tire_rear_N = f.tire.rear_N;
+    const double total_weight_N = static_load_.front_N + static_load_.rear_N;
+    s.out.rtf_sum = (f.tire.front_N + f.tire.rear_N) / total_weight_N;
+    s.out.rtf_front = f.tire.front_N / static_load_.front_N;
+    s.out.rtf_rear = f.tire.rear_N / static_load_.rear_N;
+  }
+
   HalfCarParams truth_;
   MomentArms arms_;
   const RoadProfile& road_;
   PreparedRoad road_eval_;
+  PlantPhysics physics_;
+  WheelForces static_load_;
+  bool physical_;
 };
 
 /// Eq. (42) with the axle distances the controller knows (nominal): the front/rear split of the

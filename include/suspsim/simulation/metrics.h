@@ -141,6 +141,32 @@ std::vector<EnvelopeEpisode> FindEnvelopeExits(const Trajectory& trajectory,
                                                const PerformanceEnvelope& heave,
                                                const PerformanceEnvelope& pitch);
 
+/// What the physics of a real car did on one wheel or axle over a run (plant_physics.h).
+struct WheelEvents {
+  double airborne_time_s{0.0};  ///< the log period for each sample with the wheel off the road
+  int liftoff_episodes{0};      ///< times the wheel left the road
+  double stop_time_s{0.0};      ///< the log period for each sample on the end stop
+  double peak_stop_force_N{0.0};
+};
+struct PlantEvents {
+  WheelEvents front;
+  WheelEvents rear;
+};
+
+/// Streams PlantEvents.
+class PlantEventSink final : public SampleSink {
+ public:
+  void Begin(const StreamInfo& info) override { dt_ = info.log_period_s; }
+  void Consume(const Sample& s) override;
+  const PlantEvents& events() const noexcept { return events_; }
+
+ private:
+  double dt_{0.0};
+  bool was_airborne_front_{false};
+  bool was_airborne_rear_{false};
+  PlantEvents events_;
+};
+
 /// 100 (1 - value / reference): the percent reduction the paper quotes (68.1 %).
 double PercentReduction(double value, double reference) noexcept;
 

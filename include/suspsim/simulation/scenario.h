@@ -17,6 +17,7 @@
 #include "suspsim/control/prescribed_performance.h"
 #include "suspsim/model/actuator_fault.h"
 #include "suspsim/model/half_car.h"
+#include "suspsim/model/plant_physics.h"
 #include "suspsim/model/road.h"
 #include "suspsim/simulation/metrics.h"
 #include "suspsim/simulation/simulator.h"
@@ -41,6 +42,7 @@ struct Scenario {
   HalfCarParams nominal;  ///< what controllers are designed with
   HalfCarParams truth;    ///< what the plant integrates
   MomentArms arms{MomentArms::kConstant};
+  PlantPhysics physics;  ///< tires, end stops and validity limits of the true plant
   RoadConfig road;
   FaultSchedule faults;      ///< applied to every actuated controller
   ActuatorConfig actuators;  ///< ideal by default

@@ -35,9 +35,10 @@ void Validate(const SimulationConfig& config);
 
 enum class Termination {
   kReachedEnd,
-  kNonFinite,         ///< NaN or Inf in the state or its derivative
-  kStepSizeCollapse,  ///< the adaptive step fell below min_step_s or could not be adjusted
-  kWallTimeBudget,    ///< the wall-clock budget ran out
+  kNonFinite,          ///< NaN or Inf in the state or its derivative
+  kStepSizeCollapse,   ///< the adaptive step fell below min_step_s or could not be adjusted
+  kWallTimeBudget,     ///< the wall-clock budget ran out
+  kPhysicallyInvalid,  ///< the plant left what it models (a deflection or force beyond a limit)
 };
 std::string_view TerminationName(Termination t) noexcept;
 

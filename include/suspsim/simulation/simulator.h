@@ -11,6 +11,7 @@
 #include "suspsim/model/actuation.h"
 #include "suspsim/model/actuator_fault.h"
 #include "suspsim/model/half_car.h"
+#include "suspsim/model/plant_physics.h"
 #include "suspsim/model/road.h"
 #include "suspsim/simulation/simulation_config.h"
 #include "suspsim/simulation/trajectory.h"
@@ -21,6 +22,7 @@ namespace suspsim {
 struct Plant {
   HalfCarParams truth;
   MomentArms arms{MomentArms::kConstant};
+  PlantPhysics physics;  ///< the paper's linear plant by default
   RoadProfile road;
   FaultSchedule faults;
   ActuatorConfig actuators;  ///< ideal by default

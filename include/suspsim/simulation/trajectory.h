@@ -32,6 +32,10 @@ struct Sample {
   bool clamped_pitch{false};
   bool saturated_front{false};  ///< the front command exceeded the actuator's force limit
   bool saturated_rear{false};
+  double stop_front_N{};  ///< the front end stop's force (PlantPhysics), positive pulls down
+  double stop_rear_N{};
+  bool airborne_front{false};  ///< unilateral tire contact: the front wheel is off the road
+  bool airborne_rear{false};
 };
 
 /// Whether the state, the accelerations, the command and the signals are all finite (the loop

@@ -19,8 +19,11 @@ namespace suspsim {
 /// envelope's upper bounds beta_u delta(t); flags are 0 or 1.
 class HalfCarColumns {
  public:
-  HalfCarColumns(const PerformanceEnvelope& heave, const PerformanceEnvelope& pitch)
-      : heave_(heave), pitch_(pitch) {}
+  /// `physics`: add the columns of a plant with real-car physics (stop forces, airborne flags)
+  /// after the fixed ones.
+  HalfCarColumns(const PerformanceEnvelope& heave, const PerformanceEnvelope& pitch,
+                 bool physics = false)
+      : heave_(heave), pitch_(pitch), physics_(physics) {}
 
   void Begin(const StreamInfo& info) {
     signal_names_.assign(info.signal_names.begin(), info.signal_names.end());
@@ -31,6 +34,12 @@ class HalfCarColumns {
   template <class V>
   void Visit(const Sample& s, V&& v) const {
     VisitFixed(s, v);
+    if (physics_) {
+      v("stop_f_N", s.stop_front_N);
+      v("stop_r_N", s.stop_rear_N);
+      v("airborne_f", s.airborne_front ? 1.0 : 0.0);
+      v("airborne_r", s.airborne_rear ? 1.0 : 0.0);
+    }
     for (std::size_t i = 0; i < signal_names_.size(); ++i) v(signal_names_[i], s.signals[i]);
   }
 
@@ -74,6 +83,7 @@ class HalfCarColumns {
  private:
   PerformanceEnvelope heave_;
   PerformanceEnvelope pitch_;
+  bool physics_;
   std::vector<std::string> signal_names_;
 };
 
