@@ -48,7 +48,7 @@ static_assert(sizeof(BacksteppingPpfGains) == 14 * sizeof(double),
 static_assert(sizeof(AdaptiveFuzzyPpfGains) == 20 * sizeof(double),
               "update VisitFields(AdaptiveFuzzyPpfGains)");
 static_assert(sizeof(AfppfFtcGains) == 26 * sizeof(double), "update VisitFields(AfppfFtcGains)");
-static_assert(sizeof(SimulationConfig) == 10 * sizeof(double),
+static_assert(sizeof(SimulationConfig) == 11 * sizeof(double),
               "update VisitFields(SimulationConfig)");
 static_assert(sizeof(ActuatorConfig) == 3 * sizeof(double), "update VisitFields(ActuatorConfig)");
 static_assert(sizeof(SensorConfig) == 10 * sizeof(double), "update VisitFields(SensorConfig)");

@@ -1,6 +1,7 @@
 #include "suspsim/simulation/simulator.h"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -10,7 +11,7 @@
 namespace suspsim {
 namespace {
 
-// A sample is about 360 bytes: 1e7 of them (2.8 h at the paper's 1 kHz) are 3.6 GB of trajectory,
+// A sample is about 380 bytes: 1e7 of them (2.8 h at the paper's 1 kHz) are 3.8 GB of trajectory,
 // the most a run may log.
 constexpr double kMaxLoggedSamples = 1e7;
 
@@ -62,6 +63,17 @@ void Validate(const SimulationConfig& c) {
   }
   if (c.control_period_s > 0.0 && c.duration_s / c.control_period_s > 1e8) {
     throw SettingError("control_period_s", c.control_period_s, "more than 1e8 control instants");
+  }
+  // The outputs in flight are held in memory, one per period of delay.
+  constexpr std::uint32_t kMaxDelayPeriods = 100000;
+  if (c.computation_delay_periods > kMaxDelayPeriods) {
+    throw SettingError("computation_delay_periods", c.computation_delay_periods,
+                       fmt::format("allowed: 0 to {}", kMaxDelayPeriods));
+  }
+  if (c.computation_delay_periods > 0 && c.control_period_s <= 0.0) {
+    throw SettingError("computation_delay_periods", c.computation_delay_periods,
+                       "a delay of whole control periods needs sampled-data control; set "
+                       "control_period_s > 0");
   }
 }
 

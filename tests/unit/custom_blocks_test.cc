@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -238,6 +239,50 @@ TEST(CustomBlocksTest, MassSpringWithPdMatchesTheAnalyticSolution) {
     EXPECT_NEAR(rows[k][2], exact.V(rows[k][0]), 1e-9 * x0 * wn);
   }
   std::filesystem::remove_all(dir);
+}
+
+/// A controller that commands 1 N plus the time of its measurement (s): the held force says
+/// which instant computed it.
+struct TimeStamp {
+  using State = std::array<double, 0>;
+  using Measurement = suspsim::StateMeasurement<State2>;
+  State InitialState() const noexcept { return {}; }
+  double Compute(const Measurement& y, const State&, State&) const noexcept { return 1.0 + y.t_s; }
+  std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
+};
+
+struct Keep {
+  std::vector<MassSpring::Sample>& kept;
+  void Begin(const suspsim::StreamInfo&) {}
+  void Consume(const MassSpring::Sample& s) { kept.push_back(s); }
+};
+
+TEST(CustomBlocksTest, ComputationDelayActsWholePeriodsLater) {
+  // Sampled at T = 10 ms with a delay of n periods: on [k T, (k + 1) T) the force is the one
+  // computed at (k - n) T, and zero before n T.
+  const MassSpring plant{2.0, 50.0};
+  for (const std::uint32_t n : {0U, 1U, 3U}) {
+    SCOPED_TRACE(n);
+    suspsim::SimulationConfig config;
+    config.duration_s = 0.2;
+    config.control_period_s = 0.01;
+    config.computation_delay_periods = n;
+    suspsim::Validate(config);
+    std::vector<MassSpring::Sample> kept;
+    Keep keep{kept};
+    const suspsim::SimulationStatus status = suspsim::SimulateClosedLoop(
+        plant, TimeStamp{}, Direct{}, IdealActuator{}, config, State2{0.0, 0.0}, keep);
+    ASSERT_TRUE(status.ok()) << status.message;
+    ASSERT_EQ(kept.size(), 201U);
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      // the control instant of this sample (none at the horizon: the last one is 0.19 s)
+      const long long k = std::min<long long>(static_cast<long long>(i) / 10, 19);
+      const long long computed = k - static_cast<long long>(n);
+      const double expected = computed < 0 ? 0.0 : 1.0 + 0.01 * static_cast<double>(computed);
+      ASSERT_NEAR(kept[i].force_N, expected, 1e-12) << "t = " << kept[i].t_s;
+    }
+  }
 }
 
 }  // namespace

@@ -49,7 +49,8 @@ TEST(ScenarioEdit, EntriesGiveEveryKeyWithItsKindAndValue) {
     if (e.kind == ScenarioKeyKind::kInteger) integers.push_back(e.key);
   }
   EXPECT_EQ(integers,
-            (std::vector<std::string>{"road.seed", "road.num_components", "sensors.seed"}));
+            (std::vector<std::string>{"road.seed", "road.num_components", "sensors.seed",
+                                      "simulation.computation_delay_periods"}));
   const auto kind_of = [&entries](std::string_view key) {
     for (const ScenarioEntry& e : entries) {
       if (e.key == key) return e.kind;

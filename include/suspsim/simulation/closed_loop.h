@@ -248,6 +248,7 @@ class LoopRun {
         consumer_(consumer),
         start_(std::chrono::steady_clock::now()) {
     MakeBreakpoints();
+    if (sampled_) in_flight_.resize(config.computation_delay_periods);
     num_samples_ =
         static_cast<long long>(std::floor(config.duration_s / config.log_period_s + 1e-9)) + 1;
   }
@@ -338,12 +339,18 @@ class LoopRun {
     return static_cast<double>(num_control_samples_) * config_.control_period_s;
   }
 
-  /// The sampled-data controller at instant t: sensors, estimator, compute, hold.
+  /// The sampled-data controller at instant t: sensors, estimator, compute, hold. With a
+  /// computation delay of n periods, the output held from t is the one computed n instants
+  /// before (a zero output before that); the controller's own state keeps its derivative of t.
   void SampleController(const State& xs, double t) {
     const auto reading = sensors_.Measure(t, System::PlantState(xs));
     ++num_control_samples_;
     const X estimate = estimator_.Estimate(t, reading);
     held_ = system_.ComputeHeld(typename System::Measurement{t, estimate}, xs);
+    if (!in_flight_.empty()) {
+      std::swap(held_.output, in_flight_[in_flight_slot_]);
+      in_flight_slot_ = (in_flight_slot_ + 1) % in_flight_.size();
+    }
   }
 
   /// Hands the sample at time t to the consumer; false when it is not finite (the run then
@@ -560,6 +567,9 @@ class LoopRun {
   bool sampled_{false};
   long long num_control_samples_{0};
   Held held_{};
+  // the outputs computed and not yet acting (computation delay), oldest at in_flight_slot_
+  std::vector<typename System::Output> in_flight_;
+  std::size_t in_flight_slot_{0};
   long long num_samples_{0};
   long long next_sample_{0};
   double last_logged_t_{0.0};

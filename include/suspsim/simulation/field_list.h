@@ -286,6 +286,7 @@ void VisitFields(SimulationConfig& c, V& v) {
   v.Number("log_period_s", c.log_period_s);
   v.Number("wall_time_budget_s", c.wall_time_budget_s);
   v.Number("control_period_s", c.control_period_s);
+  v.Integer("computation_delay_periods", c.computation_delay_periods);
 }
 
 template <class V>

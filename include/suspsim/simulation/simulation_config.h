@@ -3,6 +3,7 @@
 /// The settings of the loop that owns time (closed_loop.h) and how a run ends. Nothing here
 /// knows a vehicle.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -27,6 +28,9 @@ struct SimulationConfig {
   /// controller runs at t = k * control_period_s and its command and its state derivative are
   /// held until the next instant (its state is then integrated by forward Euler per period).
   double control_period_s{0.0};
+  /// The computation delay of sampled-data control, in whole control periods: the command
+  /// computed at k T acts from (k + n) T (a zero command before n T). 0: acts at once.
+  std::uint32_t computation_delay_periods{0};
   bool operator==(const SimulationConfig&) const = default;
 };
 
