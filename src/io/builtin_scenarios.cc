@@ -44,8 +44,8 @@ Scenario MakePaperScenario() {
       {"0-15s", 0.0, 15.0}, {"2-15s", 2.0, 15.0}, {"5-10s", 5.0, 10.0}, {"5.5-10s", 5.5, 10.0}};
   // Provenance: the paper's own value unless docs/paper_scenario.md marks it assumed (ideal
   // actuators and sensors are the paper's). Solver settings, metric windows, the noise seed,
-  // the eta clamp, the gains of controllers the paper does not have and the physical plant's
-  // options (off in the paper: its end stops and validity limits are this project's) carry no tag.
+  // the eta clamp, the gains of controllers the paper does not have, and the options of a real
+  // car the paper has not (end stops, validity limits, sensor resolution) carry no tag.
   const auto is_paper_controller = [](const std::string& key) {
     return key.starts_with("controller.backstepping.") || key.starts_with("controller.back_ppf.") ||
            key.starts_with("controller.afppf.");
@@ -53,6 +53,7 @@ Scenario MakePaperScenario() {
   for (const std::string& key : ScenarioNumericKeys(s)) {
     if (key.starts_with("simulation.") || key.starts_with("metrics.") || key == "sensors.seed" ||
         key.starts_with("plant.end_stop_") || key.starts_with("plant.validity_") ||
+        key.starts_with("sensors.resolution.") ||
         key.ends_with(".eta_clamp_fraction") ||
         (key.starts_with("controller.") && !is_paper_controller(key))) {
       continue;

@@ -47,6 +47,10 @@ bool SensorConfig::has_noise() const noexcept {
   return std::any_of(noise_std.begin(), noise_std.end(), [](double s) { return s > 0.0; });
 }
 
+bool SensorConfig::has_quantisation() const noexcept {
+  return std::any_of(resolution.begin(), resolution.end(), [](double q) { return q > 0.0; });
+}
+
 void Validate(const SensorConfig& s) {
   for (std::size_t i = 0; i < s.noise_std.size(); ++i) {
     if (!std::isfinite(s.noise_std[i]) || s.noise_std[i] < 0.0) {
@@ -56,6 +60,9 @@ void Validate(const SensorConfig& s) {
                              .problem = "must be finite and >= 0",
                              .owner = "sensors"});
     }
+  }
+  for (std::size_t i = 0; i < s.resolution.size(); ++i) {
+    RequireNonNegative(s.resolution[i], "sensors", fmt::format("resolution.{}", kStateKeys[i]));
   }
   RequireNonNegative(s.delay_s, "sensors", "delay_s");
 }

@@ -36,7 +36,7 @@ std::string HalfCarPlant::PhysicalViolation(const Sample& s) const {
 }
 
 HalfCarStateSensors::HalfCarStateSensors(const SensorConfig& sensors, double control_period_s)
-    : noise_(sensors) {
+    : noise_(sensors), resolution_(sensors.resolution), quantised_(sensors.has_quantisation()) {
   if (control_period_s > 0.0) {
     delay_steps_ = std::lround(sensors.delay_s / control_period_s);
     history_.resize(static_cast<std::size_t>(delay_steps_ + 1));
@@ -54,6 +54,11 @@ HalfCarState HalfCarStateSensors::Measure(double, const HalfCarState& x) noexcep
   }
   ++count_;
   noise_.Corrupt(measured);
+  if (quantised_) {
+    for (std::size_t i = 0; i < measured.size(); ++i) {
+      measured[i] = Quantise(measured[i], resolution_[i]);
+    }
+  }
   return measured;
 }
 

@@ -85,9 +85,10 @@ void Validate(const Plant& plant, const SimulationConfig& config) {
   Validate(plant.actuators);
   Validate(plant.sensors);
   const bool sampled = config.control_period_s > 0.0;
-  if (!sampled && (plant.sensors.has_noise() || plant.sensors.delay_s > 0.0)) {
+  if (!sampled && (plant.sensors.has_noise() || plant.sensors.delay_s > 0.0 ||
+                   plant.sensors.has_quantisation())) {
     throw ValidationError("sensors", "",
-                          "noise and delay act on sampled measurements; set "
+                          "noise, delay and resolution act on sampled measurements; set "
                           "simulation.control_period_s > 0");
   }
   if (sampled && plant.sensors.delay_s > 0.0) {

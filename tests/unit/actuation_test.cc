@@ -3,11 +3,13 @@
 #include "suspsim/model/actuation.h"
 #include "suspsim/io/builtin_scenarios.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "suspsim/simulation/half_car_blocks.h"
 #include "suspsim/simulation/scenario.h"
 
 namespace suspsim {
@@ -192,6 +194,53 @@ TEST(SensorDelay, ControllerSeesTheStateOfTwoPeriodsAgo) {
     EXPECT_NEAR(smp[k].commanded.heave_N, expected.command.heave_N,
                 1e-9 * std::abs(expected.command.heave_N) + 1e-9);
   }
+}
+
+TEST(SensorQuantisation, ReadingsAreMultiplesOfTheResolutionWithinHalfOfIt) {
+  // A 1 mm ride-height ADC on z_s and a 0.01 rad/s gyro step on psi_dot; the other states exact.
+  SensorConfig config;
+  config.resolution[kZs] = 1e-3;
+  config.resolution[kPitchDot] = 1e-2;
+  HalfCarStateSensors sensors(config, 1e-3);
+  HalfCarState x{};
+  sensors.Start(x);
+  double worst_zs = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    x[kZs] = 0.0137 * std::sin(0.01 * k) + 1e-7 * k;
+    x[kPitchDot] = -0.3 * std::cos(0.013 * k);
+    x[kZuf] = 1e-5 * k;
+    const HalfCarState y = sensors.Measure(1e-3 * k, x);
+    const double steps = y[kZs] / 1e-3;
+    ASSERT_NEAR(steps, std::round(steps), 1e-9) << k;
+    ASSERT_LE(std::abs(y[kZs] - x[kZs]), 0.5e-3 + 1e-15) << k;
+    ASSERT_LE(std::abs(y[kPitchDot] - x[kPitchDot]), 0.5e-2 + 1e-15) << k;
+    ASSERT_EQ(y[kZuf], x[kZuf]) << k;
+    worst_zs = std::max(worst_zs, std::abs(y[kZs] - x[kZs]));
+  }
+  EXPECT_GT(worst_zs, 0.45e-3);              // the whole half-quantum is used: it really rounds
+  EXPECT_EQ(Quantise(0.0025, 1e-3), 0.003);  // halves away from zero
+  EXPECT_EQ(Quantise(-0.0025, 1e-3), -0.003);
+  EXPECT_EQ(Quantise(0.123456, 0.0), 0.123456);
+}
+
+TEST(SensorQuantisation, ACoarseHeightSensorChangesTheRunAndNeedsSampling) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = ControllerKind::kBackstepping;
+  s.simulation.duration_s = 1.0;
+  s.sensors.resolution[kZs] = 1e-3;
+  EXPECT_THROW((void)Simulate(s), std::invalid_argument);  // no control period
+  s.simulation.control_period_s = 1e-3;
+  const SimulationResult coarse = Simulate(s);
+  s.sensors.resolution[kZs] = 0.0;
+  const SimulationResult exact = Simulate(s);
+  ASSERT_TRUE(coarse.status.ok() && exact.status.ok());
+  double largest_difference = 0.0;
+  for (std::size_t k = 0; k < coarse.trajectory.samples.size(); ++k) {
+    largest_difference =
+        std::max(largest_difference, std::abs(coarse.trajectory.samples[k].commanded.heave_N -
+                                              exact.trajectory.samples[k].commanded.heave_N));
+  }
+  EXPECT_GT(largest_difference, 1.0);  // N: the quantised height enters the command
 }
 
 TEST(ActuationValidation, RejectsBadValuesWithTheFieldName) {

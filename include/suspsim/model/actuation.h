@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -41,9 +42,19 @@ struct SensorConfig {
       noise_std{};  ///< standard deviation per state, in the state's unit (m, m/s, rad, rad/s)
   std::uint64_t seed{1};
   double delay_s{0.0};  ///< a multiple of the control period
+  /// The quantum of each reading, in the state's unit (an ADC's or an encoder's resolution):
+  /// the reading is rounded to the nearest multiple, after the noise. 0: not quantised.
+  HalfCarState resolution{};
   bool operator==(const SensorConfig&) const = default;
   bool has_noise() const noexcept;
+  bool has_quantisation() const noexcept;
 };
+
+/// x rounded to the nearest multiple of `quantum` (halves away from zero); x itself when
+/// quantum is 0.
+[[gnu::always_inline]] inline double Quantise(double x, double quantum) noexcept {
+  return quantum > 0.0 ? quantum * std::round(x / quantum) : x;
+}
 void Validate(const SensorConfig& sensors);
 
 /// Seeded Gaussian noise, identical on every platform (mt19937_64 and Box-Muller by hand, not

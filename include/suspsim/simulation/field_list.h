@@ -197,6 +197,7 @@ void VisitFields(SensorConfig& s, V& v) {
   v.NamedArray("noise_std", s.noise_std, std::span<const std::string_view>(kStateKeys));
   v.Integer("seed", s.seed);
   v.Number("delay_s", s.delay_s);
+  v.NamedArray("resolution", s.resolution, std::span<const std::string_view>(kStateKeys));
 }
 
 // ---- controllers ------------------------------------------------------------------------

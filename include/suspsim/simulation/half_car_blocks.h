@@ -214,7 +214,8 @@ struct NoActuation {
 };
 
 /// Sensors of sampled-data control on the half car: the state, delayed by whole control
-/// periods (x(t < 0) = x0) and with seeded Gaussian noise (SensorConfig).
+/// periods (x(t < 0) = x0), with seeded Gaussian noise and quantised (SensorConfig), in that
+/// order.
 class HalfCarStateSensors {
  public:
   using Reading = HalfCarState;
@@ -228,6 +229,8 @@ class HalfCarStateSensors {
 
  private:
   SensorNoise noise_;
+  HalfCarState resolution_;
+  bool quantised_;
   long delay_steps_{0};
   std::vector<HalfCarState> history_;  // the last delay_steps_ + 1 readings, sized once
   HalfCarState initial_{};
