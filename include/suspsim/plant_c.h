@@ -7,8 +7,9 @@
  *
  * What it models: the half-car with the TRUE parameters and moment arms, the road, every fault
  * window (virtual channels and physical actuators) and actuator force saturation. Not
- * modelled (create fails with SUSPSIM_ERROR_UNSUPPORTED): the actuator lag
- * (actuators.bandwidth_Hz > 0) and sensor noise or delay.
+ * modelled (create fails with SUSPSIM_ERROR_UNSUPPORTED): actuator dynamics (a lag or a servo),
+ * sensor noise, delay or resolution, tire lift-off and end stops, and a computation delay (the
+ * host loop owns the timing of its commands).
  */
 
 #include "suspsim/controller_c.h"

@@ -33,13 +33,24 @@ suspsim_status suspsim_plant_create_from_scenario(const char* name_or_file, susp
   return Guard([&] {
     const suspsim::Scenario s = suspsim::ResolveScenario(name_or_file);
     suspsim::Validate(s);
-    if (s.actuators.has_lag()) {
+    if (s.actuators.has_dynamics()) {
       return Fail(SUSPSIM_ERROR_UNSUPPORTED,
-                  "actuators.bandwidth_Hz > 0: the C plant has no actuator lag; allowed: 0");
+                  "actuators.bandwidth_Hz or actuators.natural_frequency_Hz > 0: the C plant has "
+                  "no actuator dynamics; allowed: 0");
     }
-    if (s.sensors.has_noise() || s.sensors.delay_s > 0.0) {
+    if (s.sensors.has_noise() || s.sensors.delay_s > 0.0 || s.sensors.has_quantisation()) {
       return Fail(SUSPSIM_ERROR_UNSUPPORTED,
-                  "sensors: the C plant measures exactly; allowed: no noise and no delay");
+                  "sensors: the C plant measures exactly; allowed: no noise, delay or resolution");
+    }
+    if (s.physics.changes_dynamics()) {
+      return Fail(SUSPSIM_ERROR_UNSUPPORTED,
+                  "plant.tire_contact or plant.end_stops: the C plant is the paper's linear one; "
+                  "allowed: \"bilateral\" and \"none\"");
+    }
+    if (s.simulation.computation_delay_periods > 0) {
+      return Fail(SUSPSIM_ERROR_UNSUPPORTED,
+                  "simulation.computation_delay_periods > 0: the host loop owns the timing of "
+                  "its commands; allowed: 0");
     }
     *out = new suspsim_plant{suspsim::BuildPlant(s), s.simulation, s.initial_state};
     return SUSPSIM_OK;

@@ -45,7 +45,7 @@ Scenario MakePaperScenario() {
   // Provenance: the paper's own value unless docs/paper_scenario.md marks it assumed (ideal
   // actuators and sensors are the paper's). Solver settings, metric windows, the noise seed,
   // the eta clamp, the gains of controllers the paper does not have, and the options of a real
-  // car the paper has not (end stops, validity limits, sensor resolution) carry no tag.
+  // car the paper has not (end stops, validity limits, sensor resolution, the servo) carry no tag.
   const auto is_paper_controller = [](const std::string& key) {
     return key.starts_with("controller.backstepping.") || key.starts_with("controller.back_ppf.") ||
            key.starts_with("controller.afppf.");
@@ -53,8 +53,8 @@ Scenario MakePaperScenario() {
   for (const std::string& key : ScenarioNumericKeys(s)) {
     if (key.starts_with("simulation.") || key.starts_with("metrics.") || key == "sensors.seed" ||
         key.starts_with("plant.end_stop_") || key.starts_with("plant.validity_") ||
-        key.starts_with("sensors.resolution.") ||
-        key.ends_with(".eta_clamp_fraction") ||
+        key.starts_with("sensors.resolution.") || key == "actuators.natural_frequency_Hz" ||
+        key == "actuators.damping_ratio" || key.ends_with(".eta_clamp_fraction") ||
         (key.starts_with("controller.") && !is_paper_controller(key))) {
       continue;
     }

@@ -50,7 +50,7 @@ static_assert(sizeof(AdaptiveFuzzyPpfGains) == 20 * sizeof(double),
 static_assert(sizeof(AfppfFtcGains) == 26 * sizeof(double), "update VisitFields(AfppfFtcGains)");
 static_assert(sizeof(SimulationConfig) == 11 * sizeof(double),
               "update VisitFields(SimulationConfig)");
-static_assert(sizeof(ActuatorConfig) == 3 * sizeof(double), "update VisitFields(ActuatorConfig)");
+static_assert(sizeof(ActuatorConfig) == 5 * sizeof(double), "update VisitFields(ActuatorConfig)");
 static_assert(sizeof(SensorConfig) == 18 * sizeof(double), "update VisitFields(SensorConfig)");
 static_assert(std::variant_size_v<RoadConfig> == kRoadTypeNames.size(),
               "update kRoadTypeNames and VisitFields of the new road");

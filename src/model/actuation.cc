@@ -28,11 +28,26 @@ void Validate(const ActuatorConfig& a) {
   RequireNonNegative(a.bandwidth_Hz, "actuators", "bandwidth_Hz");
   RequireNonNegative(a.max_force_N, "actuators", "max_force_N");
   RequireNonNegative(a.max_rate_N_per_s, "actuators", "max_rate_N_per_s");
-  if (a.max_rate_N_per_s > 0.0 && !a.has_lag()) {
+  RequireNonNegative(a.natural_frequency_Hz, "actuators", "natural_frequency_Hz");
+  if (!std::isfinite(a.damping_ratio) || a.damping_ratio <= 0.0) {
+    throw ValidationError({.key = "damping_ratio",
+                           .value = fmt::format("{}", a.damping_ratio),
+                           .problem = "must be finite and > 0",
+                           .owner = "actuators"});
+  }
+  if (a.has_lag() && a.has_servo()) {
+    throw ValidationError({.key = "natural_frequency_Hz",
+                           .value = fmt::format("{}", a.natural_frequency_Hz),
+                           .problem = "a second-order servo and a first-order lag "
+                                      "(actuators.bandwidth_Hz) exclude each other; set one to 0",
+                           .owner = "actuators"});
+  }
+  if (a.max_rate_N_per_s > 0.0 && !a.has_dynamics()) {
     throw ValidationError({.key = "max_rate_N_per_s",
                            .value = fmt::format("{}", a.max_rate_N_per_s),
-                           .problem = "a rate limit acts on the actuator lag state; set "
-                                      "actuators.bandwidth_Hz > 0",
+                           .problem =
+                               "a rate limit acts on the actuator's dynamics; set "
+                               "actuators.bandwidth_Hz or actuators.natural_frequency_Hz > 0",
                            .owner = "actuators"});
   }
 }
@@ -41,6 +56,22 @@ double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force
   const double rate = (command_N - force_N) * 2.0 * kPi * a.bandwidth_Hz;
   if (a.max_rate_N_per_s <= 0.0) return rate;
   return std::clamp(rate, -a.max_rate_N_per_s, a.max_rate_N_per_s);
+}
+
+ServoDerivatives ServoDerivativesAt(const ActuatorConfig& a, double command_N, double force_N,
+                                    double rate_N_per_s) noexcept {
+  const double w = 2.0 * kPi * a.natural_frequency_Hz;
+  double rate_dot = w * w * (command_N - force_N) - 2.0 * a.damping_ratio * w * rate_N_per_s;
+  double force_dot = rate_N_per_s;
+  const double limit = a.max_rate_N_per_s;
+  if (limit > 0.0) {
+    force_dot = std::clamp(rate_N_per_s, -limit, limit);
+    // Back-calculation against wind-up: beyond the limit the rate state is pulled back at
+    // 10 w. A hard stop of the rate state would make the right-hand side discontinuous there
+    // (the integrator chatters on the limit); this keeps it continuous.
+    rate_dot -= 10.0 * w * (rate_N_per_s - force_dot);
+  }
+  return {force_dot, rate_dot};
 }
 
 bool SensorConfig::has_noise() const noexcept {

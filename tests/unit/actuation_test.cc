@@ -86,6 +86,73 @@ TEST(ActuatorSaturation, NeverExceedsItsLimitAndReportsTheTime) {
   EXPECT_GT(m.saturation_time_front_s + m.saturation_time_rear_s, 0.1);
 }
 
+TEST(ActuatorServo, StepResponseIsTheSecondOrderOne) {
+  // F'' = w^2 (u - F) - 2 zeta w F' from rest, u a step of U at t0:
+  // F = U [1 - exp(-zeta w tau) (cos(w_d tau) + zeta / sqrt(1 - zeta^2) sin(w_d tau))].
+  Scenario s = StepScenario(1000.0);
+  s.actuators.natural_frequency_Hz = 8.0;
+  s.actuators.damping_ratio = 0.4;
+  const double w = 2.0 * kPi * 8.0;
+  const double zeta = 0.4;
+  const double wd = w * std::sqrt(1.0 - zeta * zeta);
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double c = s.truth.cg_to_front_axle_m, d = s.truth.cg_to_rear_axle_m;
+  const double front_final = 1000.0 * d / (c + d);
+  double peak = 0.0;
+  for (const Sample& smp : r.trajectory.samples) {
+    const double tau = smp.t_s - 0.5;
+    const double expected =
+        tau < 0.0
+            ? 0.0
+            : front_final * (1.0 - std::exp(-zeta * w * tau) *
+                                       (std::cos(wd * tau) +
+                                        zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * tau)));
+    ASSERT_NEAR(smp.wheels.front_N, expected, 1e-6 * front_final) << "t = " << smp.t_s;
+    peak = std::max(peak, smp.wheels.front_N);
+  }
+  // The overshoot of a second-order system: exp(-pi zeta / sqrt(1 - zeta^2)) = 25.4 %.
+  EXPECT_NEAR(peak / front_final - 1.0, std::exp(-kPi * zeta / std::sqrt(1.0 - zeta * zeta)), 2e-3);
+}
+
+TEST(ActuatorServo, RateLimitBoundsTheSlopeWithoutWindUp) {
+  Scenario s = StepScenario(5000.0);
+  s.actuators.natural_frequency_Hz = 20.0;
+  s.actuators.damping_ratio = 0.2;
+  s.actuators.max_rate_N_per_s = 20000.0;
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const auto& smp = r.trajectory.samples;
+  double worst = 0.0;
+  for (std::size_t i = 1; i < smp.size(); ++i) {
+    worst = std::max(worst, std::abs(smp[i].wheels.front_N - smp[i - 1].wheels.front_N) / 1e-3);
+  }
+  EXPECT_LE(worst, 20000.0 * (1.0 + 1e-6));
+  EXPECT_GT(worst, 19000.0);  // the limit is reached
+  // No wind-up: the force settles on its command with little overshoot.
+  const double front_final =
+      5000.0 * s.truth.cg_to_rear_axle_m / (s.truth.cg_to_front_axle_m + s.truth.cg_to_rear_axle_m);
+  double peak = 0.0;
+  for (const Sample& x : smp) peak = std::max(peak, x.wheels.front_N);
+  // Measured: 4.0 % overshoot with the back-calculation, 13 % without it (the rate state winds
+  // up while the force creeps at the limit).
+  EXPECT_LT(peak, 1.07 * front_final);
+  EXPECT_NEAR(smp.back().wheels.front_N, front_final, 1e-3 * front_final);
+}
+
+TEST(ActuatorServo, ExcludesTheLagAndNeedsAPositiveDamping) {
+  ActuatorConfig a;
+  a.natural_frequency_Hz = 10.0;
+  a.bandwidth_Hz = 30.0;
+  EXPECT_THROW(Validate(a), std::invalid_argument);
+  a.bandwidth_Hz = 0.0;
+  a.damping_ratio = 0.0;
+  EXPECT_THROW(Validate(a), std::invalid_argument);
+  a.damping_ratio = 0.7;
+  a.max_rate_N_per_s = 1e4;
+  EXPECT_NO_THROW(Validate(a));  // the servo carries the rate limit
+}
+
 Scenario NoisyScenario(std::uint64_t seed) {
   Scenario s = BuiltinScenario("paper");
   s.controller.kind = ControllerKind::kBacksteppingPpf;

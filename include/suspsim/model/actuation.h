@@ -15,13 +15,20 @@
 
 namespace suspsim {
 
-/// One model for both physical actuators (front and rear).
+/// One model for both physical actuators (front and rear): ideal, a first-order lag
+/// (bandwidth_Hz) or a second-order servo (natural_frequency_Hz, damping_ratio), never both.
 struct ActuatorConfig {
-  double bandwidth_Hz{0.0};      ///< first-order lag corner; 0: ideal (no lag)
+  double bandwidth_Hz{0.0};      ///< first-order lag corner; 0: no first-order lag
   double max_force_N{0.0};       ///< |F| saturation of the command; 0: unlimited
-  double max_rate_N_per_s{0.0};  ///< |dF/dt| of the lag state; 0: unlimited (needs a lag)
+  double max_rate_N_per_s{0.0};  ///< |dF/dt| of the lag or servo; 0: unlimited (needs either)
+  /// Second-order servo F'' = w^2 (u - F) - 2 zeta w F', w = 2 pi natural_frequency_Hz;
+  /// 0: no servo.
+  double natural_frequency_Hz{0.0};
+  double damping_ratio{0.7};  ///< zeta of the servo, > 0
   bool operator==(const ActuatorConfig&) const = default;
   bool has_lag() const noexcept { return bandwidth_Hz > 0.0; }
+  bool has_servo() const noexcept { return natural_frequency_Hz > 0.0; }
+  bool has_dynamics() const noexcept { return has_lag() || has_servo(); }
 };
 /// Throws std::invalid_argument naming the field, value and allowed range.
 void Validate(const ActuatorConfig& actuators);
@@ -35,6 +42,16 @@ void Validate(const ActuatorConfig& actuators);
 
 /// Lag state derivative: (command - force) 2 pi bandwidth, clamped to +/- max_rate_N_per_s.
 double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force_N) noexcept;
+
+/// The servo's force and force-rate derivatives at (force, rate) for a command: F' is the rate,
+/// clamped to +/- max_rate_N_per_s, and a rate state beyond the limit is pulled back to it at
+/// 10 w (back-calculation), so that it does not wind up.
+struct ServoDerivatives {
+  double force_N_per_s;
+  double rate_N_per_s2;
+};
+ServoDerivatives ServoDerivativesAt(const ActuatorConfig& a, double command_N, double force_N,
+                                    double rate_N_per_s) noexcept;
 
 /// Noise and delay on what the controller measures. Both need sampled-data control.
 struct SensorConfig {

@@ -190,6 +190,8 @@ void VisitFields(ActuatorConfig& a, V& v) {
   v.Number("bandwidth_Hz", a.bandwidth_Hz);
   v.Number("max_force_N", a.max_force_N);
   v.Number("max_rate_N_per_s", a.max_rate_N_per_s);
+  v.Number("natural_frequency_Hz", a.natural_frequency_Hz);
+  v.Number("damping_ratio", a.damping_ratio);
 }
 
 template <class V>

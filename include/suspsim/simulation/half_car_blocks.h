@@ -137,12 +137,14 @@ struct NoAllocation {
 };
 
 /// The front and rear actuators of the true car: the virtual-channel faults of eq. (4) on what
-/// they realise on the true body, then saturation, the first-order lag with its rate limit and
-/// the faults of the physical actuators.
+/// they realise on the true body, then saturation, the first-order lag or the second-order
+/// servo with its rate limit, and the faults of the physical actuators.
 class HalfCarActuation {
  public:
   using Command = WheelForces;
-  using State = std::array<double, 2>;  ///< lagged F_uf, F_ur (N); zero and unused without lag
+  /// F_uf, F_ur (N) of the lag or servo, then the servo's dF_uf/dt, dF_ur/dt (N/s); zero and
+  /// unused without them.
+  using State = std::array<double, 4>;
   using Regime = FaultRegime;
   using Delivered = HalfCarDelivered;
 
@@ -174,12 +176,18 @@ class HalfCarActuation {
     }
     WheelForces delivered{SaturateForce(actuators_, wheel_commands.front_N),
                           SaturateForce(actuators_, wheel_commands.rear_N)};
+    lag_dot = {};
     if (actuators_.has_lag()) {
       lag_dot[0] = ActuatorForceRate(actuators_, delivered.front_N, lag[0]);
       lag_dot[1] = ActuatorForceRate(actuators_, delivered.rear_N, lag[1]);
       delivered = WheelForces{lag[0], lag[1]};
-    } else {
-      lag_dot = {0.0, 0.0};
+    } else if (actuators_.has_servo()) {
+      const ServoDerivatives front =
+          ServoDerivativesAt(actuators_, delivered.front_N, lag[0], lag[2]);
+      const ServoDerivatives rear =
+          ServoDerivativesAt(actuators_, delivered.rear_N, lag[1], lag[3]);
+      lag_dot = {front.force_N_per_s, rear.force_N_per_s, front.rate_N_per_s2, rear.rate_N_per_s2};
+      delivered = WheelForces{lag[0], lag[1]};
     }
     HalfCarDelivered out;
     out.forces = ApplyPhysicalFaults(regime, delivered);
