@@ -2,8 +2,8 @@
 //
 // Exit codes: 0 success (envelope exits are reported, not errors), 1 usage error,
 // 2 bad input (scenario, parameters, files), 3 the simulation stopped early (numerical
-// failure, wall-clock budget or a physically invalid state; the partial trajectory is written), 4 output could not be
-// written.
+// failure, wall-clock budget or a physically invalid state; the partial trajectory is written), 4
+// output could not be written.
 
 #include <chrono>
 #include <cstdio>

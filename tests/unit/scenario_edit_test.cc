@@ -48,9 +48,8 @@ TEST(ScenarioEdit, EntriesGiveEveryKeyWithItsKindAndValue) {
     EXPECT_EQ(std::holds_alternative<double>(e.value), number) << e.key;
     if (e.kind == ScenarioKeyKind::kInteger) integers.push_back(e.key);
   }
-  EXPECT_EQ(integers,
-            (std::vector<std::string>{"road.seed", "road.num_components", "sensors.seed",
-                                      "simulation.computation_delay_periods"}));
+  EXPECT_EQ(integers, (std::vector<std::string>{"road.seed", "road.num_components", "sensors.seed",
+                                                "simulation.computation_delay_periods"}));
   const auto kind_of = [&entries](std::string_view key) {
     for (const ScenarioEntry& e : entries) {
       if (e.key == key) return e.kind;
