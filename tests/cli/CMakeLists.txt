@@ -115,6 +115,24 @@ add_test(NAME cli.out_file_unwritable
   ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${CLI_WORK_DIR})
 set_tests_properties(cli.out_file_unwritable PROPERTIES TIMEOUT 60 LABELS cli)
 
+# A diverging run (back-ppf behind a 30 Hz actuator lag) stops as physically invalid: exit 3,
+# the message names the quantity, its key and the time, and the partial trajectory and the
+# summary are written with that status.
+add_test(NAME cli.physically_invalid_exits_3
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; expect="$2"; dir="$3/physically_invalid"
+    rm -rf "$dir"
+    "$expect" 3 "physically invalid at t = [0-9.]+ s: the front actuator force" \
+        "plant.validity_force_N" -- "$cli" run paper --controller back-ppf \
+        --set actuators.bandwidth_Hz=30 --quiet --out "$dir" || exit 1
+    grep -q '"reason": "physically_invalid"' "$dir/summary.json" || { echo "status"; exit 1; }
+    rows=$(wc -l < "$dir/trajectory.csv")
+    [ "$rows" -gt 1000 ] && [ "$rows" -lt 15000 ] || { echo "trajectory rows: $rows"; exit 1; }
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${CLI_WORK_DIR})
+set_tests_properties(cli.physically_invalid_exits_3 PROPERTIES TIMEOUT 60 LABELS cli)
+
 include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_cli.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
 
