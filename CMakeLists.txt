@@ -24,6 +24,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
+# SLICOT (Debian's libslicot-dev, linked with LAPACK and BLAS): the Riccati equation of the
+# Kalman filter's design (src/estimation/riccati.cc).
+find_library(SUSPSIM_SLICOT_LIBRARY NAMES slicot REQUIRED)
 find_package(TBB REQUIRED)        # oneTBB: the threads of `suspsim sweep` (library, PRIVATE)
 find_package(MPI COMPONENTS CXX)  # optional: `mpirun suspsim sweep` (CLI only, docs/sweeps.md)
 

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libboost-dev          # Eigen 3.4, Boost.Odeint (header-only)
+  libslicot-dev liblapack-dev libblas-dev  # the Riccati equation of the Kalman filter
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev libopenmpi-dev openmpi-bin

@@ -1,9 +1,11 @@
 # The library in layers, each a target of its own, each linking only what it needs; a layer
 # includes only the layers below it (checked by tests/cli's layers test):
 #
-#   suspsim_core    base/ model/ control/ simulation/ and the C controller interface:
-#                   the half car, roads, faults, actuation, controllers, the loop that owns
-#                   time, metrics; Boost.Odeint and fmt only (what an ECU build needs)
+#   suspsim_core    base/ model/ control/ estimation/ simulation/ and the C controller
+#                   interface: the half car, roads, faults, actuation, sensors, controllers,
+#                   the Kalman filter, the loop that owns time, metrics; Boost.Odeint, Eigen
+#                   and fmt, and SLICOT (with LAPACK) for the Riccati equation of the filter's
+#                   design only (the filter's update is Eigen alone)
 #   suspsim_io      io/: scenario files (toml++), summaries (JSON), RunCase, the C interface's
 #                   scenario functions
 #   suspsim_report  report/: the paper reproduction and its gnuplot figures
@@ -29,7 +31,8 @@ suspsim_layer(suspsim_core
   SOURCES
     base/validation_error.cc
     model/actuation.cc model/actuator_fault.cc model/half_car.cc model/plant_physics.cc
-    model/road.cc
+    model/road.cc model/vehicle_sensors.cc
+    estimation/kalman_design.cc estimation/kalman_filter.cc estimation/riccati.cc
     control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc
     control/controllers/adaptive_fuzzy_ppf.cc control/controllers/afppf_ftc.cc
     control/controllers/backstepping.cc control/controllers/backstepping_ppf.cc
@@ -37,8 +40,8 @@ suspsim_layer(suspsim_core
     simulation/half_car_blocks.cc simulation/metrics.cc simulation/scenario.cc
     simulation/simulation_validate.cc simulation/simulator.cc
     c_api/c_api_convert.cc c_api/c_api_error.cc c_api/controller_c.cc
-  PUBLIC Boost::headers
-  PRIVATE fmt::fmt)
+  PUBLIC Boost::headers Eigen3::Eigen
+  PRIVATE fmt::fmt ${SUSPSIM_SLICOT_LIBRARY})
 
 suspsim_layer(suspsim_io
   SOURCES

@@ -1,0 +1,210 @@
+// The Kalman filter of the half car (estimation/): the Riccati solver on cases with a closed
+// form, the design's identities, and the filter against its own model: on a noise-only run
+// whose truth is the nominal discrete model, the estimation error must have the covariance the
+// filter predicts and no bias. (The gain against scipy's solver is tests/independent.)
+#include "suspsim/estimation/kalman_filter.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+#include <Eigen/Dense>
+
+#include "suspsim/base/units.h"
+#include "suspsim/estimation/kalman_design.h"
+#include "suspsim/estimation/riccati.h"
+
+namespace suspsim {
+namespace {
+
+double DareResidual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& q,
+                    const Eigen::MatrixXd& r, const Eigen::MatrixXd& x) {
+  const Eigen::MatrixXd axb = a.transpose() * x * b;
+  const Eigen::MatrixXd rhs =
+      a.transpose() * x * a - axb * (r + b.transpose() * x * b).inverse() * axb.transpose() + q;
+  return (x - rhs).norm() / x.norm();
+}
+
+TEST(Riccati, ScalarCaseIsTheGoldenRatio) {
+  // x = x - x^2 / (1 + x) + 1  <=>  x^2 = x + 1: the positive root (1 + sqrt 5) / 2.
+  const Eigen::MatrixXd one = Eigen::MatrixXd::Identity(1, 1);
+  const Eigen::MatrixXd x = SolveDiscreteRiccati(one, one, one, one);
+  EXPECT_NEAR(x(0, 0), 0.5 * (1.0 + std::sqrt(5.0)), 1e-13);
+}
+
+TEST(Riccati, DoubleIntegratorSatisfiesTheEquationAndStabilises) {
+  const double h = 0.01;
+  Eigen::MatrixXd a(2, 2), b(2, 1);
+  a << 1.0, h, 0.0, 1.0;
+  b << 0.5 * h * h, h;
+  const Eigen::MatrixXd q = Eigen::MatrixXd::Identity(2, 2);
+  const Eigen::MatrixXd r = 0.1 * Eigen::MatrixXd::Identity(1, 1);
+  const Eigen::MatrixXd x = SolveDiscreteRiccati(a, b, q, r);
+  EXPECT_LT(DareResidual(a, b, q, r, x), 1e-12);
+  // The closed loop A - B K of the regulator is stable.
+  const Eigen::MatrixXd k = (r + b.transpose() * x * b).inverse() * b.transpose() * x * a;
+  const Eigen::VectorXcd eig = (a - b * k).eigenvalues();
+  for (Eigen::Index i = 0; i < eig.size(); ++i) EXPECT_LT(std::abs(eig(i)), 1.0);
+}
+
+TEST(Riccati, AModeNobodySeesOnTheUnitCircleHasNoStabilisingSolution) {
+  // An undamped integrator that no input reaches and Q does not weigh.
+  Eigen::MatrixXd a(2, 2), b(2, 1), q(2, 2);
+  a << 1.0, 0.0, 0.0, 0.5;
+  b << 0.0, 1.0;
+  q << 0.0, 0.0, 0.0, 1.0;
+  const Eigen::MatrixXd r = Eigen::MatrixXd::Identity(1, 1);
+  EXPECT_THROW(SolveDiscreteRiccati(a, b, q, r), std::runtime_error);
+}
+
+TEST(Riccati, MismatchedShapesAreRejected) {
+  EXPECT_THROW(
+      SolveDiscreteRiccati(Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(3, 1),
+                           Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Identity(1, 1)),
+      std::invalid_argument);
+}
+
+KalmanDesign PaperDesign(bool wheel_accelerometers, double force_noise_N) {
+  VehicleSensorConfig sensors;
+  sensors.wheel_accelerometers = wheel_accelerometers;
+  EstimatorConfig estimator;
+  estimator.force_noise_std_N = force_noise_N;
+  return DesignKalman(HalfCarParams{}, sensors, estimator, 1e-3);
+}
+
+TEST(KalmanDesign, TheContinuousModelHasTheHalfCarsModes) {
+  // The plant block of A is eq. (3) linearised: its eigenvalues are the car's (the body modes
+  // near 1 Hz, the wheel hops near 6-7 Hz), the road states decay at w_c = 2 pi n_c v.
+  const ContinuousEstimatorModel m =
+      LinearEstimatorModel(HalfCarParams{}, VehicleSensorConfig{}, EstimatorConfig{});
+  const Eigen::VectorXcd eig = m.a.eigenvalues();
+  int body = 0, wheel = 0, road = 0;
+  for (Eigen::Index i = 0; i < eig.size(); ++i) {
+    const double f_Hz = std::abs(eig(i)) / (2.0 * kPi);
+    EXPECT_LT(eig(i).real(), 0.0);
+    if (std::abs(eig(i).imag()) < 1e-9 &&
+        std::abs(std::abs(eig(i).real()) - 2.0 * kPi * 0.011 * 20.0) < 1e-9) {
+      ++road;
+    } else if (f_Hz > 0.5 && f_Hz < 2.0) {
+      ++body;
+    } else if (f_Hz > 4.0 && f_Hz < 10.0) {
+      ++wheel;
+    }
+  }
+  EXPECT_EQ(road, 2);
+  EXPECT_EQ(body, 4);   // heave and pitch, each a complex pair
+  EXPECT_EQ(wheel, 4);  // front and rear wheel hop
+}
+
+TEST(KalmanDesign, GainAndCovariancesSatisfyTheirIdentities) {
+  const KalmanDesign k = PaperDesign(true, 100.0);
+  ASSERT_EQ(k.channels.size(), 6u);
+  EXPECT_LT(DareResidual(k.a.transpose(), k.c.transpose(), k.q, k.r, k.predicted_covariance), 1e-9);
+  // P+ = P - K C P, and the filter's error dynamics (I - K C) A are stable.
+  const Eigen::MatrixXd p_plus = k.predicted_covariance - k.gain * k.c * k.predicted_covariance;
+  EXPECT_LT((p_plus - k.filtered_covariance).norm() / k.filtered_covariance.norm(), 1e-9);
+  const Eigen::MatrixXd error_dynamics = (Eigen::MatrixXd::Identity(10, 10) - k.gain * k.c) * k.a;
+  const Eigen::VectorXcd eig = error_dynamics.eigenvalues();
+  for (Eigen::Index i = 0; i < eig.size(); ++i) EXPECT_LT(std::abs(eig(i)), 1.0);
+  // A longer period: Ad(2T) = Ad(T)^2 (exact discretisation).
+  const KalmanDesign k2 = DesignKalman(
+      HalfCarParams{}, VehicleSensorConfig{.wheel_accelerometers = true}, EstimatorConfig{}, 2e-3);
+  EXPECT_LT((k2.a - k.a * k.a).norm(), 1e-12 * k2.a.norm() + 1e-14);
+  EXPECT_LT((k2.b - (k.a * k.b + k.b)).norm(), 1e-10 * k2.b.norm());
+}
+
+TEST(KalmanDesign, RejectsASensorWithoutNoiseAndAContinuousLoop) {
+  VehicleSensorConfig sensors;
+  sensors.noise_std[kRideHeightRear] = 0.0;
+  EXPECT_THROW(DesignKalman(HalfCarParams{}, sensors, EstimatorConfig{}, 1e-3),
+               std::invalid_argument);
+  EXPECT_THROW(DesignKalman(HalfCarParams{}, VehicleSensorConfig{}, EstimatorConfig{}, 0.0),
+               std::invalid_argument);
+  EstimatorConfig bad;
+  bad.road_speed_m_per_s = -1.0;
+  EXPECT_THROW(DesignKalman(HalfCarParams{}, VehicleSensorConfig{}, bad, 1e-3),
+               std::invalid_argument);
+}
+
+// Draws from N(0, S) for a positive semi-definite S (Q of the road is of rank 2 plus the force
+// term): S = V diag(l) V', x = V sqrt(l) n.
+class GaussianDraw {
+ public:
+  GaussianDraw(const Eigen::MatrixXd& s, std::uint64_t seed) : engine_(seed) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s);
+    root_ = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  }
+  Eigen::VectorXd operator()() {
+    Eigen::VectorXd n(root_.cols());
+    for (Eigen::Index i = 0; i < n.size(); ++i) n(i) = normal_(engine_);
+    return root_ * n;
+  }
+
+ private:
+  Eigen::MatrixXd root_;
+  std::mt19937_64 engine_;
+  std::normal_distribution<double> normal_;
+};
+
+// One noise-only run of `steps` periods after 10 s of settling (the slowest error mode, the
+// road level, decays at w_c = 1.4 rad/s): the sample covariance of the error of every state
+// within 10 % of the filter's P+, and its mean within 3 standard errors (batch means over 50
+// batches: the errors are correlated in time, so the naive standard error would be too small).
+void CheckAgainstOwnModel(double period_s, int steps) {
+  VehicleSensorConfig sensors;
+  sensors.wheel_accelerometers = true;
+  const KalmanDesign k = DesignKalman(HalfCarParams{}, sensors, EstimatorConfig{}, period_s);
+  KalmanFilter filter(k);
+  GaussianDraw process(k.q, 11);
+  GaussianDraw measurement(k.r, 12);
+  const int settle = static_cast<int>(std::lround(10.0 / period_s));
+  constexpr int kBatches = 50;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(10);
+  filter.Start(HalfCarState{});
+  Eigen::Vector2d u_prev = Eigen::Vector2d::Zero();
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(10);
+  Eigen::MatrixXd sum_sq = Eigen::MatrixXd::Zero(10, 10);
+  Eigen::MatrixXd batch_means = Eigen::MatrixXd::Zero(10, kBatches);
+  for (int step = 0; step < settle + steps; ++step) {
+    const double t = period_s * step;
+    if (step > 0) x = k.a * x + k.b * u_prev + process();
+    const Eigen::VectorXd y = k.c * x + k.d * u_prev + measurement();
+    VehicleReading reading{};
+    for (std::size_t i = 0; i < k.channels.size(); ++i) {
+      reading[static_cast<std::size_t>(k.channels[i])] = y(static_cast<Eigen::Index>(i));
+    }
+    filter.Update(reading);
+    // a known command, so that B and D are exercised
+    const Eigen::Vector2d u(600.0 * std::sin(2.0 * kPi * 1.3 * t), -400.0 * std::cos(kPi * t));
+    filter.Command(WheelForces{u(0), u(1)});
+    u_prev = u;
+    if (step < settle) continue;
+    const Eigen::VectorXd e = filter.estimate() - x;
+    sum += e;
+    sum_sq += e * e.transpose();
+    batch_means.col((step - settle) / (steps / kBatches)) += e / (steps / kBatches);
+  }
+  const Eigen::VectorXd mean = sum / steps;
+  const Eigen::MatrixXd cov = sum_sq / steps - mean * mean.transpose();
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_NEAR(cov(i, i) / k.filtered_covariance(i, i), 1.0, 0.10) << "state " << i;
+    const Eigen::ArrayXd b = batch_means.row(i).array();
+    const double se = std::sqrt((b - b.mean()).square().sum() / (kBatches - 1) / kBatches);
+    EXPECT_LT(std::abs(mean(i)), 3.0 * se) << "state " << i << " mean " << mean(i);
+  }
+}
+
+// 1e5 steps of 10 ms are 1000 s, some 1400 correlation times of the road level: the 10 % bound
+// is then about 3 standard errors of a variance estimate. 1e5 steps of 1 ms (100 s) would
+// leave the level states' variance with a standard error near 12 %: at 1 kHz the same check
+// runs 1e6 steps.
+TEST(KalmanFilter, ErrorCovarianceAndBiasMatchTheFilterAt100Hz) {
+  CheckAgainstOwnModel(1e-2, 100000);
+}
+TEST(KalmanFilter, ErrorCovarianceAndBiasMatchTheFilterAt1kHz) {
+  CheckAgainstOwnModel(1e-3, 1000000);
+}
+
+}  // namespace
+}  // namespace suspsim
