@@ -37,7 +37,6 @@ int Run(const RunOptions& options);
 int List(const std::string& what);
 
 /// Prints the fully resolved scenario (a built-in name or a .toml file) as TOML.
-int Dump(const std::string& name_or_file);
 
 struct PaperOptions {
   std::string out_dir{"paper-out"};
@@ -45,9 +44,17 @@ struct PaperOptions {
   std::string integrator;
   std::vector<std::string> sets;  // KEY=VALUE, any key of the paper scenario
   bool quiet{false};
+  std::string chain{"ideal"};  // ideal | deployed | both
 };
 void AddPaperOptions(CLI::App& cmd, PaperOptions& options);
 int Paper(const PaperOptions& options);
+
+struct DumpOptions {
+  std::string scenario;        // a built-in name or a .toml file
+  std::string chain{"ideal"};  // ideal | deployed
+  std::vector<std::string> sets;
+};
+int Dump(const DumpOptions& options);
 
 struct SweepOptions {
   std::string study_file;

@@ -35,11 +35,20 @@ int main(int argc, char** argv) {
   list_cmd->add_option("what", list_what, "controllers | scenarios")
       ->check(CLI::IsMember({"controllers", "scenarios"}));
 
-  std::string dump_what;
+  suspsim::cli::DumpOptions dump;
   CLI::App* dump_cmd = app.add_subcommand(
       "dump", "Print the fully resolved scenario (a built-in name or a .toml file) as TOML");
-  dump_cmd->add_option("scenario", dump_what, "Built-in name (e.g. paper) or FILE.toml")
+  dump_cmd->add_option("scenario", dump.scenario, "Built-in name (e.g. paper) or FILE.toml")
       ->required();
+  dump_cmd
+      ->add_option("--chain", dump.chain,
+                   "ideal: as it is; deployed: in the deployment chain of a real car "
+                   "(docs/deployment.md)")
+      ->check(CLI::IsMember({"ideal", "deployed"}))
+      ->capture_default_str();
+  dump_cmd->add_option("--set", dump.sets,
+                       "Set a scenario key, KEY=VALUE (repeatable, after --chain), e.g. "
+                       "faults.front[0].effectiveness=0.5");
 
   suspsim::cli::PaperOptions paper;
   CLI::App* paper_cmd = app.add_subcommand(
@@ -60,7 +69,7 @@ int main(int argc, char** argv) {
 
   if (*list_cmd) return suspsim::cli::List(list_what);
   if (*run_cmd) return suspsim::cli::Run(run);
-  if (*dump_cmd) return suspsim::cli::Dump(dump_what);
+  if (*dump_cmd) return suspsim::cli::Dump(dump);
   if (*paper_cmd) return suspsim::cli::Paper(paper);
   if (*sweep_cmd) return suspsim::cli::Sweep(sweep);
   return suspsim::cli::kExitUsage;

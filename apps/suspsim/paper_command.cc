@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/scenario_io.h"
 #include "suspsim/io/scenario_overrides.h"
 #include "suspsim/report/figures.h"
@@ -23,6 +24,12 @@ void AddPaperOptions(CLI::App& cmd, PaperOptions& o) {
                  "Set a key of the paper scenario, KEY=VALUE (repeatable), e.g. "
                  "simulation.control_period_s=0.001; the scenario written to OUT says so");
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
+  cmd.add_option("--chain", o.chain,
+                 "ideal: the paper's world (continuous control, exact state, ideal actuators); "
+                 "deployed: the deployment chain of a real car (docs/deployment.md), written "
+                 "to OUT/deployed; both: the two, side by side")
+      ->check(CLI::IsMember({"ideal", "deployed", "both"}))
+      ->capture_default_str();
 }
 
 namespace {
@@ -45,9 +52,11 @@ void ShowProgress(int done, int total, const PaperCase& c, bool tty) {
 
 }  // namespace
 
-int Paper(const PaperOptions& o) {
+/// One chain's comparison: its cases, tables and figures in `out`. A run that stops early is
+/// a result in the deployment chain (its status is in the tables): `stops_are_results`.
+int PaperChain(const PaperOptions& o, Scenario scenario, const std::filesystem::path& out,
+               bool stops_are_results) {
   const auto t0 = std::chrono::steady_clock::now();
-  Scenario scenario = BuiltinScenario("paper");
   if (o.integrator == "rk4") scenario.simulation.integrator = IntegratorKind::kRungeKutta4;
   try {
     for (const std::string& a : o.sets) ApplySetOverride(scenario, a);
@@ -69,7 +78,6 @@ int Paper(const PaperOptions& o) {
   }
   const double sim_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const std::filesystem::path out(o.out_dir);
   bool gnuplot_missing = false;
   bool drawing = false;
   PaperOutputOptions output;
@@ -104,8 +112,24 @@ int Paper(const PaperOptions& o) {
                cases.size(), sim_s, total_s, out.string());
   }
   bool all_ok = true;
-  for (const PaperCase& c : cases) all_ok = all_ok && c.result.status.ok();
-  return all_ok ? kExitOk : kExitStoppedEarly;
+  for (const PaperCase& c : cases) {
+    all_ok = all_ok && c.result.status.ok();
+    if (!c.result.status.ok() && stops_are_results && !o.quiet) {
+      fmt::print("  {} fault {}: {}\n", ControllerName(c.controller), c.fault ? "on" : "off",
+                 c.result.status.message);
+    }
+  }
+  return all_ok || stops_are_results ? kExitOk : kExitStoppedEarly;
+}
+
+int Paper(const PaperOptions& o) {
+  const std::filesystem::path out(o.out_dir);
+  int code = kExitOk;
+  if (o.chain != "deployed") code = PaperChain(o, BuiltinScenario("paper"), out, false);
+  if (code == kExitOk && o.chain != "ideal") {
+    code = PaperChain(o, DeployedVariant(BuiltinScenario("paper")), out / "deployed", true);
+  }
+  return code;
 }
 
 }  // namespace suspsim::cli

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -52,6 +53,14 @@ void Validate(const EstimatorConfig& e) {
   RequireIn(e.road_roughness_m3, "road_roughness_m3", false);
   RequireIn(e.road_speed_m_per_s, "road_speed_m_per_s", false);
   RequireIn(e.road_cutoff_cycle_per_m, "road_cutoff_cycle_per_m", false);
+  RequireIn(e.road_velocity_cutoff_cycle_per_m, "road_velocity_cutoff_cycle_per_m", false);
+  if (e.road_velocity_cutoff_cycle_per_m <= e.road_cutoff_cycle_per_m) {
+    throw ValidationError({.key = "road_velocity_cutoff_cycle_per_m",
+                           .value = fmt::format("{}", e.road_velocity_cutoff_cycle_per_m),
+                           .problem = fmt::format("must be above road_cutoff_cycle_per_m = {}",
+                                                  e.road_cutoff_cycle_per_m),
+                           .owner = "estimator"});
+  }
   RequireIn(e.force_noise_std_N, "force_noise_std_N", true);
 }
 
@@ -65,6 +74,7 @@ ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& p,
   m.g = Eigen::MatrixXd::Zero(n, 2);
   const double v = e.road_speed_m_per_s;
   const double w_c = 2.0 * kPi * e.road_cutoff_cycle_per_m * v;
+  const double w_h = 2.0 * kPi * e.road_velocity_cutoff_cycle_per_m * v;
   const double q = kPi * kIsoReference_cycle_per_m * std::sqrt(2.0 * e.road_roughness_m3 * v);
   for (int j = 0; j < kNumHalfCarStates; ++j) {
     const HalfCarState col =
@@ -86,16 +96,20 @@ ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& p,
   for (int i = 0; i < kNumHalfCarStates; ++i) {
     m.b(i, 0) = by_uf[i];
     m.b(i, 1) = by_ur[i];
-    // the road's velocity z_r' = -w_c z_r + q w enters through the tire dampers
+    // the road's velocity z_r' = r_v - w_c z_r enters through the tire dampers
     m.a(i, kRoadFrontState) = by_zrf[i] - w_c * by_vrf[i];
     m.a(i, kRoadRearState) = by_zrr[i] - w_c * by_vrr[i];
-    m.g(i, 0) = q * by_vrf[i];
-    m.g(i, 1) = q * by_vrr[i];
+    m.a(i, kRoadVelocityFrontState) = by_vrf[i];
+    m.a(i, kRoadVelocityRearState) = by_vrr[i];
   }
-  m.a(kRoadFrontState, kRoadFrontState) = -w_c;
-  m.a(kRoadRearState, kRoadRearState) = -w_c;
-  m.g(kRoadFrontState, 0) = q;
-  m.g(kRoadRearState, 1) = q;
+  for (const auto& [level, velocity, noise] :
+       {std::tuple{kRoadFrontState, kRoadVelocityFrontState, 0},
+        std::tuple{kRoadRearState, kRoadVelocityRearState, 1}}) {
+    m.a(level, level) = -w_c;
+    m.a(level, velocity) = 1.0;
+    m.a(velocity, velocity) = -w_h;
+    m.g(velocity, noise) = w_h * q;
+  }
 
   // Outputs: the accelerations are rows of A and B; the deflections z_s -+ c psi - z_u.
   int rows = 0;

@@ -3,6 +3,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -53,7 +54,8 @@ Scenario MakePaperScenario() {
   for (const std::string& key : ScenarioNumericKeys(s)) {
     if (key.starts_with("simulation.") || key.starts_with("metrics.") || key == "sensors.seed" ||
         key.starts_with("plant.end_stop_") || key.starts_with("plant.validity_") ||
-        key.starts_with("sensors.resolution.") || key == "actuators.natural_frequency_Hz" ||
+        key.starts_with("sensors.resolution.") || key.starts_with("sensors.vehicle.") ||
+        key.starts_with("estimator.") || key == "actuators.natural_frequency_Hz" ||
         key == "actuators.damping_ratio" || key.ends_with(".eta_clamp_fraction") ||
         (key.starts_with("controller.") && !is_paper_controller(key))) {
       continue;
@@ -76,6 +78,46 @@ Scenario MakePaperScenario() {
 }  // namespace
 
 std::vector<std::string_view> BuiltinScenarioNames() { return {"paper"}; }
+
+Scenario DeployedVariant(Scenario s) {
+  s.name += "_deployed";
+  s.description +=
+      "; deployment chain: unilateral tires, end stops, 1 kHz control with one "
+      "period of delay, 30 Hz +-6 kN 100 kN/s actuators, Kalman estimate from "
+      "accelerometers and ride heights";
+  s.physics.tire = TireContact::kUnilateral;
+  s.physics.end_stops = EndStops::kProgressive;
+  s.simulation.control_period_s = 1e-3;
+  s.simulation.computation_delay_periods = 1;
+  s.actuators.bandwidth_Hz = 30.0;
+  s.actuators.max_force_N = 6000.0;
+  s.actuators.max_rate_N_per_s = 1e5;
+  s.sensors.feedback = Feedback::kEstimated;
+  s.sensors.vehicle = VehicleSensorConfig{};
+  s.sensors.vehicle.wheel_accelerometers = true;
+  s.sensors.vehicle.noise_std = {0.05, 0.05, 5e-4, 5e-4, 0.5, 0.5};
+  s.sensors.vehicle.resolution = {0.01, 0.01, 1e-4, 1e-4, 0.05, 0.05};
+  s.estimator = EstimatorConfig{};
+  if (const auto* bump = std::get_if<BumpRoad>(&s.road)) {
+    s.estimator.road_speed_m_per_s = bump->speed_m_per_s;
+  } else if (const auto* iso = std::get_if<Iso8608Spec>(&s.road)) {
+    s.estimator.road_speed_m_per_s = iso->speed_m_per_s;
+  }
+  for (const char* key :
+       {"plant.end_stop_stiffness_N_per_m", "plant.end_stop_cubic_N_per_m3",
+        "plant.end_stop_damping_Ns_per_m", "simulation.control_period_s", "actuators.bandwidth_Hz",
+        "actuators.max_force_N", "actuators.max_rate_N_per_s", "estimator.road_roughness_m3",
+        "estimator.road_speed_m_per_s", "estimator.road_cutoff_cycle_per_m",
+        "estimator.road_velocity_cutoff_cycle_per_m", "estimator.force_noise_std_N"}) {
+    s.provenance[key] = "assumed";
+  }
+  for (std::size_t i = 0; i < kNumVehicleChannels; ++i) {
+    const std::string channel(kVehicleChannelKeys[i]);
+    s.provenance["sensors.vehicle.noise_std." + channel] = "assumed";
+    s.provenance["sensors.vehicle.resolution." + channel] = "assumed";
+  }
+  return s;
+}
 
 Scenario BuiltinScenario(std::string_view name) {
   if (name == "paper") return MakePaperScenario();

@@ -34,8 +34,8 @@ std::array<double, kNumTrajectoryColumns> TrajectoryRow(const Sample& s,
 }
 
 std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelope& heave,
-                          const PerformanceEnvelope& pitch, bool physics_columns) {
-  HalfCarColumns columns(heave, pitch, physics_columns);
+                          const PerformanceEnvelope& pitch, ExtraColumns extra) {
+  HalfCarColumns columns(heave, pitch, extra);
   columns.SetSignalNames(trajectory.signal_names);
   std::string out;
   const auto row = [&](const Sample& s, bool header) {
@@ -56,10 +56,16 @@ std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelop
   return out;
 }
 
+ExtraColumns ExtraColumnsOf(const Scenario& scenario) noexcept {
+  return {.physics = scenario.physics.changes_dynamics(),
+          .estimate = scenario.sensors.feedback == Feedback::kEstimated &&
+                      scenario.controller.kind != ControllerKind::kPassive};
+}
+
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::filesystem::path& path,
                                          const PerformanceEnvelope& heave,
-                                         const PerformanceEnvelope& pitch, bool physics_columns)
-    : writer_(path, HalfCarColumns(heave, pitch, physics_columns)) {}
+                                         const PerformanceEnvelope& pitch, ExtraColumns extra)
+    : writer_(path, HalfCarColumns(heave, pitch, extra)) {}
 
 RunReport MakeRunReport(const SimulationResult& result, const std::vector<TimeWindow>& windows,
                         const PerformanceEnvelope& heave, const PerformanceEnvelope& pitch) {
@@ -122,6 +128,13 @@ std::string RunSummaryJson(const RunReport& r) {
                      {"liftoff_episodes", w.liftoff_episodes},
                      {"end_stop_time_s", w.stop_time_s},
                      {"peak_end_stop_force_N", w.peak_stop_force_N}};
+    }
+  }
+  if (r.estimation) {
+    auto& est = j["estimation_error"];
+    for (std::size_t i = 0; i < kNumHalfCarStates; ++i) {
+      est[std::string(kStateKeys[i])] = {{"rms", r.estimation->rms[i]},
+                                         {"max_abs", r.estimation->max_abs[i]}};
     }
   }
   if (!r.scenario_toml.empty()) j["scenario_toml"] = r.scenario_toml;

@@ -20,12 +20,14 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   WindowMetricsSink metrics(scenario.metric_windows);
   EnvelopeExitSink exits(scenario.heave_envelope, scenario.pitch_envelope);
   PlantEventSink plant_events;
-  const bool physics = scenario.physics.changes_dynamics();
+  EstimationErrorSink estimation;
+  const ExtraColumns extra = ExtraColumnsOf(scenario);
   std::vector<SampleSink*> sinks{&metrics, &exits};
-  if (physics) sinks.push_back(&plant_events);
+  if (extra.physics) sinks.push_back(&plant_events);
+  if (extra.estimate) sinks.push_back(&estimation);
   std::optional<TrajectoryCsvWriter> csv;
   if (!options.trajectory_csv.empty()) {
-    csv.emplace(options.trajectory_csv, scenario.heave_envelope, scenario.pitch_envelope, physics);
+    csv.emplace(options.trajectory_csv, scenario.heave_envelope, scenario.pitch_envelope, extra);
     sinks.push_back(&*csv);
   }
   CaseRun result;
@@ -44,7 +46,8 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   r.controller = std::string(ControllerName(scenario.controller.kind));
   r.fault_enabled = !scenario.faults.empty();
   r.provenance = scenario.provenance;
-  if (physics) r.plant_events = plant_events.events();
+  if (extra.physics) r.plant_events = plant_events.events();
+  if (extra.estimate) r.estimation = estimation.Finish();
   if (options.embed_scenario_toml) r.scenario_toml = SaveScenarioToString(scenario);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

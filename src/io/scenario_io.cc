@@ -51,7 +51,12 @@ static_assert(sizeof(AfppfFtcGains) == 26 * sizeof(double), "update VisitFields(
 static_assert(sizeof(SimulationConfig) == 11 * sizeof(double),
               "update VisitFields(SimulationConfig)");
 static_assert(sizeof(ActuatorConfig) == 5 * sizeof(double), "update VisitFields(ActuatorConfig)");
-static_assert(sizeof(SensorConfig) == 18 * sizeof(double), "update VisitFields(SensorConfig)");
+static_assert(sizeof(SensorConfig) ==
+                  19 * sizeof(double) + sizeof(VehicleSensorConfig),  // enum padded
+              "update VisitFields(SensorConfig)");
+static_assert(sizeof(VehicleSensorConfig) == 18 * sizeof(double) + sizeof(double),
+              "update VisitFields(VehicleSensorConfig)");
+static_assert(sizeof(EstimatorConfig) == 5 * sizeof(double), "update VisitFields(EstimatorConfig)");
 static_assert(std::variant_size_v<RoadConfig> == kRoadTypeNames.size(),
               "update kRoadTypeNames and VisitFields of the new road");
 

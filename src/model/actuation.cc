@@ -96,10 +96,14 @@ void Validate(const SensorConfig& s) {
     RequireNonNegative(s.resolution[i], "sensors", fmt::format("resolution.{}", kStateKeys[i]));
   }
   RequireNonNegative(s.delay_s, "sensors", "delay_s");
+  Validate(s.vehicle);
 }
 
 SensorNoise::SensorNoise(const SensorConfig& sensors)
-    : std_(sensors.noise_std), engine_(sensors.seed) {}
+    : SensorNoise(sensors.noise_std, sensors.seed) {}
+
+SensorNoise::SensorNoise(std::span<const double> std_dev, std::uint64_t seed)
+    : std_(std_dev.begin(), std_dev.end()), engine_(seed) {}
 
 double SensorNoise::StandardNormal() noexcept {
   if (has_spare_) {
@@ -115,8 +119,8 @@ double SensorNoise::StandardNormal() noexcept {
   return radius * std::cos(2.0 * kPi * u2);
 }
 
-void SensorNoise::Corrupt(HalfCarState& x) noexcept {
-  for (std::size_t i = 0; i < x.size(); ++i) {
+void SensorNoise::Corrupt(std::span<double> x) noexcept {
+  for (std::size_t i = 0; i < x.size() && i < std_.size(); ++i) {
     if (std_[i] > 0.0) x[i] += std_[i] * StandardNormal();
   }
 }

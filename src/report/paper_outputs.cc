@@ -19,9 +19,12 @@ std::vector<std::filesystem::path> WritePaperOutputs(const std::filesystem::path
     return out / "runs" / (PaperCaseStem(c) + ".csv");
   };
   std::filesystem::create_directories(out / "runs");
+  // the deployment chain's columns (stop forces, lift-off, the estimate) when it is on
+  const ExtraColumns extra{.physics = scenario.physics.changes_dynamics(),
+                           .estimate = scenario.sensors.feedback == Feedback::kEstimated};
   for (const PaperCase& c : cases) {
     WriteFileAtomically(run_csv(c), TrajectoryCsv(c.result.trajectory, scenario.heave_envelope,
-                                                  scenario.pitch_envelope));
+                                                  scenario.pitch_envelope, extra));
   }
   WriteFileAtomically(out / "scenario.toml", SaveScenarioToString(scenario));
   WriteFileAtomically(out / "summary.csv", PaperSummaryCsv(cases));

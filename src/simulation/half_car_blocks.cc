@@ -1,6 +1,8 @@
 #include "suspsim/simulation/half_car_blocks.h"
 
 #include <cmath>
+#include <cstddef>
+#include <span>
 #include <utility>
 
 #include <fmt/format.h>
@@ -36,23 +38,13 @@ std::string HalfCarPlant::PhysicalViolation(const Sample& s) const {
 }
 
 HalfCarStateSensors::HalfCarStateSensors(const SensorConfig& sensors, double control_period_s)
-    : noise_(sensors), resolution_(sensors.resolution), quantised_(sensors.has_quantisation()) {
-  if (control_period_s > 0.0) {
-    delay_steps_ = std::lround(sensors.delay_s / control_period_s);
-    history_.resize(static_cast<std::size_t>(delay_steps_ + 1));
-  }
-}
+    : noise_(sensors),
+      resolution_(sensors.resolution),
+      quantised_(sensors.has_quantisation()),
+      delay_(DelayPeriods(sensors.delay_s, control_period_s)) {}
 
 HalfCarState HalfCarStateSensors::Measure(double, const HalfCarState& x) noexcept {
-  HalfCarState measured = x;
-  if (delay_steps_ > 0) {
-    // A ring of the last delay_steps_ + 1 readings; before that, x(t < 0) = x0.
-    const auto size = static_cast<long long>(history_.size());
-    history_[static_cast<std::size_t>(count_ % size)] = measured;
-    const long long past = count_ - delay_steps_;
-    measured = past >= 0 ? history_[static_cast<std::size_t>(past % size)] : initial_;
-  }
-  ++count_;
+  HalfCarState measured = delay_.Push(x);  // x(t < 0) = x0
   noise_.Corrupt(measured);
   if (quantised_) {
     for (std::size_t i = 0; i < measured.size(); ++i) {
@@ -60,6 +52,30 @@ HalfCarState HalfCarStateSensors::Measure(double, const HalfCarState& x) noexcep
     }
   }
   return measured;
+}
+
+HalfCarVehicleSensors::HalfCarVehicleSensors(const HalfCarParams& truth,
+                                             const SensorConfig& sensors, double control_period_s)
+    : truth_(truth),
+      config_(sensors.vehicle),
+      noise_(sensors.vehicle.noise_std, sensors.seed),
+      delay_(DelayPeriods(sensors.delay_s, control_period_s)) {}
+
+void HalfCarVehicleSensors::Start(const HalfCarState& x0) noexcept {
+  delay_.Start(VehicleSensorTruth(truth_, x0, HalfCarState{}));
+}
+
+VehicleReading HalfCarVehicleSensors::Measure(double, const HalfCarState& x,
+                                              const HalfCarState& x_dot) noexcept {
+  VehicleReading y = delay_.Push(VehicleSensorTruth(truth_, x, x_dot));
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] += config_.bias[i];
+  // Only the used channels draw noise, so that adding the wheel channels does not change the
+  // draws of the others.
+  noise_.Corrupt(std::span<double>(y.data(), config_.wheel_accelerometers
+                                                 ? std::size_t{kNumVehicleChannels}
+                                                 : std::size_t{kWheelAccelFront}));
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] = Quantise(y[i], config_.resolution[i]);
+  return y;
 }
 
 }  // namespace suspsim

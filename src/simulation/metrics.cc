@@ -167,6 +167,25 @@ std::vector<EnvelopeEpisode> FindEnvelopeExits(const Trajectory& trajectory,
   return sink.Finish();
 }
 
+void EstimationErrorSink::Consume(const Sample& s) {
+  for (std::size_t i = 0; i < kNumHalfCarStates; ++i) {
+    const double e = s.given[i] - s.x[i];
+    sum_sq_[i] += e * e;
+    max_abs_[i] = std::max(max_abs_[i], std::abs(e));
+  }
+  ++n_;
+}
+
+EstimationErrors EstimationErrorSink::Finish() const {
+  EstimationErrors out;
+  out.samples = n_;
+  out.max_abs = max_abs_;
+  for (std::size_t i = 0; i < kNumHalfCarStates; ++i) {
+    out.rms[i] = n_ > 0 ? std::sqrt(sum_sq_[i] / static_cast<double>(n_)) : 0.0;
+  }
+  return out;
+}
+
 void PlantEventSink::Consume(const Sample& s) {
   const auto wheel = [this](WheelEvents& w, bool airborne, bool& was_airborne, double stop_N) {
     if (airborne) {

@@ -100,11 +100,13 @@ void Validate(const Scenario& s) {
   ValidateIn("controller", [&] { Validate(s.controller); });
   ValidateIn("actuators", [&] { Validate(s.actuators); });
   ValidateIn("sensors", [&] { Validate(s.sensors); });
+  ValidateIn("estimator", [&] { Validate(s.estimator); });
   ValidateIn("simulation", [&] { Validate(s.simulation); });
   // The sensors against the control period: the parts are valid by now, so only these
   // cross-checks can throw, and their keys are already scenario paths.
-  Validate(Plant{s.truth, s.arms, s.physics, FlatRoad{}, s.faults, s.actuators, s.sensors},
-           s.simulation);
+  Validate(
+      Plant{s.truth, s.arms, s.physics, FlatRoad{}, s.faults, s.actuators, s.sensors, s.estimator},
+      s.simulation);
   ValidateIn("initial_state", [&] { ValidateInitialState(s.initial_state); });
   ValidateIn("envelope.heave", [&] { Validate(s.heave_envelope, ""); });
   ValidateIn("envelope.pitch", [&] { Validate(s.pitch_envelope, ""); });
@@ -135,7 +137,7 @@ RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double
 Plant BuildPlant(const Scenario& s) {
   return Plant{
       s.truth,  s.arms,      s.physics, BuildRoad(s.road, s.truth, s.simulation.duration_s),
-      s.faults, s.actuators, s.sensors};
+      s.faults, s.actuators, s.sensors, s.estimator};
 }
 
 SimulationResult Simulate(const Scenario& s) {

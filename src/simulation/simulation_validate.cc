@@ -84,11 +84,17 @@ void Validate(const Plant& plant, const SimulationConfig& config) {
   Validate(plant.faults);
   Validate(plant.actuators);
   Validate(plant.sensors);
+  Validate(plant.estimator);
   const bool sampled = config.control_period_s > 0.0;
   if (!sampled && (plant.sensors.has_noise() || plant.sensors.delay_s > 0.0 ||
                    plant.sensors.has_quantisation())) {
     throw ValidationError("sensors", "",
                           "noise, delay and resolution act on sampled measurements; set "
+                          "simulation.control_period_s > 0");
+  }
+  if (!sampled && plant.sensors.feedback == Feedback::kEstimated) {
+    throw ValidationError("sensors.feedback", "estimated",
+                          "the Kalman filter runs at the control instants; set "
                           "simulation.control_period_s > 0");
   }
   if (sampled && plant.sensors.delay_s > 0.0) {

@@ -12,12 +12,23 @@ namespace suspsim {
 namespace {
 
 /// The blocks of one built-in controller: its allocation and actuation, and the sensors of
-/// sampled-data control (full-state feedback).
+/// sampled-data control: the state (full-state feedback) or, for an actuated controller with
+/// sensors.feedback = estimated, the production sensors and the Kalman filter designed on the
+/// controller's nominal parameters.
 template <class C, class Allocation, class Actuation>
 SimulationStatus SimulateWith(const Plant& plant, const C& controller, const Allocation& allocation,
                               const Actuation& actuation, const SimulationConfig& config,
-                              const HalfCarState& x0, SampleSink& sink) {
+                              const HalfCarState& x0, SampleSink& sink,
+                              const HalfCarParams* nominal = nullptr) {
   const HalfCarPlant vehicle(plant.truth, plant.arms, plant.road, plant.physics);
+  if (nominal != nullptr && plant.sensors.feedback == Feedback::kEstimated) {
+    const KalmanDesign design =
+        DesignKalman(*nominal, plant.sensors.vehicle, plant.estimator, config.control_period_s);
+    HalfCarVehicleSensors sensors(plant.truth, plant.sensors, config.control_period_s);
+    HalfCarKalmanEstimator estimator(design, plant.actuators);
+    return SimulateClosedLoop(vehicle, controller, allocation, actuation, sensors, estimator,
+                              config, x0, sink);
+  }
   HalfCarStateSensors sensors(plant.sensors, config.control_period_s);
   StateFeedback<HalfCarState> estimator;
   return SimulateClosedLoop(vehicle, controller, allocation, actuation, sensors, estimator, config,
@@ -53,7 +64,7 @@ SimulationStatus Simulate(const Plant& plant, const AnyController& controller,
           const HalfCarParams& nominal = c.nominal();
           const NominalSplit split{nominal.cg_to_front_axle_m, nominal.cg_to_rear_axle_m};
           const HalfCarActuation actuation(plant.actuators, plant.faults, plant.truth);
-          return SimulateWith(plant, c, split, actuation, config, x0, sink);
+          return SimulateWith(plant, c, split, actuation, config, x0, sink, &nominal);
         }
       },
       controller);

@@ -75,7 +75,8 @@ KalmanDesign PaperDesign(bool wheel_accelerometers, double force_noise_N) {
 
 TEST(KalmanDesign, TheContinuousModelHasTheHalfCarsModes) {
   // The plant block of A is eq. (3) linearised: its eigenvalues are the car's (the body modes
-  // near 1 Hz, the wheel hops near 6-7 Hz), the road states decay at w_c = 2 pi n_c v.
+  // near 1 Hz, the wheel hops near 6-7 Hz); the road levels decay at w_c = 2 pi n_c v, the
+  // road velocities at w_h = 2 pi n_h v.
   const ContinuousEstimatorModel m =
       LinearEstimatorModel(HalfCarParams{}, VehicleSensorConfig{}, EstimatorConfig{});
   const Eigen::VectorXcd eig = m.a.eigenvalues();
@@ -83,8 +84,9 @@ TEST(KalmanDesign, TheContinuousModelHasTheHalfCarsModes) {
   for (Eigen::Index i = 0; i < eig.size(); ++i) {
     const double f_Hz = std::abs(eig(i)) / (2.0 * kPi);
     EXPECT_LT(eig(i).real(), 0.0);
-    if (std::abs(eig(i).imag()) < 1e-9 &&
-        std::abs(std::abs(eig(i).real()) - 2.0 * kPi * 0.011 * 20.0) < 1e-9) {
+    const bool real = std::abs(eig(i).imag()) < 1e-9;
+    if (real && (std::abs(-eig(i).real() - 2.0 * kPi * 0.011 * 20.0) < 1e-9 ||
+                 std::abs(-eig(i).real() - 2.0 * kPi * 2.0 * 20.0) < 1e-7)) {
       ++road;
     } else if (f_Hz > 0.5 && f_Hz < 2.0) {
       ++body;
@@ -92,7 +94,7 @@ TEST(KalmanDesign, TheContinuousModelHasTheHalfCarsModes) {
       ++wheel;
     }
   }
-  EXPECT_EQ(road, 2);
+  EXPECT_EQ(road, 4);
   EXPECT_EQ(body, 4);   // heave and pitch, each a complex pair
   EXPECT_EQ(wheel, 4);  // front and rear wheel hop
 }
@@ -104,7 +106,8 @@ TEST(KalmanDesign, GainAndCovariancesSatisfyTheirIdentities) {
   // P+ = P - K C P, and the filter's error dynamics (I - K C) A are stable.
   const Eigen::MatrixXd p_plus = k.predicted_covariance - k.gain * k.c * k.predicted_covariance;
   EXPECT_LT((p_plus - k.filtered_covariance).norm() / k.filtered_covariance.norm(), 1e-9);
-  const Eigen::MatrixXd error_dynamics = (Eigen::MatrixXd::Identity(10, 10) - k.gain * k.c) * k.a;
+  const Eigen::MatrixXd error_dynamics =
+      (Eigen::MatrixXd::Identity(kNumEstimatorStates, kNumEstimatorStates) - k.gain * k.c) * k.a;
   const Eigen::VectorXcd eig = error_dynamics.eigenvalues();
   for (Eigen::Index i = 0; i < eig.size(); ++i) EXPECT_LT(std::abs(eig(i)), 1.0);
   // A longer period: Ad(2T) = Ad(T)^2 (exact discretisation).
@@ -129,20 +132,22 @@ TEST(KalmanDesign, RejectsASensorWithoutNoiseAndAContinuousLoop) {
 
 // Draws from N(0, S) for a positive semi-definite S (Q of the road is of rank 2 plus the force
 // term): S = V diag(l) V', x = V sqrt(l) n.
+template <int N>
 class GaussianDraw {
  public:
+  using Vector = Eigen::Matrix<double, N, 1>;
   GaussianDraw(const Eigen::MatrixXd& s, std::uint64_t seed) : engine_(seed) {
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s);
     root_ = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
   }
-  Eigen::VectorXd operator()() {
-    Eigen::VectorXd n(root_.cols());
-    for (Eigen::Index i = 0; i < n.size(); ++i) n(i) = normal_(engine_);
+  Vector operator()() {
+    Vector n;
+    for (Eigen::Index i = 0; i < N; ++i) n(i) = normal_(engine_);
     return root_ * n;
   }
 
  private:
-  Eigen::MatrixXd root_;
+  Eigen::Matrix<double, N, N> root_;
   std::mt19937_64 engine_;
   std::normal_distribution<double> normal_;
 };
@@ -155,21 +160,29 @@ void CheckAgainstOwnModel(double period_s, int steps) {
   VehicleSensorConfig sensors;
   sensors.wheel_accelerometers = true;
   const KalmanDesign k = DesignKalman(HalfCarParams{}, sensors, EstimatorConfig{}, period_s);
+  ASSERT_EQ(k.channels.size(), std::size_t{kNumVehicleChannels});
   KalmanFilter filter(k);
-  GaussianDraw process(k.q, 11);
-  GaussianDraw measurement(k.r, 12);
+  constexpr int n = kNumEstimatorStates;
+  constexpr int p = kNumVehicleChannels;  // all six channels
+  GaussianDraw<n> process(k.q, 11);
+  GaussianDraw<p> measurement(k.r, 12);
+  // fixed sizes: the loop allocates nothing, so that 4e6 steps stay cheap under sanitizers
+  const Eigen::Matrix<double, n, n> a = k.a;
+  const Eigen::Matrix<double, n, 2> b = k.b;
+  const Eigen::Matrix<double, p, n> c = k.c;
+  const Eigen::Matrix<double, p, 2> d = k.d;
   const int settle = static_cast<int>(std::lround(10.0 / period_s));
   constexpr int kBatches = 50;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(10);
+  Eigen::Matrix<double, n, 1> x = Eigen::Matrix<double, n, 1>::Zero();
   filter.Start(HalfCarState{});
   Eigen::Vector2d u_prev = Eigen::Vector2d::Zero();
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(10);
-  Eigen::MatrixXd sum_sq = Eigen::MatrixXd::Zero(10, 10);
-  Eigen::MatrixXd batch_means = Eigen::MatrixXd::Zero(10, kBatches);
+  Eigen::Matrix<double, n, 1> sum = Eigen::Matrix<double, n, 1>::Zero();
+  Eigen::Matrix<double, n, n> sum_sq = Eigen::Matrix<double, n, n>::Zero();
+  Eigen::MatrixXd batch_means = Eigen::MatrixXd::Zero(kNumEstimatorStates, kBatches);
   for (int step = 0; step < settle + steps; ++step) {
     const double t = period_s * step;
-    if (step > 0) x = k.a * x + k.b * u_prev + process();
-    const Eigen::VectorXd y = k.c * x + k.d * u_prev + measurement();
+    if (step > 0) x = a * x + b * u_prev + process();
+    const Eigen::Matrix<double, p, 1> y = c * x + d * u_prev + measurement();
     VehicleReading reading{};
     for (std::size_t i = 0; i < k.channels.size(); ++i) {
       reading[static_cast<std::size_t>(k.channels[i])] = y(static_cast<Eigen::Index>(i));
@@ -180,30 +193,31 @@ void CheckAgainstOwnModel(double period_s, int steps) {
     filter.Command(WheelForces{u(0), u(1)});
     u_prev = u;
     if (step < settle) continue;
-    const Eigen::VectorXd e = filter.estimate() - x;
+    const Eigen::Matrix<double, n, 1> e = filter.estimate() - x;
     sum += e;
     sum_sq += e * e.transpose();
     batch_means.col((step - settle) / (steps / kBatches)) += e / (steps / kBatches);
   }
   const Eigen::VectorXd mean = sum / steps;
   const Eigen::MatrixXd cov = sum_sq / steps - mean * mean.transpose();
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < n; ++i) {
     EXPECT_NEAR(cov(i, i) / k.filtered_covariance(i, i), 1.0, 0.10) << "state " << i;
-    const Eigen::ArrayXd b = batch_means.row(i).array();
-    const double se = std::sqrt((b - b.mean()).square().sum() / (kBatches - 1) / kBatches);
+    const Eigen::ArrayXd batch = batch_means.row(i).array();
+    const double se = std::sqrt((batch - batch.mean()).square().sum() / (kBatches - 1) / kBatches);
     EXPECT_LT(std::abs(mean(i)), 3.0 * se) << "state " << i << " mean " << mean(i);
   }
 }
 
 // 1e5 steps of 10 ms are 1000 s, some 1400 correlation times of the road level: the 10 % bound
 // is then about 3 standard errors of a variance estimate. 1e5 steps of 1 ms (100 s) would
-// leave the level states' variance with a standard error near 12 %: at 1 kHz the same check
-// runs 1e6 steps.
+// leave the level states' variance with a standard error near 12 %, and 1e6 steps still leave
+// the pitch (the difference of the two road levels) about 2 standard errors from the bound:
+// at 1 kHz the same check runs 4e6 steps (4000 s).
 TEST(KalmanFilter, ErrorCovarianceAndBiasMatchTheFilterAt100Hz) {
   CheckAgainstOwnModel(1e-2, 100000);
 }
 TEST(KalmanFilter, ErrorCovarianceAndBiasMatchTheFilterAt1kHz) {
-  CheckAgainstOwnModel(1e-3, 1000000);
+  CheckAgainstOwnModel(1e-3, 4000000);
 }
 
 }  // namespace

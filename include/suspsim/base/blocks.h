@@ -112,15 +112,25 @@ concept ForceAllocation = requires(const L& l, const Output& output) {
 // clang-format on
 
 /// Sensors of sampled-data control, run at each control instant k T: the reading they give of
-/// the true state. Start is called once with the initial state, before the first instant.
+/// the true state x, or of x and its derivative x_dot (accelerometers), the derivative with the
+/// command held over the period that ends at k T. Start is called once with the initial state,
+/// before the first instant.
 template <class S, class X>
-concept SensorModel = requires(S& s, double t, const X& x) {
+concept SensorModel = requires(S& s, const X& x) {
   s.Start(x);
-  { s.Measure(t, x) } -> std::same_as<typename S::Reading>;
-};
+}
+&&(
+    requires(S& s, double t, const X& x) {
+      { s.Measure(t, x) } -> std::same_as<typename S::Reading>;
+    } ||
+    requires(S & s, double t, const X& x) {
+      { s.Measure(t, x, x) } -> std::same_as<typename S::Reading>;
+    });
 
 /// The state estimator of sampled-data control, run after the sensors at each control instant:
-/// the plant state the controller is given.
+/// the plant state the controller is given. An estimator with a Command(command) member is
+/// told, after the controller has run, the actuator command that acts until the next instant
+/// (after the computation delay).
 template <class E, class Reading, class X>
 concept StateEstimator = requires(E& e, double t, const Reading& reading, const X& x0) {
   e.Start(x0);

@@ -2,19 +2,21 @@
 /// @file kalman_design.h
 /// The steady-state Kalman filter of the half car on its NOMINAL model (docs/estimation.md).
 ///
-/// Model (10 states): the 8 plant states of eq. (3) linearised about the equilibrium with
-/// constant arms, and the road heights under the two tires as first-order filtered white noise
-/// (Hac 1985's model of an ISO 8608 road; the cut-off keeps the absolute level, which no
-/// sensor sees, stable instead of a random walk):
+/// Model (12 states): the 8 plant states of eq. (3) linearised about the equilibrium with
+/// constant arms, and under each tire a road height z_r and a road velocity r_v:
 ///
-///   z_r' = -w_c z_r + q w,   w_c = 2 pi n_c v,   q = pi n0 sqrt(2 Gd(n0) v),
+///   z_r' = r_v - w_c z_r,   r_v' = w_h (q w - r_v),
+///   w_c = 2 pi n_c v,   w_h = 2 pi n_h v,   q = pi n0 sqrt(2 Gd(n0) v),
 ///
-/// w unit white noise, which matches the ISO spectrum Gd(n0) (n0/n)^2 above n_c. The road's
-/// velocity enters the tire dampers. Inputs: the actuator forces F_uf, F_ur commanded for the
-/// period (held, zero-order hold), with a white force error of force_noise_std_N per actuator
-/// and period for what the model does not know (lag, faults). Outputs: the channels of
-/// vehicle_sensors.h that are used, y_k = C x_k + D u_{k-1} + v_k, sampled at the end of the
-/// period over which u_{k-1} acted.
+/// w unit white noise. Between the two corners the height's spectrum is the ISO 8608 one,
+/// Gd(n0) (n0/n)^2 (the first-order model of Hac 1985 is the limit w_h -> infinity): the
+/// cut-off n_c keeps the absolute level, which no sensor sees, stable instead of a random walk,
+/// and n_h, the tire's enveloping of short waves, gives the road velocity (which the tire
+/// dampers, and so a wheel accelerometer, feel directly) a finite variance. Inputs: the actuator
+/// forces F_uf, F_ur commanded for the period (held, zero-order hold), with a white force error of
+/// force_noise_std_N per actuator and period for what the model does not know (lag, faults).
+/// Outputs: the channels of vehicle_sensors.h that are used, y_k = C x_k + D u_{k-1} + v_k, sampled
+/// at the end of the period over which u_{k-1} acted.
 ///
 /// Exact discretisation over the control period T (zero-order hold on u, Van Loan's integral
 /// for the process noise), the stationary prediction covariance from the discrete algebraic
@@ -32,27 +34,30 @@ namespace suspsim {
 /// What the filter assumes of the road and of the forces it does not know. The defaults are an
 /// ISO 8608 class C road at 20 m/s, the cut-off of the synthesised roads, and 100 N.
 struct EstimatorConfig {
-  double road_roughness_m3{256e-6};       ///< Gd(n0) at n0 = 0.1 cycle/m
-  double road_speed_m_per_s{20.0};        ///< v
-  double road_cutoff_cycle_per_m{0.011};  ///< n_c
-  double force_noise_std_N{100.0};        ///< per actuator, per control period
+  double road_roughness_m3{256e-6};              ///< Gd(n0) at n0 = 0.1 cycle/m
+  double road_speed_m_per_s{20.0};               ///< v
+  double road_cutoff_cycle_per_m{0.011};         ///< n_c
+  double road_velocity_cutoff_cycle_per_m{2.0};  ///< n_h
+  double force_noise_std_N{100.0};               ///< per actuator, per control period
   bool operator==(const EstimatorConfig&) const = default;
 };
-/// Throws ValidationError (owner "estimator"): roughness, speed and cut-off finite and > 0,
-/// force noise finite and >= 0.
+/// Throws ValidationError (owner "estimator"): roughness, speed and cut-offs finite and > 0,
+/// the velocity cut-off above the level's, force noise finite and >= 0.
 void Validate(const EstimatorConfig& estimator);
 
 /// Indices of the filter's state beyond the plant's.
-inline constexpr int kRoadFrontState = kNumHalfCarStates;
-inline constexpr int kRoadRearState = kNumHalfCarStates + 1;
-inline constexpr int kNumEstimatorStates = kNumHalfCarStates + 2;
+inline constexpr int kRoadFrontState = kNumHalfCarStates;              ///< z_rf, m
+inline constexpr int kRoadRearState = kNumHalfCarStates + 1;           ///< z_rr, m
+inline constexpr int kRoadVelocityFrontState = kNumHalfCarStates + 2;  ///< r_vf, m/s
+inline constexpr int kRoadVelocityRearState = kNumHalfCarStates + 3;   ///< r_vr, m/s
+inline constexpr int kNumEstimatorStates = kNumHalfCarStates + 4;
 
 /// The continuous model xi' = A xi + B u + G w (w: the two road noises, unit intensity).
 struct ContinuousEstimatorModel {
-  Eigen::MatrixXd a;  ///< 10 x 10
-  Eigen::MatrixXd b;  ///< 10 x 2
-  Eigen::MatrixXd g;  ///< 10 x 2
-  Eigen::MatrixXd c;  ///< p x 10, the used channels
+  Eigen::MatrixXd a;  ///< 12 x 12
+  Eigen::MatrixXd b;  ///< 12 x 2
+  Eigen::MatrixXd g;  ///< 12 x 2
+  Eigen::MatrixXd c;  ///< p x 12, the used channels
   Eigen::MatrixXd d;  ///< p x 2
 };
 ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& nominal,
@@ -62,15 +67,15 @@ ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& nominal,
 struct KalmanDesign {
   double period_s{};
   std::vector<int> channels;             ///< the VehicleChannel of each output row
-  Eigen::MatrixXd a;                     ///< discrete transition, 10 x 10
-  Eigen::MatrixXd b;                     ///< discrete input (zero-order hold), 10 x 2
-  Eigen::MatrixXd c;                     ///< p x 10
+  Eigen::MatrixXd a;                     ///< discrete transition, 12 x 12
+  Eigen::MatrixXd b;                     ///< discrete input (zero-order hold), 12 x 2
+  Eigen::MatrixXd c;                     ///< p x 12
   Eigen::MatrixXd d;                     ///< p x 2
-  Eigen::MatrixXd q;                     ///< process noise covariance per period, 10 x 10
+  Eigen::MatrixXd q;                     ///< process noise covariance per period, 12 x 12
   Eigen::MatrixXd r;                     ///< measurement noise covariance, p x p
   Eigen::MatrixXd predicted_covariance;  ///< P: the DARE's solution, before a measurement
   Eigen::MatrixXd filtered_covariance;   ///< (I - K C) P: after it
-  Eigen::MatrixXd gain;                  ///< K, 10 x p
+  Eigen::MatrixXd gain;                  ///< K, 12 x p
 };
 
 /// The filter for a control period T > 0. Validates its inputs; throws std::runtime_error when

@@ -16,6 +16,7 @@
 #include "suspsim/control/prescribed_performance.h"
 #include "suspsim/simulation/csv_writer.h"
 #include "suspsim/simulation/metrics.h"
+#include "suspsim/simulation/scenario.h"
 #include "suspsim/simulation/simulator.h"
 #include "suspsim/simulation/trajectory.h"
 #include "suspsim/simulation/trajectory_columns.h"
@@ -39,13 +40,17 @@ std::array<double, kNumTrajectoryColumns> TrajectoryRow(const Sample& s,
 /// (TrajectoryCsvWriter) writes: one row per sample; columns are TrajectoryColumns() then the
 /// controller's signal names.
 std::string TrajectoryCsv(const Trajectory& trajectory, const PerformanceEnvelope& heave,
-                          const PerformanceEnvelope& pitch, bool physics_columns = false);
+                          const PerformanceEnvelope& pitch, ExtraColumns extra = {});
+
+/// The optional columns a scenario's runs have: the plant physics' when it changes the
+/// dynamics, the estimate's with output feedback of an actuated controller.
+ExtraColumns ExtraColumnsOf(const Scenario& scenario) noexcept;
 
 /// Streams the trajectory CSV into a file (written to a temporary and renamed by Commit()).
 class TrajectoryCsvWriter final : public SampleSink {
  public:
   TrajectoryCsvWriter(const std::filesystem::path& path, const PerformanceEnvelope& heave,
-                      const PerformanceEnvelope& pitch, bool physics_columns = false);
+                      const PerformanceEnvelope& pitch, ExtraColumns extra = {});
   void Begin(const StreamInfo& info) override { writer_.Begin(info); }
   void Consume(const Sample& s) override { writer_.Consume(s); }
   void Commit() { writer_.Commit(); }
@@ -69,6 +74,8 @@ struct RunReport {
   std::map<std::string, std::string> provenance;
   /// Lift-off and end-stop events, when the plant has real-car physics.
   std::optional<PlantEvents> plant_events;
+  /// The estimation error, with output feedback (sensors.feedback = estimated).
+  std::optional<EstimationErrors> estimation;
 };
 
 /// Metrics, status and envelope exits of `result` over `windows`.

@@ -10,8 +10,11 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <span>
+#include <vector>
 
 #include "suspsim/model/half_car.h"
+#include "suspsim/model/vehicle_sensors.h"
 
 namespace suspsim {
 
@@ -62,6 +65,11 @@ struct SensorConfig {
   /// The quantum of each reading, in the state's unit (an ADC's or an encoder's resolution):
   /// the reading is rounded to the nearest multiple, after the noise. 0: not quantised.
   HalfCarState resolution{};
+  /// What the controller is given: the state (with the noise, delay and resolution above), or
+  /// the Kalman estimate from the production sensors of `vehicle` (which then have their own
+  /// noise, bias and resolution, and the same delay).
+  Feedback feedback{Feedback::kState};
+  VehicleSensorConfig vehicle;
   bool operator==(const SensorConfig&) const = default;
   bool has_noise() const noexcept;
   bool has_quantisation() const noexcept;
@@ -79,12 +87,14 @@ void Validate(const SensorConfig& sensors);
 class SensorNoise {
  public:
   explicit SensorNoise(const SensorConfig& sensors);
-  /// Adds one draw per state (noise_std[i] * N(0, 1)) to x.
-  void Corrupt(HalfCarState& x) noexcept;
+  /// Noise of standard deviation std_dev[i] on channel i (the span is copied).
+  SensorNoise(std::span<const double> std_dev, std::uint64_t seed);
+  /// Adds one draw per channel with a positive std (std_dev[i] * N(0, 1)) to x.
+  void Corrupt(std::span<double> x) noexcept;
 
  private:
   double StandardNormal() noexcept;
-  HalfCarState std_;
+  std::vector<double> std_;
   std::mt19937_64 engine_;
   bool has_spare_{false};
   double spare_{0.0};

@@ -145,6 +145,11 @@ typename A::Command > class LoopSystem {
 
   static X PlantState(const State& xs) noexcept { return Slice<X>(xs, 0); }
 
+  /// The actuator command of a controller output (the allocation).
+  typename A::Command Allocate(const Output& output) const noexcept {
+    return allocation_.Allocate(output);
+  }
+
   /// The controller on a measurement (at a sampled-data instant).
   Held ComputeHeld(const Measurement& y, const State& xs) const noexcept {
     Held h;
@@ -342,14 +347,31 @@ class LoopRun {
   /// The sampled-data controller at instant t: sensors, estimator, compute, hold. With a
   /// computation delay of n periods, the output held from t is the one computed n instants
   /// before (a zero output before that); the controller's own state keeps its derivative of t.
+  /// An estimator that takes the command is then told the one that acts from t.
   void SampleController(const State& xs, double t) {
-    const auto reading = sensors_.Measure(t, System::PlantState(xs));
+    const auto reading = Read(xs, t);
     ++num_control_samples_;
-    const X estimate = estimator_.Estimate(t, reading);
-    held_ = system_.ComputeHeld(typename System::Measurement{t, estimate}, xs);
+    given_ = estimator_.Estimate(t, reading);
+    held_ = system_.ComputeHeld(typename System::Measurement{t, given_}, xs);
     if (!in_flight_.empty()) {
       std::swap(held_.output, in_flight_[in_flight_slot_]);
       in_flight_slot_ = (in_flight_slot_ + 1) % in_flight_.size();
+    }
+    if constexpr (requires { estimator_.Command(system_.Allocate(held_.output)); }) {
+      estimator_.Command(system_.Allocate(held_.output));
+    }
+  }
+
+  /// What the sensors read at t: of the state, or (accelerometers) of the state and its
+  /// derivative, with the command held over the period that ends at t.
+  auto Read(const State& xs, double t) {
+    const X x = System::PlantState(xs);
+    if constexpr (requires { sensors_.Measure(t, x, x); }) {
+      State dx;
+      system_.Evaluate(xs, t, system_.actuation().RegimeAt(t), HeldControl(), dx, nullptr);
+      return sensors_.Measure(t, x, System::PlantState(dx));
+    } else {
+      return sensors_.Measure(t, x);
     }
   }
 
@@ -376,6 +398,7 @@ class LoopRun {
         return false;
       }
     }
+    if constexpr (requires { sample.given = given_; }) sample.given = given_;
     sample.t_s = NextLogTime();
     last_logged_t_ = sample.t_s;
     consumer_.Consume(sample);
@@ -567,6 +590,7 @@ class LoopRun {
   bool sampled_{false};
   long long num_control_samples_{0};
   Held held_{};
+  X given_{};  // what the controller was given at the last instant
   // the outputs computed and not yet acting (computation delay), oldest at in_flight_slot_
   std::vector<typename System::Output> in_flight_;
   std::size_t in_flight_slot_{0};

@@ -82,6 +82,16 @@ inline constexpr std::array<NamedValue<TireContact>, 2> kTireContactNames{{
     {TireContact::kUnilateral, "unilateral"},
 }};
 
+inline constexpr std::array<NamedValue<Feedback>, 2> kFeedbackNames{{
+    {Feedback::kState, "state"},
+    {Feedback::kEstimated, "estimated"},
+}};
+
+inline constexpr std::array<NamedValue<bool>, 2> kOnOffNames{{
+    {false, "off"},
+    {true, "on"},
+}};
+
 inline constexpr std::array<NamedValue<EndStops>, 2> kEndStopNames{{
     {EndStops::kNone, "none"},
     {EndStops::kProgressive, "progressive"},
@@ -200,6 +210,27 @@ void VisitFields(SensorConfig& s, V& v) {
   v.Integer("seed", s.seed);
   v.Number("delay_s", s.delay_s);
   v.NamedArray("resolution", s.resolution, std::span<const std::string_view>(kStateKeys));
+  v.Choice("feedback", s.feedback, std::span<const NamedValue<Feedback>>(kFeedbackNames));
+  v.Table("vehicle", s.vehicle);
+}
+
+template <class V>
+void VisitFields(VehicleSensorConfig& s, V& v) {
+  v.Choice("wheel_accelerometers", s.wheel_accelerometers,
+           std::span<const NamedValue<bool>>(kOnOffNames));
+  const auto channels = std::span<const std::string_view>(kVehicleChannelKeys);
+  v.NamedArray("noise_std", s.noise_std, channels);
+  v.NamedArray("bias", s.bias, channels);
+  v.NamedArray("resolution", s.resolution, channels);
+}
+
+template <class V>
+void VisitFields(EstimatorConfig& e, V& v) {
+  v.Number("road_roughness_m3", e.road_roughness_m3);
+  v.Number("road_speed_m_per_s", e.road_speed_m_per_s);
+  v.Number("road_cutoff_cycle_per_m", e.road_cutoff_cycle_per_m);
+  v.Number("road_velocity_cutoff_cycle_per_m", e.road_velocity_cutoff_cycle_per_m);
+  v.Number("force_noise_std_N", e.force_noise_std_N);
 }
 
 // ---- controllers ------------------------------------------------------------------------
@@ -321,6 +352,7 @@ void VisitFields(Scenario& s, V& v) {
   v.Table("faults", s.faults);
   v.Table("actuators", s.actuators);
   v.Table("sensors", s.sensors);
+  v.Table("estimator", s.estimator);
   v.Table("controller", s.controller);
   v.Table("simulation", s.simulation);
   v.NamedArray("initial_state", s.initial_state, std::span<const std::string_view>(kStateKeys));

@@ -13,12 +13,14 @@
 
 #include "suspsim/base/blocks.h"
 #include "suspsim/control/controller.h"
+#include "suspsim/estimation/kalman_filter.h"
 #include "suspsim/model/actuation.h"
 #include "suspsim/model/actuator_fault.h"
 #include "suspsim/model/detail/half_car_inline.h"
 #include "suspsim/model/half_car.h"
 #include "suspsim/model/plant_physics.h"
 #include "suspsim/model/road.h"
+#include "suspsim/model/vehicle_sensors.h"
 #include "suspsim/simulation/trajectory.h"
 
 namespace suspsim {
@@ -221,6 +223,39 @@ struct NoActuation {
   }
 };
 
+/// A sensor's delay of whole control periods: Push gives the reading of `periods` instants
+/// ago, and before the first of them the reading at rest (Start). A ring of periods + 1
+/// readings, sized once.
+template <class Reading>
+class DelayLine {
+ public:
+  explicit DelayLine(long periods = 0)
+      : periods_(periods), history_(static_cast<std::size_t>(periods + 1)) {}
+  void Start(const Reading& at_rest) noexcept {
+    at_rest_ = at_rest;
+    count_ = 0;
+  }
+  Reading Push(const Reading& now) noexcept {
+    if (periods_ == 0) return now;
+    const auto size = static_cast<long long>(history_.size());
+    history_[static_cast<std::size_t>(count_ % size)] = now;
+    const long long past = count_ - periods_;
+    ++count_;
+    return past >= 0 ? history_[static_cast<std::size_t>(past % size)] : at_rest_;
+  }
+
+ private:
+  long periods_;
+  std::vector<Reading> history_;
+  Reading at_rest_{};
+  long long count_{0};
+};
+
+/// Whole control periods in a delay of delay_s (0 in continuous-time control).
+inline long DelayPeriods(double delay_s, double control_period_s) noexcept {
+  return control_period_s > 0.0 ? std::lround(delay_s / control_period_s) : 0;
+}
+
 /// Sensors of sampled-data control on the half car: the state, delayed by whole control
 /// periods (x(t < 0) = x0), with seeded Gaussian noise and quantised (SensorConfig), in that
 /// order.
@@ -229,20 +264,54 @@ class HalfCarStateSensors {
   using Reading = HalfCarState;
   /// control_period_s > 0 when sensors.delay_s > 0 (Validate(Plant, SimulationConfig)).
   HalfCarStateSensors(const SensorConfig& sensors, double control_period_s);
-  void Start(const HalfCarState& x0) noexcept {
-    initial_ = x0;
-    count_ = 0;
-  }
+  void Start(const HalfCarState& x0) noexcept { delay_.Start(x0); }
   HalfCarState Measure(double t_s, const HalfCarState& x) noexcept;
 
  private:
   SensorNoise noise_;
   HalfCarState resolution_;
   bool quantised_;
-  long delay_steps_{0};
-  std::vector<HalfCarState> history_;  // the last delay_steps_ + 1 readings, sized once
-  HalfCarState initial_{};
-  long long count_{0};
+  DelayLine<HalfCarState> delay_;
+};
+
+/// The production sensors of output feedback (vehicle_sensors.h) on the true car: each channel
+/// read from the state and its derivative, delayed by whole control periods (the car at rest
+/// in x0 before t = 0), plus its bias and seeded Gaussian noise, then quantised.
+class HalfCarVehicleSensors {
+ public:
+  using Reading = VehicleReading;
+  /// control_period_s > 0 (Validate(Plant, SimulationConfig) for feedback = estimated).
+  HalfCarVehicleSensors(const HalfCarParams& truth, const SensorConfig& sensors,
+                        double control_period_s);
+  void Start(const HalfCarState& x0) noexcept;
+  VehicleReading Measure(double t_s, const HalfCarState& x, const HalfCarState& x_dot) noexcept;
+
+ private:
+  HalfCarParams truth_;
+  VehicleSensorConfig config_;
+  SensorNoise noise_;
+  DelayLine<VehicleReading> delay_;
+};
+
+/// The Kalman filter as the loop's estimator: the readings in, the 8 plant states out, and
+/// the command that acts over the next period, saturated as the actuators will (the one
+/// limit of the actuators the filter knows; their lag it does not).
+class HalfCarKalmanEstimator {
+ public:
+  HalfCarKalmanEstimator(const KalmanDesign& design, const ActuatorConfig& actuators)
+      : filter_(design), actuators_(actuators) {}
+  void Start(const HalfCarState& x0) noexcept { filter_.Start(x0); }
+  HalfCarState Estimate(double, const VehicleReading& reading) noexcept {
+    return filter_.Update(reading);
+  }
+  void Command(const WheelForces& u) noexcept {
+    filter_.Command(
+        WheelForces{SaturateForce(actuators_, u.front_N), SaturateForce(actuators_, u.rear_N)});
+  }
+
+ private:
+  KalmanFilter filter_;
+  ActuatorConfig actuators_;
 };
 
 }  // namespace suspsim

@@ -167,6 +167,29 @@ class PlantEventSink final : public SampleSink {
   PlantEvents events_;
 };
 
+/// How far the state the controller was given (Sample::given, the Kalman estimate of output
+/// feedback) is from the true state, per state over the logged samples: the RMS and the largest
+/// absolute error. The estimate is the last control instant's, so at a log period finer than
+/// the control period it is up to one period old.
+struct EstimationErrors {
+  HalfCarState rms{};
+  HalfCarState max_abs{};
+  long long samples{0};
+};
+
+/// Streams EstimationErrors.
+class EstimationErrorSink final : public SampleSink {
+ public:
+  void Begin(const StreamInfo&) override {}
+  void Consume(const Sample& s) override;
+  EstimationErrors Finish() const;
+
+ private:
+  HalfCarState sum_sq_{};
+  HalfCarState max_abs_{};
+  long long n_{0};
+};
+
 /// 100 (1 - value / reference): the percent reduction the paper quotes (68.1 %).
 double PercentReduction(double value, double reference) noexcept;
 

@@ -44,9 +44,10 @@ struct Scenario {
   MomentArms arms{MomentArms::kConstant};
   PlantPhysics physics;  ///< tires, end stops and validity limits of the true plant
   RoadConfig road;
-  FaultSchedule faults;      ///< applied to every actuated controller
-  ActuatorConfig actuators;  ///< ideal by default
-  SensorConfig sensors;      ///< perfect by default
+  FaultSchedule faults;       ///< applied to every actuated controller
+  ActuatorConfig actuators;   ///< ideal by default
+  SensorConfig sensors;       ///< perfect by default
+  EstimatorConfig estimator;  ///< the Kalman filter of output feedback (sensors.feedback)
   ControllerConfig controller;
   SimulationConfig simulation;
   HalfCarState initial_state{};

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "suspsim/control/controller_config.h"
+#include "suspsim/estimation/kalman_design.h"
 #include "suspsim/model/actuation.h"
 #include "suspsim/model/actuator_fault.h"
 #include "suspsim/model/half_car.h"
@@ -27,6 +28,9 @@ struct Plant {
   FaultSchedule faults;
   ActuatorConfig actuators;  ///< ideal by default
   SensorConfig sensors;      ///< perfect by default
+  /// The Kalman filter's assumptions, with sensors.feedback = Feedback::kEstimated (the filter
+  /// is designed on the controller's nominal parameters).
+  EstimatorConfig estimator;
 };
 
 /// Validates the plant (parameters, faults, actuators, sensors) against the configuration:

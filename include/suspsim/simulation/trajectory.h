@@ -36,6 +36,9 @@ struct Sample {
   double stop_rear_N{};
   bool airborne_front{false};  ///< unilateral tire contact: the front wheel is off the road
   bool airborne_rear{false};
+  /// The state the controller was given at the last control instant (the estimate of output
+  /// feedback; the reading with state feedback); zero in continuous-time control.
+  HalfCarState given{};
 };
 
 /// Whether the state, the accelerations, the command and the signals are all finite (the loop

@@ -3,6 +3,7 @@
 /// The one declaration of the half car's trajectory columns, in order, with the unit in each
 /// name: the CSV files, the Python arrays and the figures all derive from it.
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -14,16 +15,25 @@
 
 namespace suspsim {
 
+/// The estimate's columns: "est_" and the state's key.
+inline constexpr std::array<std::string_view, kNumHalfCarStates> kEstimateKeys{
+    "est_z_s_m",  "est_z_s_dot_m_per_s",  "est_psi_rad", "est_psi_dot_rad_per_s",
+    "est_z_uf_m", "est_z_uf_dot_m_per_s", "est_z_ur_m",  "est_z_ur_dot_m_per_s"};
+
+/// The optional groups of columns after the fixed ones.
+struct ExtraColumns {
+  bool physics{false};   ///< real-car physics: stop forces stop_f_N, stop_r_N, airborne flags
+  bool estimate{false};  ///< output feedback: the state the controller was given, est_<state>
+};
+
 /// The columns of a half-car trajectory: the fixed ones (VisitFixed), then the controller's
 /// signals by the names the run reported (Begin). `bound_heave_m` and `bound_pitch_rad` are the
 /// envelope's upper bounds beta_u delta(t); flags are 0 or 1.
 class HalfCarColumns {
  public:
-  /// `physics`: add the columns of a plant with real-car physics (stop forces, airborne flags)
-  /// after the fixed ones.
   HalfCarColumns(const PerformanceEnvelope& heave, const PerformanceEnvelope& pitch,
-                 bool physics = false)
-      : heave_(heave), pitch_(pitch), physics_(physics) {}
+                 ExtraColumns extra = {})
+      : heave_(heave), pitch_(pitch), extra_(extra) {}
 
   void Begin(const StreamInfo& info) {
     signal_names_.assign(info.signal_names.begin(), info.signal_names.end());
@@ -34,11 +44,14 @@ class HalfCarColumns {
   template <class V>
   void Visit(const Sample& s, V&& v) const {
     VisitFixed(s, v);
-    if (physics_) {
+    if (extra_.physics) {
       v("stop_f_N", s.stop_front_N);
       v("stop_r_N", s.stop_rear_N);
       v("airborne_f", s.airborne_front ? 1.0 : 0.0);
       v("airborne_r", s.airborne_rear ? 1.0 : 0.0);
+    }
+    if (extra_.estimate) {
+      for (std::size_t i = 0; i < kNumHalfCarStates; ++i) v(kEstimateKeys[i], s.given[i]);
     }
     for (std::size_t i = 0; i < signal_names_.size(); ++i) v(signal_names_[i], s.signals[i]);
   }
@@ -83,7 +96,7 @@ class HalfCarColumns {
  private:
   PerformanceEnvelope heave_;
   PerformanceEnvelope pitch_;
-  bool physics_;
+  ExtraColumns extra_;
   std::vector<std::string> signal_names_;
 };
 
