@@ -11,7 +11,7 @@
 namespace suspsim {
 namespace {
 
-// A sample is about 380 bytes: 1e7 of them (2.8 h at the paper's 1 kHz) are 3.8 GB of trajectory,
+// A sample is about 450 bytes: 1e7 of them (2.8 h at the paper's 1 kHz) are 4.5 GB of trajectory,
 // the most a run may log.
 constexpr double kMaxLoggedSamples = 1e7;
 

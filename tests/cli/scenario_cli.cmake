@@ -2,7 +2,8 @@
 # SUSPSIM_BASH, SUSPSIM_CLI, EXPECT_EXIT and CLI_WORK_DIR):
 #  - every shipped scenario runs, writes its outputs, and its resolved scenario.toml dumps
 #    to the same scenario;
-#  - `suspsim dump paper` is scenarios/paper.toml byte for byte;
+#  - `suspsim dump paper` is scenarios/paper.toml byte for byte, and the deployment chain of
+#    paper and bump is scenarios/deployment/ byte for byte;
 #  - every broken file of tests/scenarios_bad exits 2 from run and dump with exactly the
 #    message of its first line ("# expect: ...", {dir} = that folder) and writes nothing.
 
@@ -10,12 +11,17 @@ set(SUSPSIM_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/scenarios)
 set(SUSPSIM_BAD_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/tests/scenarios_bad)
 
 # ---- shipped scenarios ----------------------------------------------------------------------
-file(GLOB SUSPSIM_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${SUSPSIM_SCENARIO_DIR}/*.toml)
+file(GLOB SUSPSIM_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${SUSPSIM_SCENARIO_DIR}/*.toml
+     ${SUSPSIM_SCENARIO_DIR}/deployment/*.toml)
 if(NOT SUSPSIM_SHIPPED_SCENARIOS)
   message(FATAL_ERROR "no shipped scenarios (scenarios/*.toml) found: the loop below would add no test")
 endif()
 foreach(scenario IN LISTS SUSPSIM_SHIPPED_SCENARIOS)
   get_filename_component(stem ${scenario} NAME_WE)
+  get_filename_component(folder ${scenario} DIRECTORY)
+  if(folder MATCHES "/deployment$")
+    set(stem "deployment_${stem}")
+  endif()
   add_test(NAME cli.scenario.run.${stem}
     COMMAND ${SUSPSIM_BASH} -c [=[
       set -u
@@ -54,6 +60,24 @@ add_test(NAME cli.scenario.dump_paper_toml_is_stable
   ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_SCENARIO_DIR}/paper.toml ${CLI_WORK_DIR}/dump_paper_file.toml)
 set_tests_properties(cli.scenario.dump_paper_toml_is_stable PROPERTIES
                      TIMEOUT 60 LABELS cli)
+
+# The deployment scenarios are generated: `suspsim dump NAME --chain deployed`.
+foreach(pair IN ITEMS "paper=paper" "bump=${SUSPSIM_SCENARIO_DIR}/bump.toml")
+  string(REPLACE "=" ";" pair "${pair}")
+  list(GET pair 0 stem)
+  list(GET pair 1 source)
+  add_test(NAME cli.scenario.dump_deployed_${stem}_is_shipped
+    COMMAND ${SUSPSIM_BASH} -c [=[
+      set -u
+      mkdir -p "$(dirname "$4")"
+      "$1" dump "$2" --chain deployed > "$4" || { echo "dump exited $?"; exit 1; }
+      cmp "$4" "$3" || { echo "regenerate: suspsim dump $2 --chain deployed > $3"; exit 1; }
+      echo ok
+    ]=] _ ${SUSPSIM_CLI} ${source} ${SUSPSIM_SCENARIO_DIR}/deployment/${stem}.toml
+        ${CLI_WORK_DIR}/dump_deployed_${stem}.toml)
+  set_tests_properties(cli.scenario.dump_deployed_${stem}_is_shipped PROPERTIES
+                       TIMEOUT 60 LABELS cli)
+endforeach()
 
 # The options of `run` override the file's values, and the written scenario says so.
 add_test(NAME cli.scenario.options_override_file

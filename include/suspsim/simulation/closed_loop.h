@@ -488,7 +488,7 @@ class LoopRun {
     std::size_t now = 0;
     system(x[now], dxdt[now], ta);  // the right-hand side may jump at ta: a fresh derivative
     double t = ta;
-    double dt = std::min({1e-4, config_.max_step_s, tb - ta});
+    double dt = FirstStep(ta, tb);
     while (!Near(t, tb)) {
       const bool log_due = SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb);
       const double target = log_due ? NextLogTime() : tb;
@@ -501,7 +501,18 @@ class LoopRun {
       }
     }
     xs = x[now];
+    last_step_ = dt;
     return true;
+  }
+
+  /// The first step of a segment: 1e-4 s (within the maximum step and the segment). A
+  /// sampled-data controller starts a segment at every control instant, where only the held
+  /// command jumps: there the step the last segment proposed is kept, so that a period of 1 ms
+  /// costs one or two steps instead of three (continuous-time runs, the paper's, are not
+  /// affected).
+  double FirstStep(double ta, double tb) const noexcept {
+    const double first = sampled_ && last_step_ > 0.0 ? last_step_ : 1e-4;
+    return std::min({first, config_.max_step_s, tb - ta});
   }
 
   /// One accepted Dormand-Prince step from t towards target (landing on it when it is near).
@@ -534,7 +545,7 @@ class LoopRun {
   template <class Dense>
   bool AdvanceDopriDense(Dense& dense, State& xs, double ta, double tb) {
     auto system = RightHandSide();
-    dense.initialize(xs, ta, std::min({1e-4, config_.max_step_s, tb - ta}));
+    dense.initialize(xs, ta, FirstStep(ta, tb));
     State x_log{};
     while (SamplesLeft() && NextLogTime() < tb && !Near(NextLogTime(), tb)) {
       const double t_log = NextLogTime();
@@ -548,6 +559,7 @@ class LoopRun {
       if (!StepWithin(dense, system, tb)) return false;
     }
     dense.calc_state(tb, xs);
+    last_step_ = dense.current_time_step();
     return true;
   }
 
@@ -599,6 +611,7 @@ class LoopRun {
   double last_logged_t_{0.0};
   typename System::Regime regime_{};  // of the current segment
   double t_{0.0};
+  double last_step_{0.0};  // the step the last Dormand-Prince segment proposed
   SimulationStatus status_;
 };
 
