@@ -14,6 +14,7 @@
 #include "suspsim/base/units.h"
 #include "suspsim/estimation/kalman_design.h"
 #include "suspsim/estimation/riccati.h"
+#include "suspsim/simulation/half_car_blocks.h"
 
 namespace suspsim {
 namespace {
@@ -115,6 +116,73 @@ TEST(KalmanDesign, GainAndCovariancesSatisfyTheirIdentities) {
       HalfCarParams{}, VehicleSensorConfig{.wheel_accelerometers = true}, EstimatorConfig{}, 2e-3);
   EXPECT_LT((k2.a - k.a * k.a).norm(), 1e-12 * k2.a.norm() + 1e-14);
   EXPECT_LT((k2.b - (k.a * k.b + k.b)).norm(), 1e-10 * k2.b.norm());
+}
+
+// X with A X + X A' + S = 0 (continuous Lyapunov), or X = A X A' + S (discrete Stein), by
+// the Kronecker form: small (12 states, 144 unknowns) and independent of SLICOT.
+Eigen::MatrixXd Lyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& s, bool discrete) {
+  const Eigen::Index n = a.rows();
+  const Eigen::MatrixXd eye = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd kron(n * n, n * n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      // vec(A X B') = (B kron A) vec(X), column-major vec
+      kron.block(i * n, j * n, n, n) =
+          discrete ? Eigen::MatrixXd(a(i, j) * a) : Eigen::MatrixXd(a(i, j) * eye + eye(i, j) * a);
+    }
+  }
+  const Eigen::MatrixXd lhs =
+      discrete ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(n * n, n * n) - kron) : kron;
+  const Eigen::VectorXd rhs =
+      (discrete ? 1.0 : -1.0) * Eigen::Map<const Eigen::VectorXd>(s.data(), n * n);
+  const Eigen::VectorXd x = lhs.fullPivLu().solve(rhs);
+  return Eigen::Map<const Eigen::MatrixXd>(x.data(), n, n);
+}
+
+// Van Loan's Q_d is the exact noise of one period: the discrete model's stationary covariance
+// (X = A_d X A_d' + Q_d) equals the continuous one (A X + X A' + G G' = 0), and the road
+// height's variance is the closed form of its two-corner model,
+// q^2 w_h / (2 w_c (w_c + w_h)).
+TEST(KalmanDesign, VanLoanNoiseKeepsTheContinuousStationaryCovariance) {
+  EstimatorConfig estimator;
+  estimator.force_noise_std_N = 0.0;  // the continuous model has no force noise
+  const KalmanDesign k = DesignKalman(HalfCarParams{}, VehicleSensorConfig{}, estimator, 1e-3);
+  const ContinuousEstimatorModel m =
+      LinearEstimatorModel(HalfCarParams{}, VehicleSensorConfig{}, estimator);
+  const Eigen::MatrixXd continuous = Lyapunov(m.a, m.g * m.g.transpose(), false);
+  const Eigen::MatrixXd discrete = Lyapunov(k.a, k.q, true);
+  EXPECT_LT((continuous - discrete).norm() / continuous.norm(), 1e-6);
+  const double v = estimator.road_speed_m_per_s;
+  const double w_c = 2.0 * kPi * estimator.road_cutoff_cycle_per_m * v;
+  const double w_h = 2.0 * kPi * estimator.road_velocity_cutoff_cycle_per_m * v;
+  const double q = kPi * 0.1 * std::sqrt(2.0 * estimator.road_roughness_m3 * v);
+  const double road_variance = q * q * w_h / (2.0 * w_c * (w_c + w_h));
+  EXPECT_NEAR(continuous(kRoadFrontState, kRoadFrontState), road_variance, 1e-9 * road_variance);
+  EXPECT_NEAR(discrete(kRoadRearState, kRoadRearState), road_variance, 1e-6 * road_variance);
+}
+
+// The filter is told the command as the actuators will deliver it: saturated at their limit.
+TEST(KalmanFilter, TheEstimatorSaturatesTheCommandItIsTold) {
+  const KalmanDesign k = DesignKalman(HalfCarParams{}, VehicleSensorConfig{}, EstimatorConfig{}, 1e-3);
+  ActuatorConfig actuators;
+  actuators.max_force_N = 6000.0;
+  HalfCarKalmanEstimator told_too_much(k, actuators);
+  HalfCarKalmanEstimator told_the_limit(k, actuators);
+  KalmanFilter unlimited(k);
+  for (auto* e : {&told_too_much, &told_the_limit}) e->Start(HalfCarState{});
+  unlimited.Start(HalfCarState{});
+  const VehicleReading y{};
+  told_too_much.Estimate(0.0, y);
+  told_the_limit.Estimate(0.0, y);
+  unlimited.Update(y);
+  told_too_much.Command(WheelForces{10000.0, -9000.0});
+  told_the_limit.Command(WheelForces{6000.0, -6000.0});
+  unlimited.Command(WheelForces{10000.0, -9000.0});
+  const HalfCarState a = told_too_much.Estimate(1e-3, y);
+  const HalfCarState b = told_the_limit.Estimate(1e-3, y);
+  const HalfCarState c = unlimited.Update(y);
+  for (std::size_t i = 0; i < kNumHalfCarStates; ++i) EXPECT_EQ(a[i], b[i]) << i;
+  EXPECT_NE(a[kZsDot], c[kZsDot]);
 }
 
 TEST(KalmanDesign, RejectsASensorWithoutNoiseAndAContinuousLoop) {
