@@ -36,8 +36,6 @@ int Run(const RunOptions& options);
 
 int List(const std::string& what);
 
-/// Prints the fully resolved scenario (a built-in name or a .toml file) as TOML.
-
 struct PaperOptions {
   std::string out_dir{"paper-out"};
   bool no_figures{false};
@@ -49,6 +47,7 @@ struct PaperOptions {
 void AddPaperOptions(CLI::App& cmd, PaperOptions& options);
 int Paper(const PaperOptions& options);
 
+/// Prints the fully resolved scenario (a built-in name or a .toml file) as TOML.
 struct DumpOptions {
   std::string scenario;        // a built-in name or a .toml file
   std::string chain{"ideal"};  // ideal | deployed

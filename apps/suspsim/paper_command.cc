@@ -52,6 +52,8 @@ void ShowProgress(int done, int total, const PaperCase& c, bool tty) {
 
 }  // namespace
 
+namespace {
+
 /// One chain's comparison: its cases, tables and figures in `out`. A run that stops early is
 /// a result in the deployment chain (its status is in the tables): `stops_are_results`.
 int PaperChain(const PaperOptions& o, Scenario scenario, const std::filesystem::path& out,
@@ -122,12 +124,17 @@ int PaperChain(const PaperOptions& o, Scenario scenario, const std::filesystem::
   return all_ok || stops_are_results ? kExitOk : kExitStoppedEarly;
 }
 
+}  // namespace
+
 int Paper(const PaperOptions& o) {
   const std::filesystem::path out(o.out_dir);
   int code = kExitOk;
   if (o.chain != "deployed") code = PaperChain(o, BuiltinScenario("paper"), out, false);
-  if (code == kExitOk && o.chain != "ideal") {
-    code = PaperChain(o, DeployedVariant(BuiltinScenario("paper")), out / "deployed", true);
+  // both chains run whatever the first gave; the worse exit code is returned
+  if (o.chain != "ideal" && code != kExitBadInput) {
+    const int deployed =
+        PaperChain(o, DeployedVariant(BuiltinScenario("paper")), out / "deployed", true);
+    if (code == kExitOk) code = deployed;
   }
   return code;
 }

@@ -12,16 +12,18 @@
  *   suspsim_controller_destroy(c);
  *
  * Contract: every function catches everything (no exception crosses this interface); only
- * the create functions allocate; step and reset never allocate and take constant time.
+ * the create functions allocate; step and reset never allocate; a step takes time in proportion
+ * to the hold interval before it (one Runge-Kutta sub-step per 0.1 ms, see below).
  * Functions return a suspsim_status; on failure suspsim_last_error() gives a one-line message
  * (the one `suspsim run` would print for the same scenario problem).
  *
  * Sampled-data semantics (identical to the simulator with simulation.control_period_s > 0):
- * a step at t_k computes the command and the derivative of the controller's internal state
- * (adaptive weights, observers) from (t_k, x(t_k), its state); the host holds the command
- * until the next step; at the next step, at t_{k+1}, the internal state is first advanced by
- * forward Euler over t_{k+1} - t_k with the held derivative. Steps need not be periodic, but
- * time must not go backwards. State layout (x1..x8 of the paper, SI units): z_s m,
+ * a step at t_k computes the command from (t_k, x(t_k)) and the controller's internal state
+ * (adaptive weights, observers); the host holds the command until the next step; at the next
+ * step, at t_{k+1}, the internal state is first advanced over t_{k+1} - t_k along its own ODE,
+ * driven by the held measurement (t_k, x(t_k)): classical Runge-Kutta in sub-steps of at most
+ * 0.1 ms (the simulator integrates the same ODE with the plant). Steps need not be periodic,
+ * but time must not go backwards. State layout (x1..x8 of the paper, SI units): z_s m,
  * z_s_dot m/s, psi rad (positive lowers the front), psi_dot rad/s, z_uf m, z_uf_dot m/s,
  * z_ur m, z_ur_dot m/s.
  */

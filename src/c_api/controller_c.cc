@@ -1,6 +1,8 @@
 // The controller core of controller_c.h: one suspsim controller with its internal state,
-// stepped in the simulator's sampled-data mode (src/simulation/simulator.cc, control_period_s > 0):
-// the derivative computed at one step is held and integrated by forward Euler up to the next.
+// stepped as in the simulator's sampled-data mode (control_period_s > 0): the output of a step
+// is held, and the controller's own state follows its ODE on that step's measurement up to the
+// next step, integrated by classical Runge-Kutta (odeint's runge_kutta4) in sub-steps of at
+// most kHoldSubstep_s.
 
 #include "suspsim/controller_c.h"
 
@@ -10,6 +12,8 @@
 #include <type_traits>
 #include <variant>
 
+#include <boost/numeric/odeint.hpp>
+
 #include "c_api_convert.h"
 #include "c_api_error.h"
 #include "controller_c_internal.h"
@@ -18,21 +22,41 @@
 namespace suspsim::c_api {
 namespace {
 
-/// One controller type with its state, the derivative held since the last step and that
-/// step's time. Fixed size: stepping never allocates.
+/// The longest Runge-Kutta sub-step of the hold (s): the controllers' fastest internal mode
+/// (afppf-ftc's observer, 300 rad/s) is then resolved to h w = 0.03, where the method's local
+/// error (h w)^5 / 120 is 2e-10 of the state per sub-step.
+constexpr double kHoldSubstep_s = 1e-4;
+
+/// One controller type with its state and the last step's measurement (on which the state
+/// evolves until the next step). Fixed size: stepping never allocates.
 template <class C>
 struct Core {
   C controller;
   typename C::State state{};
-  typename C::State state_dot{};
-  double last_t_s{0.0};
+  Measurement last_y{};
   bool stepped{false};
 
   explicit Core(const C& c) : controller(c), state(c.InitialState()) {}
   void Reset() noexcept {
     state = controller.InitialState();
-    state_dot = {};
+    last_y = {};
     stepped = false;
+  }
+
+  /// The state dt after the last step, on the held measurement.
+  typename C::State Held(double dt) const {
+    typename C::State s = state;
+    if constexpr (std::tuple_size_v<typename C::State> > 0) {
+      if (dt <= 0.0) return s;
+      const auto rhs = [this](const typename C::State& x, typename C::State& dxdt, double) {
+        static_cast<void>(controller.Compute(last_y, x, dxdt));
+      };
+      const auto n = static_cast<long>(std::ceil(dt / kHoldSubstep_s - 1e-9));
+      const double h = dt / static_cast<double>(std::max(1L, n));
+      boost::numeric::odeint::runge_kutta4<typename C::State> stepper;
+      for (long i = 0; i < std::max(1L, n); ++i) stepper.do_step(rhs, s, 0.0, h);
+    }
+    return s;
   }
 };
 
@@ -119,15 +143,14 @@ suspsim_status suspsim_controller_step(suspsim_controller* controller, double t_
       [&](auto& core) -> suspsim_status {
         auto next = core.state;
         if (core.stepped) {
-          const double dt = t_s - core.last_t_s;
+          const double dt = t_s - core.last_y.t_s;
           if (dt < 0.0) {
             return Fail(SUSPSIM_ERROR_INVALID_ARGUMENT,
                         "step: t_s is before the previous step's time");
           }
-          // forward Euler over the hold interval, with the derivative held since the last step
-          for (std::size_t i = 0; i < next.size(); ++i) next[i] += dt * core.state_dot[i];
+          next = core.Held(dt);
         }
-        auto next_dot = core.state_dot;
+        auto next_dot = next;
         const suspsim::ControlOutput u = core.controller.Compute(y, next, next_dot);
         const suspsim::WheelForces w =
             !suspsim::DrivesActuators(controller->kind)
@@ -138,8 +161,7 @@ suspsim_status suspsim_controller_step(suspsim_controller* controller, double t_
           return Fail(SUSPSIM_ERROR_NON_FINITE, "step: the controller produced NaN or Inf");
         }
         core.state = next;
-        core.state_dot = next_dot;
-        core.last_t_s = t_s;
+        core.last_y = y;
         core.stepped = true;
         controller->last_command = u.command;
         forces_out[0] = w.front_N;

@@ -196,6 +196,11 @@ KalmanDesign DesignKalman(const HalfCarParams& nominal, const VehicleSensorConfi
     const double s = sensors.noise_std[static_cast<std::size_t>(k.channels[i])];
     k.r(i, i) = s * s;
   }
+  // The force error acts on the accelerometers at once, through D: their noise as the filter
+  // sees it. (Its correlation with the process noise, force_var Bd D', is neglected: the
+  // filter is then conservative on the accelerometers, not inconsistent.)
+  k.r += force_var * k.d * k.d.transpose();
+  k.r = 0.5 * (k.r + k.r.transpose());
   // The filter's Riccati equation is the dual of the regulator's: A -> Ad', B -> C'.
   k.predicted_covariance = SolveDiscreteRiccati(k.a.transpose(), k.c.transpose(), k.q, k.r);
   const Eigen::MatrixXd innovation = k.c * k.predicted_covariance * k.c.transpose() + k.r;

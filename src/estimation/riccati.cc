@@ -19,8 +19,8 @@ extern "C" {
 // character arguments appended by value.
 void sb02od_(const char* dico, const char* jobb, const char* fact, const char* uplo,
              const char* jobl, const char* sort, const int* n, const int* m, const int* p,
-             const double* a, const int* lda, const double* b, const int* ldb, const double* q,
-             const int* ldq, const double* r, const int* ldr, const double* l, const int* ldl,
+             double* a, const int* lda, double* b, const int* ldb, double* q, const int* ldq,
+             double* r, const int* ldr, const double* l, const int* ldl,
              double* rcond, double* x, const int* ldx, double* alfar, double* alfai, double* beta,
              double* s, const int* lds, double* t, const int* ldt, double* u, const int* ldu,
              const double* tol, int* iwork, double* dwork, const int* ldwork, int* bwork, int* info,
@@ -124,11 +124,11 @@ Eigen::MatrixXd SolveDiscreteRiccati(const Eigen::MatrixXd& a, const Eigen::Matr
   std::vector<double> dwork(static_cast<std::size_t>(ldwork));
   std::vector<int> bwork(static_cast<std::size_t>(two_n));
   int info = 0;
-  // SB02OD reads A, B, Q, R only; copies keep the const inputs untouched all the same.
-  const Eigen::MatrixXd a_in = a;
-  const Eigen::MatrixXd b_in = b;
-  const Eigen::MatrixXd q_in = 0.5 * (q + q.transpose());
-  const Eigen::MatrixXd r_in = 0.5 * (r + r.transpose());
+  // SB02OD may overwrite A, B, Q and R while it works (it restores them): it gets copies.
+  Eigen::MatrixXd a_in = a;
+  Eigen::MatrixXd b_in = b;
+  Eigen::MatrixXd q_in = 0.5 * (q + q.transpose());
+  Eigen::MatrixXd r_in = 0.5 * (r + r.transpose());
   sb02od_("D", "B", "N", "U", "Z", "S", &n, &m, &p, a_in.data(), &n, b_in.data(), &n, q_in.data(),
           &n, r_in.data(), &m, &l_unused, &ldl, &rcond, x.data(), &n, alfar.data(), alfai.data(),
           beta.data(), s.data(), &lds, t.data(), &ldt, u.data(), &ldu, &tol, iwork.data(),

@@ -19,12 +19,13 @@ std::vector<std::filesystem::path> WritePaperOutputs(const std::filesystem::path
     return out / "runs" / (PaperCaseStem(c) + ".csv");
   };
   std::filesystem::create_directories(out / "runs");
-  // the deployment chain's columns (stop forces, lift-off, the estimate) when it is on
-  const ExtraColumns extra{.physics = scenario.physics.changes_dynamics(),
-                           .estimate = scenario.sensors.feedback == Feedback::kEstimated};
   for (const PaperCase& c : cases) {
+    // the deployment chain's columns (stop forces, lift-off, the estimate) when it is on
+    Scenario of_case = scenario;
+    of_case.controller.kind = c.controller;
     WriteFileAtomically(run_csv(c), TrajectoryCsv(c.result.trajectory, scenario.heave_envelope,
-                                                  scenario.pitch_envelope, extra));
+                                                  scenario.pitch_envelope,
+                                                  ExtraColumnsOf(of_case)));
   }
   WriteFileAtomically(out / "scenario.toml", SaveScenarioToString(scenario));
   WriteFileAtomically(out / "summary.csv", PaperSummaryCsv(cases));

@@ -97,6 +97,11 @@ void Validate(const Plant& plant, const SimulationConfig& config) {
                           "the Kalman filter runs at the control instants; set "
                           "simulation.control_period_s > 0");
   }
+  if (plant.sensors.feedback == Feedback::kEstimated && plant.sensors.delay_s > 0.0) {
+    throw ValidationError("sensors.delay_s", fmt::format("{}", plant.sensors.delay_s),
+                          "must be 0 with sensors.feedback = \"estimated\": the Kalman filter "
+                          "takes its readings as current (a delayed filter is not built)");
+  }
   if (sampled && plant.sensors.delay_s > 0.0) {
     const double steps = plant.sensors.delay_s / config.control_period_s;
     if (std::abs(steps - std::round(steps)) > 1e-6) {

@@ -68,9 +68,12 @@ TEST(DeploymentScenarios, EveryControllerEndsOrStopsByNameAndNoForceBeyondTheLim
       ++runs;
       const SimulationStatus& status = run.status;
       SCOPED_TRACE(std::string(file) + " " + std::string(kind.name) + ": " + status.message);
-      // a named status: the end, or a stop the loop detected with its time and cause
-      EXPECT_FALSE(TerminationName(status.reason).empty());
-      if (!status.ok()) {
+      // the end, or a stop the loop detected, with its time and cause (a wall-time budget is
+      // not set here, so it cannot be the reason)
+      EXPECT_NE(status.reason, Termination::kWallTimeBudget);
+      if (status.ok()) {
+        EXPECT_NEAR(status.t_s, s.simulation.duration_s, 1e-9);
+      } else {
         EXPECT_FALSE(status.message.empty());
         EXPECT_GT(status.t_s, 0.0);
       }

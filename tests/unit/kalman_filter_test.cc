@@ -100,6 +100,42 @@ TEST(KalmanDesign, TheContinuousModelHasTheHalfCarsModes) {
   EXPECT_EQ(wheel, 4);  // front and rear wheel hop
 }
 
+// The filter's model is the plant's: at a small state, road and command, A xi + B u is the
+// plant's right-hand side with the road heights and velocities of the road states
+// (z_r' = r_v - w_c z_r), and C xi + D u is what the sensors read of the true car.
+TEST(KalmanDesign, TheModelIsThePlantAndItsSensors) {
+  const HalfCarParams p{};
+  VehicleSensorConfig sensors;
+  sensors.wheel_accelerometers = true;
+  const EstimatorConfig estimator{};
+  const ContinuousEstimatorModel m = LinearEstimatorModel(p, sensors, estimator);
+  const double w_c = 2.0 * kPi * estimator.road_cutoff_cycle_per_m * estimator.road_speed_m_per_s;
+  Eigen::VectorXd xi(kNumEstimatorStates);
+  xi << 2e-5, -3e-4, 1e-5, 2e-4, -4e-5, 5e-4, 3e-5, -6e-4, 1e-5, -2e-5, 3e-4, -1e-4;
+  const Eigen::Vector2d u(3.0, -2.0);
+  HalfCarState x{};
+  for (int i = 0; i < kNumHalfCarStates; ++i) x[static_cast<std::size_t>(i)] = xi(i);
+  const RoadInput road{xi(kRoadFrontState), xi(kRoadRearState),
+                       xi(kRoadVelocityFrontState) - w_c * xi(kRoadFrontState),
+                       xi(kRoadVelocityRearState) - w_c * xi(kRoadRearState)};
+  const HalfCarState x_dot =
+      CalcDerivatives(p, MomentArms::kConstant, x, road, WheelForces{u(0), u(1)});
+  const Eigen::VectorXd model_dot = m.a * xi + m.b * u;
+  for (int i = 0; i < kNumHalfCarStates; ++i) {
+    EXPECT_NEAR(model_dot(i), x_dot[static_cast<std::size_t>(i)],
+                1e-6 * std::abs(x_dot[static_cast<std::size_t>(i)]) + 1e-12)
+        << kStateKeys[static_cast<std::size_t>(i)];
+  }
+  const VehicleReading truth = VehicleSensorTruth(p, x, x_dot);
+  const Eigen::VectorXd model_y = m.c * xi + m.d * u;
+  ASSERT_EQ(model_y.size(), kNumVehicleChannels);
+  for (int ch = 0; ch < kNumVehicleChannels; ++ch) {
+    EXPECT_NEAR(model_y(ch), truth[static_cast<std::size_t>(ch)],
+                1e-6 * std::abs(truth[static_cast<std::size_t>(ch)]) + 1e-12)
+        << kVehicleChannelKeys[static_cast<std::size_t>(ch)];
+  }
+}
+
 TEST(KalmanDesign, GainAndCovariancesSatisfyTheirIdentities) {
   const KalmanDesign k = PaperDesign(true, 100.0);
   ASSERT_EQ(k.channels.size(), 6u);

@@ -18,7 +18,6 @@ Scenario EstimatedIsoRoad(ControllerKind kind) {
   Scenario s =
       LoadScenarioFile(std::string(SUSPSIM_SOURCE_DIR) + "/scenarios/iso8608_c_72kmh.toml");
   s.truth = s.nominal;
-  s.truth.stroke_limit_m = s.nominal.stroke_limit_m;
   s.controller.kind = kind;
   s.simulation.duration_s = 8.0;
   s.simulation.control_period_s = 1e-3;

@@ -14,7 +14,9 @@
 /// and n_h, the tire's enveloping of short waves, gives the road velocity (which the tire
 /// dampers, and so a wheel accelerometer, feel directly) a finite variance. Inputs: the actuator
 /// forces F_uf, F_ur commanded for the period (held, zero-order hold), with a white force error of
-/// force_noise_std_N per actuator and period for what the model does not know (lag, faults).
+/// force_noise_std_N per actuator and period for what the model does not know (lag, faults); it
+/// enters the state through B_d and the accelerometers at once through D (added to their noise,
+/// its correlation with the process noise neglected).
 /// Outputs: the channels of vehicle_sensors.h that are used, y_k = C x_k + D u_{k-1} + v_k, sampled
 /// at the end of the period over which u_{k-1} acted.
 ///

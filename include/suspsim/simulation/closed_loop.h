@@ -114,10 +114,11 @@ typename A::Command > class LoopSystem {
   static constexpr std::size_t kStates = kControllerOffset + std::tuple_size_v<typename C::State>;
   using State = std::array<double, kStates>;
 
-  /// What a sampled-data controller holds between its instants (zero-order hold).
+  /// What a sampled-data controller holds between its instants (zero-order hold): its output,
+  /// and the measurement of the instant, on which its own state evolves until the next one.
   struct Held {
     Output output;
-    typename C::State state_dot{};
+    Measurement measurement{};
   };
   /// What an evaluation yields besides the state derivative: what a logged sample needs.
   struct Evaluation {
@@ -153,7 +154,9 @@ typename A::Command > class LoopSystem {
   /// The controller on a measurement (at a sampled-data instant).
   Held ComputeHeld(const Measurement& y, const State& xs) const noexcept {
     Held h;
-    h.output = controller_.Compute(y, ControllerState(xs), h.state_dot);
+    typename C::State unused{};
+    h.output = controller_.Compute(y, ControllerState(xs), unused);
+    h.measurement = y;
     return h;
   }
 
@@ -173,7 +176,15 @@ typename A::Command > class LoopSystem {
     const Output control =
         held != nullptr ? held->output
                         : controller_.Compute(Measurement{t, x}, ControllerState(xs), cs_dot);
-    if (held != nullptr) cs_dot = held->state_dot;
+    // Zero-order hold of a controller with a state: the state's own ODE, driven by the held
+    // measurement, is integrated with everything else (exactly, to the integrator's
+    // tolerance), not by one forward-Euler step of the instant's derivative.
+    if constexpr (std::tuple_size_v<typename C::State> > 0) {
+      if (held != nullptr) {
+        static_cast<void>(
+            controller_.Compute(held->measurement, ControllerState(xs), cs_dot));
+      }
+    }
     typename A::State as_dot{};
     const Delivered delivered =
         actuation_.Deliver(allocation_.Allocate(control), regime, ActuationState(xs), as_dot);
@@ -346,7 +357,8 @@ class LoopRun {
 
   /// The sampled-data controller at instant t: sensors, estimator, compute, hold. With a
   /// computation delay of n periods, the output held from t is the one computed n instants
-  /// before (a zero output before that); the controller's own state keeps its derivative of t.
+  /// before (a zero output before that); the controller's own state evolves on the measurement
+  /// of t.
   /// An estimator that takes the command is then told the one that acts from t.
   void SampleController(const State& xs, double t) {
     const auto reading = Read(xs, t);
@@ -368,7 +380,8 @@ class LoopRun {
     const X x = System::PlantState(xs);
     if constexpr (requires { sensors_.Measure(t, x, x); }) {
       State dx;
-      system_.Evaluate(xs, t, system_.actuation().RegimeAt(t), HeldControl(), dx, nullptr);
+      // the regime of the period that ends at t: a fault starting at t is not read yet
+      system_.Evaluate(xs, t, regime_, HeldControl(), dx, nullptr);
       return sensors_.Measure(t, x, System::PlantState(dx));
     } else {
       return sensors_.Measure(t, x);
@@ -505,11 +518,11 @@ class LoopRun {
     return true;
   }
 
-  /// The first step of a segment: 1e-4 s (within the maximum step and the segment). A
-  /// sampled-data controller starts a segment at every control instant, where only the held
-  /// command jumps: there the step the last segment proposed is kept, so that a period of 1 ms
-  /// costs one or two steps instead of three (continuous-time runs, the paper's, are not
-  /// affected).
+  /// The first step of a segment: 1e-4 s (within the maximum step and the segment). In
+  /// sampled-data control a segment starts at every control instant, and the step the last
+  /// segment proposed is kept instead, so that a period of 1 ms costs one or two steps instead
+  /// of three; the error control rejects it where a road kink or a fault edge needs a shorter
+  /// one. Continuous-time runs, the paper's, keep the 1e-4 s start.
   double FirstStep(double ta, double tb) const noexcept {
     const double first = sampled_ && last_step_ > 0.0 ? last_step_ : 1e-4;
     return std::min({first, config_.max_step_s, tb - ta});

@@ -25,8 +25,8 @@ struct SimulationConfig {
   double log_period_s{1e-3};         ///< output sample period
   double wall_time_budget_s{0.0};    ///< 0: none; otherwise stop with kWallTimeBudget
   /// 0: continuous-time control. > 0: sampled-data control with a zero-order hold: the
-  /// controller runs at t = k * control_period_s and its command and its state derivative are
-  /// held until the next instant (its state is then integrated by forward Euler per period).
+  /// controller runs at t = k * control_period_s, its command is held until the next instant,
+  /// and its own state follows its ODE on the held measurement (integrated with the plant).
   double control_period_s{0.0};
   /// The computation delay of sampled-data control, in whole control periods: the command
   /// computed at k T acts from (k + n) T (a zero command before n T). 0: acts at once.
