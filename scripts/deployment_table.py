@@ -26,11 +26,17 @@ CASES = [
 ]
 
 
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
 def run(cli, scenario, controller, out, sets=()):
     cmd = [cli, "run", scenario, "--controller", controller, "--out", str(out), "-q"]
     for s in sets:
         cmd += ["--set", s]
-    subprocess.run(cmd, capture_output=True, text=True)
+    done = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    # 0: reached the end; 3: stopped early with a named status (a result here)
+    if done.returncode not in (0, 3):
+        sys.exit(f"deployment_table: {' '.join(cmd)} exited {done.returncode}: {done.stderr}")
     return json.loads((out / "summary.json").read_text())
 
 
@@ -73,11 +79,11 @@ def cells(summary, window):
 
 
 def main():
-    cli = sys.argv[1]
+    cli = str(pathlib.Path(sys.argv[1]).resolve())
     work = pathlib.Path(sys.argv[2] if len(sys.argv) > 2 else tempfile.mkdtemp())
     work.mkdir(parents=True, exist_ok=True)
     iso = work / "iso8608_c_72kmh_front_fault_ideal.toml"
-    iso.write_text(pathlib.Path("scenarios/iso8608_c_72kmh.toml").read_text() + FRONT_FAULT)
+    iso.write_text((ROOT / "scenarios/iso8608_c_72kmh.toml").read_text() + FRONT_FAULT)
     found = 0
     for deployed_file, ideal, window in CASES:
         ideal = str(iso) if ideal == "iso+fault" else ideal

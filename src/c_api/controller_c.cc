@@ -46,7 +46,7 @@ struct Core {
   /// The state dt after the last step, on the held measurement.
   typename C::State Held(double dt) const {
     typename C::State s = state;
-    if constexpr (std::tuple_size_v<typename C::State> > 0) {
+    if constexpr (std::tuple_size_v < typename C::State >> 0) {
       if (dt <= 0.0) return s;
       const auto rhs = [this](const typename C::State& x, typename C::State& dxdt, double) {
         static_cast<void>(controller.Compute(last_y, x, dxdt));

@@ -20,11 +20,11 @@ extern "C" {
 void sb02od_(const char* dico, const char* jobb, const char* fact, const char* uplo,
              const char* jobl, const char* sort, const int* n, const int* m, const int* p,
              double* a, const int* lda, double* b, const int* ldb, double* q, const int* ldq,
-             double* r, const int* ldr, const double* l, const int* ldl,
-             double* rcond, double* x, const int* ldx, double* alfar, double* alfai, double* beta,
-             double* s, const int* lds, double* t, const int* ldt, double* u, const int* ldu,
-             const double* tol, int* iwork, double* dwork, const int* ldwork, int* bwork, int* info,
-             std::size_t, std::size_t, std::size_t, std::size_t, std::size_t, std::size_t);
+             double* r, const int* ldr, const double* l, const int* ldl, double* rcond, double* x,
+             const int* ldx, double* alfar, double* alfai, double* beta, double* s, const int* lds,
+             double* t, const int* ldt, double* u, const int* ldu, const double* tol, int* iwork,
+             double* dwork, const int* ldwork, int* bwork, int* info, std::size_t, std::size_t,
+             std::size_t, std::size_t, std::size_t, std::size_t);
 // SB03MD, the Lyapunov and Stein equations: with DICO = 'D', TRANA = 'N' it solves
 // A' X A - X = scale C.
 void sb03md_(const char* dico, const char* job, const char* fact, const char* trana, const int* n,

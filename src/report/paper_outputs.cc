@@ -23,9 +23,9 @@ std::vector<std::filesystem::path> WritePaperOutputs(const std::filesystem::path
     // the deployment chain's columns (stop forces, lift-off, the estimate) when it is on
     Scenario of_case = scenario;
     of_case.controller.kind = c.controller;
-    WriteFileAtomically(run_csv(c), TrajectoryCsv(c.result.trajectory, scenario.heave_envelope,
-                                                  scenario.pitch_envelope,
-                                                  ExtraColumnsOf(of_case)));
+    WriteFileAtomically(run_csv(c),
+                        TrajectoryCsv(c.result.trajectory, scenario.heave_envelope,
+                                      scenario.pitch_envelope, ExtraColumnsOf(of_case)));
   }
   WriteFileAtomically(out / "scenario.toml", SaveScenarioToString(scenario));
   WriteFileAtomically(out / "summary.csv", PaperSummaryCsv(cases));

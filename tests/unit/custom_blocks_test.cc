@@ -286,3 +286,53 @@ TEST(CustomBlocksTest, ComputationDelayActsWholePeriodsLater) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A controller with a state: a first-order filter of the position, s' = -a s + b x, and the
+/// force -g s. Sampled, its state must follow the exact zero-order-hold solution
+///   s_{k+1} = e^{-a T} s_k + (1 - e^{-a T}) (b / a) x_k,
+/// not one forward-Euler step s_k + T (-a s_k + b x_k).
+struct FilteredPosition {
+  using State = std::array<double, 1>;
+  using Measurement = suspsim::StateMeasurement<State2>;
+  double a_per_s;
+  double b_per_s;
+  double g_N_per_m;
+  State InitialState() const noexcept { return {0.0}; }
+  double Compute(const Measurement& y, const State& s, State& s_dot) const noexcept {
+    s_dot[0] = -a_per_s * s[0] + b_per_s * y.x[0];
+    return -g_N_per_m * s[0];
+  }
+  std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
+};
+
+TEST(CustomBlocksTest, ControllerStateFollowsTheExactZeroOrderHold) {
+  const MassSpring plant{2.0, 50.0};
+  const FilteredPosition controller{20.0, 20.0, 30.0};
+  suspsim::SimulationConfig config;
+  config.duration_s = 0.5;
+  config.control_period_s = 0.01;  // a T = 0.2: Euler would be off by about (a T)^2 / 2 = 2 %
+  config.log_period_s = 0.01;
+  suspsim::Validate(config);
+  std::vector<MassSpring::Sample> kept;
+  Keep keep{kept};
+  const suspsim::SimulationStatus status = suspsim::SimulateClosedLoop(
+      plant, controller, Direct{}, IdealActuator{}, config, State2{0.1, 0.0}, keep);
+  ASSERT_TRUE(status.ok()) << status.message;
+  ASSERT_EQ(kept.size(), 51U);
+  // the force of instant k is -g s_k; rebuild s_k from the forces and check the recursion
+  const double decay = std::exp(-controller.a_per_s * config.control_period_s);
+  double worst = 0.0;
+  for (std::size_t k = 0; k + 2 < kept.size(); ++k) {
+    const double s_k = -kept[k].force_N / controller.g_N_per_m;
+    const double s_next = -kept[k + 1].force_N / controller.g_N_per_m;
+    const double exact =
+        decay * s_k + (1.0 - decay) * controller.b_per_s / controller.a_per_s * kept[k].x_m;
+    worst = std::max(worst, std::abs(s_next - exact));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+}  // namespace

@@ -199,7 +199,8 @@ TEST(KalmanDesign, VanLoanNoiseKeepsTheContinuousStationaryCovariance) {
 
 // The filter is told the command as the actuators will deliver it: saturated at their limit.
 TEST(KalmanFilter, TheEstimatorSaturatesTheCommandItIsTold) {
-  const KalmanDesign k = DesignKalman(HalfCarParams{}, VehicleSensorConfig{}, EstimatorConfig{}, 1e-3);
+  const KalmanDesign k =
+      DesignKalman(HalfCarParams{}, VehicleSensorConfig{}, EstimatorConfig{}, 1e-3);
   ActuatorConfig actuators;
   actuators.max_force_N = 6000.0;
   HalfCarKalmanEstimator told_too_much(k, actuators);

@@ -179,10 +179,9 @@ typename A::Command > class LoopSystem {
     // Zero-order hold of a controller with a state: the state's own ODE, driven by the held
     // measurement, is integrated with everything else (exactly, to the integrator's
     // tolerance), not by one forward-Euler step of the instant's derivative.
-    if constexpr (std::tuple_size_v<typename C::State> > 0) {
+    if constexpr (std::tuple_size_v < typename C::State >> 0) {
       if (held != nullptr) {
-        static_cast<void>(
-            controller_.Compute(held->measurement, ControllerState(xs), cs_dot));
+        static_cast<void>(controller_.Compute(held->measurement, ControllerState(xs), cs_dot));
       }
     }
     typename A::State as_dot{};
