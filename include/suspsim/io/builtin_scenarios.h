@@ -22,8 +22,9 @@ Scenario BuiltinScenario(std::string_view name);
 /// actuators of 30 Hz bandwidth, +-6 kN and 100 kN/s; output feedback through the Kalman
 /// filter from body and wheel accelerometers and ride heights (their noise and resolution),
 /// the filter's road model at the road's speed. Every number added is tagged `assumed` (the
-/// choices and the integer delay carry no tag); the name gains "_deployed". The files of scenarios/deployment/ are this applied to the paper,
-/// the bump and the ISO 8608 scenarios (a test says so).
+/// choices and the integer delay carry no tag); the name gains "_deployed". The files of
+/// scenarios/deployment/ are this applied to the paper, the bump and the ISO 8608 scenarios (a test
+/// says so).
 Scenario DeployedVariant(Scenario ideal);
 
 }  // namespace suspsim
