@@ -64,9 +64,11 @@ void Validate(const EstimatorConfig& e) {
   RequireIn(e.force_noise_std_N, "force_noise_std_N", true);
 }
 
-ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& p,
+ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& nominal,
                                               const VehicleSensorConfig& sensors,
-                                              const EstimatorConfig& e) {
+                                              const EstimatorConfig& estimator) {
+  const HalfCarParams& p = nominal;
+  const EstimatorConfig& e = estimator;
   constexpr int n = kNumEstimatorStates;
   ContinuousEstimatorModel m;
   m.a = Eigen::MatrixXd::Zero(n, n);
@@ -163,7 +165,7 @@ KalmanDesign DesignKalman(const HalfCarParams& nominal, const VehicleSensorConfi
     throw std::invalid_argument(fmt::format(
         "the Kalman filter needs sampled-data control: control period {} s must be > 0", period_s));
   }
-  constexpr int n = kNumEstimatorStates;
+  constexpr Eigen::Index n = kNumEstimatorStates;
   const ContinuousEstimatorModel m = LinearEstimatorModel(nominal, sensors, estimator);
   KalmanDesign k;
   k.period_s = period_s;

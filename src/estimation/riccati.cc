@@ -141,7 +141,7 @@ Eigen::MatrixXd SolveDiscreteRiccati(const Eigen::MatrixXd& a, const Eigen::Matr
   // SB02OD's generalised Schur method leaves a residual near 1e-9 on the half car's filter
   // (eigenvalues near 1 at 1 kHz, noise levels six decades apart); one Newton step refines it,
   // and is kept only if it lowers the residual.
-  const Eigen::MatrixXd refined = NewtonStep(a_in, b_in, q_in, r_in, x);
+  Eigen::MatrixXd refined = NewtonStep(a_in, b_in, q_in, r_in, x);
   if (Residual(a_in, b_in, q_in, r_in, refined) < Residual(a_in, b_in, q_in, r_in, x)) {
     return refined;
   }

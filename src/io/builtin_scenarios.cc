@@ -3,6 +3,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <variant>
 
 #include <fmt/format.h>
@@ -79,7 +80,8 @@ Scenario MakePaperScenario() {
 
 std::vector<std::string_view> BuiltinScenarioNames() { return {"paper"}; }
 
-Scenario DeployedVariant(Scenario s) {
+Scenario DeployedVariant(Scenario ideal) {
+  Scenario s = std::move(ideal);
   s.name += "_deployed";
   s.description +=
       "; deployment chain: unilateral tires, end stops, 1 kHz control with one "
