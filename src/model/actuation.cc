@@ -8,6 +8,7 @@
 
 #include "suspsim/base/units.h"
 #include "suspsim/base/validation_error.h"
+#include "suspsim/model/detail/fast_sincos.h"
 
 namespace suspsim {
 namespace {
@@ -52,10 +53,18 @@ void Validate(const ActuatorConfig& a) {
   }
 }
 
-double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force_N) noexcept {
-  const double rate = (command_N - force_N) * 2.0 * kPi * a.bandwidth_Hz;
-  if (a.max_rate_N_per_s <= 0.0) return rate;
-  return std::clamp(rate, -a.max_rate_N_per_s, a.max_rate_N_per_s);
+HeldLag::HeldLag(const ActuatorConfig& a, double command_N, double force_N) noexcept
+    : command_N_(command_N),
+      force_N_(force_N),
+      w_(2.0 * kPi * a.bandwidth_Hz),
+      error_after_ramp_N_(command_N - force_N) {
+  if (a.max_rate_N_per_s <= 0.0) return;
+  const double rate = a.max_rate_N_per_s;
+  const double free_error_N = rate / w_;  // below this error the rate limit does not act
+  if (std::abs(error_after_ramp_N_) <= free_error_N) return;
+  ramp_s_ = (std::abs(error_after_ramp_N_) - free_error_N) / rate;
+  ramp_rate_N_per_s_ = std::copysign(rate, error_after_ramp_N_);
+  error_after_ramp_N_ = std::copysign(free_error_N, error_after_ramp_N_);
 }
 
 ServoDerivatives ServoDerivativesAt(const ActuatorConfig& a, double command_N, double force_N,
@@ -114,9 +123,12 @@ double SensorNoise::StandardNormal() noexcept {
   const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
   const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
   const double radius = std::sqrt(-2.0 * std::log(u1));
-  spare_ = radius * std::sin(2.0 * kPi * u2);
+  // sin and cos of 2 pi u2 by the fixed fdlibm kernels (the same bits on every platform,
+  // unlike libm's), from the phase in cycles reduced exactly to [-1/2, 1/2)
+  const detail::SinCosValue phase = detail::SinCosCycles(u2 >= 0.5 ? u2 - 1.0 : u2);
+  spare_ = radius * phase.sin;
   has_spare_ = true;
-  return radius * std::cos(2.0 * kPi * u2);
+  return radius * phase.cos;
 }
 
 void SensorNoise::Corrupt(std::span<double> x) noexcept {

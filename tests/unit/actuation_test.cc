@@ -68,6 +68,83 @@ TEST(ActuatorLag, RateLimitBoundsTheSlope) {
   EXPECT_GT(worst, 9000.0);  // the limit is reached, not merely respected
 }
 
+/// F(tau) of dF/dt = ActuatorForceRate(a, command, F), F(0) = force, by classical RK4 with
+/// 2e5 steps over tau (independent of the closed form; the kink where the rate limit lets go
+/// costs it second order there, far below the tolerance below).
+double IntegratedLag(const ActuatorConfig& a, double command, double force, double tau) {
+  const int n = 200000;
+  const double h = tau / n;
+  double f = force;
+  for (int i = 0; i < n; ++i) {
+    const double k1 = ActuatorForceRate(a, command, f);
+    const double k2 = ActuatorForceRate(a, command, f + 0.5 * h * k1);
+    const double k3 = ActuatorForceRate(a, command, f + 0.5 * h * k2);
+    const double k4 = ActuatorForceRate(a, command, f + h * k3);
+    f += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+  }
+  return f;
+}
+
+TEST(HeldLag, IsTheSolutionOfTheLagWithAndWithoutItsRateLimit) {
+  struct Case {
+    double bandwidth_Hz, max_rate_N_per_s, command_N, force_N;
+  };
+  const Case cases[] = {
+      {30.0, 0.0, 1000.0, 0.0},      // pure exponential
+      {30.0, 1e5, 400.0, -100.0},    // within the rate limit from the start
+      {30.0, 1e5, 5000.0, -200.0},   // ramps first, then the exponential
+      {20.0, 1e4, -3000.0, 2000.0},  // ramps down
+      {5.0, 2e3, 6000.0, 6000.0},    // at rest
+  };
+  int checked = 0;
+  for (const Case& c : cases) {
+    ActuatorConfig a;
+    a.bandwidth_Hz = c.bandwidth_Hz;
+    a.max_rate_N_per_s = c.max_rate_N_per_s;
+    const HeldLag lag(a, c.command_N, c.force_N);
+    EXPECT_EQ(lag.ForceAt(0.0), c.force_N);  // exactly
+    for (const double tau : {1e-4, 1e-3, 5e-3, 0.02, 0.1}) {
+      EXPECT_NEAR(lag.ForceAt(tau), IntegratedLag(a, c.command_N, c.force_N, tau), 1e-8 * 6000.0)
+          << "bandwidth " << c.bandwidth_Hz << " Hz, rate " << c.max_rate_N_per_s << ", tau "
+          << tau;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 25);
+  // the ramp is at the limit exactly while it lasts: 5200 N to go at 1e5 N/s, free below
+  // 1e5 / (2 pi 30) = 530.5 N, so it ramps for (5200 - 530.5) / 1e5 = 46.7 ms
+  ActuatorConfig a;
+  a.bandwidth_Hz = 30.0;
+  a.max_rate_N_per_s = 1e5;
+  const HeldLag ramp(a, 5000.0, -200.0);
+  EXPECT_NEAR(ramp.ForceAt(0.01), -200.0 + 1e5 * 0.01, 1e-9);
+  EXPECT_NEAR(ramp.ForceAt(0.04), -200.0 + 1e5 * 0.04, 1e-9);
+}
+
+// In sampled-data control the loop advances the lag by its closed form, so the step response
+// is exact to rounding (the continuous-control test above allows 1e-6), also from a fault edge
+// between two control instants, where a segment starts with the command still held.
+TEST(ActuatorLag, SampledDataStepResponseIsExactFromAnEdgeBetweenInstants) {
+  Scenario s = StepScenario(1000.0);
+  s.faults.heave = {FaultWindow{0.0, 0.5005, 0.0, 0.0}, FaultWindow{0.5005, 15.0, 0.0, 1000.0}};
+  s.actuators.bandwidth_Hz = 5.0;
+  s.simulation.control_period_s = 1e-3;
+  s.simulation.relative_tolerance = 1e-9;
+  const double tau = 1.0 / (2.0 * kPi * 5.0);
+  const SimulationResult r = Simulate(s);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  const double c = s.truth.cg_to_front_axle_m, d = s.truth.cg_to_rear_axle_m;
+  const double front_final = 1000.0 * d / (c + d);
+  int checked = 0;
+  for (const Sample& smp : r.trajectory.samples) {
+    const double expected =
+        smp.t_s < 0.5005 ? 0.0 : front_final * (1.0 - std::exp(-(smp.t_s - 0.5005) / tau));
+    EXPECT_NEAR(smp.wheels.front_N, expected, 1e-12 * front_final) << "t = " << smp.t_s;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 1001);
+}
+
 TEST(ActuatorSaturation, NeverExceedsItsLimitAndReportsTheTime) {
   Scenario s = BuiltinScenario("paper");
   s.controller.kind = ControllerKind::kBacksteppingPpf;

@@ -102,6 +102,21 @@ concept Actuation = requires(const A& a, double t, const typename A::Command& u,
   { a.Breakpoints(t) } -> std::same_as<std::vector<double>>;
 };
 
+/// An actuation whose state has a closed form while its command and regime are constant, as
+/// they are over every segment of sampled-data control: HoldFrom(u, r, s) is that trajectory
+/// from the state s, and its At(tau) the state tau seconds later, exactly;
+/// AdvancesHeldExactly() says whether the configured dynamics have that form. The loop then
+/// takes the actuation's state at each stage from it instead of integrating it.
+template <class A>
+concept ExactlyHeldActuation =
+    Actuation<A> && requires(const A& a, const typename A::Command& u, const typename A::Regime& r,
+                             const typename A::State& s, const typename A::HeldTrajectory& held,
+                             double tau) {
+  { a.AdvancesHeldExactly() } noexcept -> std::same_as<bool>;
+  { a.HoldFrom(u, r, s) } noexcept -> std::same_as<typename A::HeldTrajectory>;
+  { held.At(tau) } noexcept -> std::same_as<typename A::State>;
+};
+
 /// The allocation of a controller's output to the actuators' command (e.g. the front/rear split
 /// of a heave force and a pitch moment by the axle distances the controller knows).
 template <class L, class Output, class Command>

@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "suspsim/base/units.h"
 #include "suspsim/model/half_car.h"
 #include "suspsim/model/vehicle_sensors.h"
 
@@ -44,7 +45,39 @@ void Validate(const ActuatorConfig& actuators);
 }
 
 /// Lag state derivative: (command - force) 2 pi bandwidth, clamped to +/- max_rate_N_per_s.
-double ActuatorForceRate(const ActuatorConfig& a, double command_N, double force_N) noexcept;
+[[gnu::always_inline]] inline double ActuatorForceRate(const ActuatorConfig& a, double command_N,
+                                                       double force_N) noexcept {
+  const double rate = (command_N - force_N) * 2.0 * kPi * a.bandwidth_Hz;
+  if (a.max_rate_N_per_s <= 0.0) return rate;
+  return std::clamp(rate, -a.max_rate_N_per_s, a.max_rate_N_per_s);
+}
+
+/// The lag's force while its command is held: the exact solution of
+/// dF/dt = ActuatorForceRate(a, command_N, F) from F(0) = force_N. While the lag would move
+/// faster than max_rate_N_per_s, F ramps at that rate; once |command - F| 2 pi bandwidth is
+/// within it, F approaches the command as e^(-2 pi bandwidth t). Sampled-data control holds the
+/// command over each segment, so the loop uses this instead of integrating the lag: the lag is
+/// exact, and the integrator's error control need not resolve its exponential.
+class HeldLag {
+ public:
+  HeldLag() = default;
+  /// Needs a.has_lag().
+  HeldLag(const ActuatorConfig& a, double command_N, double force_N) noexcept;
+  /// F at tau_s >= 0 seconds after the hold began (force_N itself at 0).
+  [[gnu::always_inline]] inline double ForceAt(double tau_s) const noexcept {
+    if (tau_s <= 0.0) return force_N_;
+    if (tau_s < ramp_s_) return force_N_ + ramp_rate_N_per_s_ * tau_s;
+    return command_N_ - error_after_ramp_N_ * std::exp(-w_ * (tau_s - ramp_s_));
+  }
+
+ private:
+  double command_N_{0.0};
+  double force_N_{0.0};
+  double w_{0.0};                   ///< 2 pi bandwidth, rad/s
+  double ramp_s_{0.0};              ///< how long the rate limit acts (0: not at all)
+  double ramp_rate_N_per_s_{0.0};   ///< +-max_rate_N_per_s while it does
+  double error_after_ramp_N_{0.0};  ///< command - F when the exponential begins
+};
 
 /// The servo's force and force-rate derivatives at (force, rate) for a command: F' is the rate,
 /// clamped to +/- max_rate_N_per_s, and a rate state beyond the limit is pulled back to it at

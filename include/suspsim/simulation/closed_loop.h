@@ -95,6 +95,16 @@ bool AllFinite(const std::array<double, N>& v) noexcept {
   return probe == 0.0;
 }
 
+/// A's HeldTrajectory, or nothing for an actuation without a closed form.
+template <class A>
+struct HeldTrajectoryOf {
+  struct type {};
+};
+template <ExactlyHeldActuation A>
+struct HeldTrajectoryOf<A> {
+  using type = typename A::HeldTrajectory;
+};
+
 /// The blocks as one right-hand side over one flat state vector
 /// [plant | actuation | controller].
 template <PlantModel P, Controller C, class L, Actuation A>
@@ -114,11 +124,20 @@ typename A::Command > class LoopSystem {
   static constexpr std::size_t kStates = kControllerOffset + std::tuple_size_v<typename C::State>;
   using State = std::array<double, kStates>;
 
+  /// Whether the loop advances the actuation's state in closed form over each segment of
+  /// sampled-data control (ExactlyHeldActuation) instead of integrating it.
+  static constexpr bool kExactlyHeldActuation = ExactlyHeldActuation<A>;
+
   /// What a sampled-data controller holds between its instants (zero-order hold): its output,
   /// and the measurement of the instant, on which its own state evolves until the next one.
+  /// With an exactly held actuation, also the segment's start and the actuation's state there,
+  /// from which every stage's actuation state follows in closed form.
   struct Held {
     Output output;
     Measurement measurement{};
+    bool exact_actuation{false};
+    double segment_start_s{0.0};
+    typename detail::HeldTrajectoryOf<A>::type actuation{};
   };
   /// What an evaluation yields besides the state derivative: what a logged sample needs.
   struct Evaluation {
@@ -160,6 +179,28 @@ typename A::Command > class LoopSystem {
     return h;
   }
 
+  /// Starts a segment of sampled-data control at (xs, t) in `regime`: an exactly held
+  /// actuation advances from its state there.
+  void StartSegment(Held& held, const Regime& regime, const State& xs, double t) const noexcept {
+    if constexpr (kExactlyHeldActuation) {
+      held.exact_actuation = actuation_.AdvancesHeldExactly();
+      if (!held.exact_actuation) return;
+      held.segment_start_s = t;
+      held.actuation =
+          actuation_.HoldFrom(allocation_.Allocate(held.output), regime, ActuationState(xs));
+    }
+  }
+  /// Ends the segment at t: the exactly held actuation's state there, written into xs (the
+  /// integrator left it where the segment started).
+  void EndSegment(const Held& held, State& xs, double t) const noexcept {
+    if constexpr (kExactlyHeldActuation) {
+      if (held.exact_actuation) {
+        const auto as = held.actuation.At(t - held.segment_start_s);
+        std::copy(as.begin(), as.end(), xs.begin() + kActuationOffset);
+      }
+    }
+  }
+
   /// The state derivative dx at (xs, t), and in `*e` (unless null) what else a sample logs.
   /// `regime` is the actuation's regime, frozen over a step segment at its midpoint, so an RK
   /// stage that lands exactly on a window edge still sees the segment's regime; logging
@@ -185,8 +226,17 @@ typename A::Command > class LoopSystem {
       }
     }
     typename A::State as_dot{};
-    const Delivered delivered =
-        actuation_.Deliver(allocation_.Allocate(control), regime, ActuationState(xs), as_dot);
+    const typename A::Command command = allocation_.Allocate(control);
+    typename A::State as = ActuationState(xs);
+    bool exact_actuation = false;
+    if constexpr (kExactlyHeldActuation) {
+      if (held != nullptr && held->exact_actuation) {
+        as = held->actuation.At(t - held->segment_start_s);
+        exact_actuation = true;
+      }
+    }
+    const Delivered delivered = actuation_.Deliver(command, regime, as, as_dot);
+    if (exact_actuation) as_dot = {};  // not integrated: its closed form is exact
     const X plant_dx = plant_.Derivatives(x, road, delivered.forces);
     std::copy(plant_dx.begin(), plant_dx.end(), dx.begin());
     std::copy(as_dot.begin(), as_dot.end(), dx.begin() + kActuationOffset);
@@ -296,15 +346,19 @@ class LoopRun {
     const double t_end = config_.duration_s;
     breakpoints_ = system_.actuation().Breakpoints(t_end);
     for (double t : system_.plant().Breakpoints(t_end)) breakpoints_.push_back(t);
+    breakpoints_.push_back(t_end);
+    std::sort(breakpoints_.begin(), breakpoints_.end());
     sampled_ = config_.control_period_s > 0.0;
     if (sampled_) {
+      // the control instants, in order already: merged, not sorted again
+      const auto irregular = static_cast<std::ptrdiff_t>(breakpoints_.size());
       const auto n = static_cast<long long>(std::ceil(t_end / config_.control_period_s));
       for (long long k = 1; k < n; ++k) {
         breakpoints_.push_back(static_cast<double>(k) * config_.control_period_s);
       }
+      std::inplace_merge(breakpoints_.begin(), breakpoints_.begin() + irregular,
+                         breakpoints_.end());
     }
-    breakpoints_.push_back(t_end);
-    std::sort(breakpoints_.begin(), breakpoints_.end());
     std::vector<double> merged;
     for (double t : breakpoints_) {
       if (merged.empty() || !Near(t, merged.back())) merged.push_back(t);
@@ -378,10 +432,12 @@ class LoopRun {
   auto Read(const State& xs, double t) {
     const X x = System::PlantState(xs);
     if constexpr (requires { sensors_.Measure(t, x, x); }) {
-      State dx;
-      // the regime of the period that ends at t: a fault starting at t is not read yet
-      system_.Evaluate(xs, t, regime_, HeldControl(), dx, nullptr);
-      return sensors_.Measure(t, x, System::PlantState(dx));
+      // the regime of the period that ends at t: a fault starting at t is not read yet; the
+      // derivative the last segment's last step ended with is that one already
+      if (!end_derivative_valid_) {
+        system_.Evaluate(xs, t, regime_, HeldControl(), end_derivative_, nullptr);
+      }
+      return sensors_.Measure(t, x, System::PlantState(end_derivative_));
     } else {
       return sensors_.Measure(t, x);
     }
@@ -394,6 +450,14 @@ class LoopRun {
     Evaluation e;
     system_.Evaluate(xs, t, system_.actuation().RegimeAt(t), HeldControl(), dx, &e);
     return Log(xs, t, dx, e);
+  }
+  /// The sample at the start t of a segment, evaluated in the segment's regime: the
+  /// derivative there is the one the segment's integration starts from, kept for it.
+  bool LogSegmentStart(const State& xs, double t) {
+    Evaluation e;
+    system_.Evaluate(xs, t, regime_, HeldControl(), start_derivative_, &e);
+    start_derivative_valid_ = true;
+    return Log(xs, t, start_derivative_, e);
   }
   /// The same with the system already evaluated at (xs, t).
   bool Log(const State& xs, double t, const State& dx, const Evaluation& e) {
@@ -432,9 +496,13 @@ class LoopRun {
       // breakpoint between two instants starts a segment but keeps the held command (as a
       // real sampled-data loop, and the C interface's host loop, would).
       if (sampled_ && Near(t, NextControlTime())) SampleController(xs, t);
-      if (SamplesLeft() && Near(NextLogTime(), t) && !Log(xs, t)) return;
       regime_ = system_.actuation().RegimeAt(0.5 * (t + segment_end));
+      if (sampled_) system_.StartSegment(held_, regime_, xs, t);
+      start_derivative_valid_ = false;
+      if (SamplesLeft() && Near(NextLogTime(), t) && !LogSegmentStart(xs, t)) return;
+      end_derivative_valid_ = false;
       if (!advance(xs, t, segment_end)) return;
+      if (sampled_) system_.EndSegment(held_, xs, segment_end);
       t = segment_end;
     }
     if (SamplesLeft() && Near(NextLogTime(), t)) Log(xs, t);  // the sample at the horizon
@@ -498,7 +566,14 @@ class LoopRun {
     std::array<State, 2> x{xs, State{}};
     std::array<State, 2> dxdt{};
     std::size_t now = 0;
-    system(x[now], dxdt[now], ta);  // the right-hand side may jump at ta: a fresh derivative
+    const long long steps_before = status_.steps;
+    // the right-hand side may jump at ta: a fresh derivative, unless the sample logged there
+    // has just evaluated it
+    if (start_derivative_valid_) {
+      dxdt[now] = start_derivative_;
+    } else {
+      system(x[now], dxdt[now], ta);
+    }
     double t = ta;
     double dt = FirstStep(ta, tb);
     while (!Near(t, tb)) {
@@ -514,6 +589,9 @@ class LoopRun {
     }
     xs = x[now];
     last_step_ = dt;
+    // the FSAL derivative at (xs, tb) with this segment's hold and regime, for the sensors
+    end_derivative_ = dxdt[now];
+    end_derivative_valid_ = status_.steps > steps_before;
     return true;
   }
 
@@ -624,6 +702,12 @@ class LoopRun {
   typename System::Regime regime_{};  // of the current segment
   double t_{0.0};
   double last_step_{0.0};  // the step the last Dormand-Prince segment proposed
+  // the state derivative at the start of this segment, when its sample has evaluated it
+  State start_derivative_{};
+  bool start_derivative_valid_{false};
+  // the state derivative at the end of the last segment, when its integration left one
+  State end_derivative_{};
+  bool end_derivative_valid_{false};
   SimulationStatus status_;
 };
 

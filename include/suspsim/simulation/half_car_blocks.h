@@ -171,13 +171,8 @@ class HalfCarActuation {
                                                          const FaultRegime& regime,
                                                          const State& lag,
                                                          State& lag_dot) const noexcept {
-    WheelForces wheel_commands = command;
-    if (regime.heave.active || regime.pitch.active) {
-      wheel_commands = SplitForces(
-          ApplyVirtualFaults(regime, CombineForces(wheel_commands, c_m_, d_m_)), c_m_, d_m_);
-    }
-    WheelForces delivered{SaturateForce(actuators_, wheel_commands.front_N),
-                          SaturateForce(actuators_, wheel_commands.rear_N)};
+    const WheelForces wheel_commands = FaultyCommands(command, regime);
+    WheelForces delivered = Saturated(wheel_commands);
     lag_dot = {};
     if (actuators_.has_lag()) {
       lag_dot[0] = ActuatorForceRate(actuators_, delivered.front_N, lag[0]);
@@ -201,7 +196,34 @@ class HalfCarActuation {
     return out;
   }
 
+  /// Both lags over a segment with the command and regime held.
+  struct HeldTrajectory {
+    HeldLag front, rear;
+    [[gnu::always_inline]] inline State At(double tau_s) const noexcept {
+      return {front.ForceAt(tau_s), rear.ForceAt(tau_s), 0.0, 0.0};
+    }
+  };
+  /// The first-order lag has a closed form under a held command (the servo, with its
+  /// back-calculated rate limit, is integrated).
+  bool AdvancesHeldExactly() const noexcept { return actuators_.has_lag(); }
+  HeldTrajectory HoldFrom(const WheelForces& command, const FaultRegime& regime,
+                          const State& lag) const noexcept {
+    const WheelForces demand = Saturated(FaultyCommands(command, regime));
+    return {HeldLag(actuators_, demand.front_N, lag[0]),
+            HeldLag(actuators_, demand.rear_N, lag[1])};
+  }
+
  private:
+  /// The command as the faulty actuators are asked for it, per wheel.
+  [[gnu::always_inline]] inline WheelForces FaultyCommands(
+      const WheelForces& command, const FaultRegime& regime) const noexcept {
+    if (!regime.heave.active && !regime.pitch.active) return command;
+    return SplitForces(ApplyVirtualFaults(regime, CombineForces(command, c_m_, d_m_)), c_m_, d_m_);
+  }
+  [[gnu::always_inline]] inline WheelForces Saturated(const WheelForces& f) const noexcept {
+    return {SaturateForce(actuators_, f.front_N), SaturateForce(actuators_, f.rear_N)};
+  }
+
   ActuatorConfig actuators_;
   const FaultSchedule& faults_;
   double c_m_;
