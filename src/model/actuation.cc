@@ -4,11 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <boost/random/normal_distribution.hpp>
 #include <fmt/format.h>
 
 #include "suspsim/base/units.h"
 #include "suspsim/base/validation_error.h"
-#include "suspsim/model/detail/fast_sincos.h"
 
 namespace suspsim {
 namespace {
@@ -115,20 +115,9 @@ SensorNoise::SensorNoise(std::span<const double> std_dev, std::uint64_t seed)
     : std_(std_dev.begin(), std_dev.end()), engine_(seed) {}
 
 double SensorNoise::StandardNormal() noexcept {
-  if (has_spare_) {
-    has_spare_ = false;
-    return spare_;
-  }
-  // Box-Muller on two uniforms in (0, 1], each from the top 53 bits of the engine.
-  const double u1 = (static_cast<double>(engine_() >> 11) + 1.0) * 0x1.0p-53;
-  const double u2 = static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-  const double radius = std::sqrt(-2.0 * std::log(u1));
-  // sin and cos of 2 pi u2 by the fixed fdlibm kernels (the same bits on every platform,
-  // unlike libm's), from the phase in cycles reduced exactly to [-1/2, 1/2)
-  const detail::SinCosValue phase = detail::SinCosCycles(u2 >= 0.5 ? u2 - 1.0 : u2);
-  spare_ = radius * phase.sin;
-  has_spare_ = true;
-  return radius * phase.cos;
+  // Boost.Random's ziggurat: its algorithm is fixed by Boost (std::normal_distribution's is
+  // left to each standard library), and it costs a third of Box-Muller's logarithm and sine
+  return boost::random::normal_distribution<double>(0.0, 1.0)(engine_);
 }
 
 void SensorNoise::Corrupt(std::span<double> x) noexcept {

@@ -1,4 +1,5 @@
 #include "suspsim/model/vehicle_sensors.h"
+#include "suspsim/model/detail/fast_sincos.h"
 
 #include <cmath>
 #include <cstddef>
@@ -43,8 +44,9 @@ VehicleReading VehicleSensorTruth(const HalfCarParams& p, const HalfCarState& x,
                                   const HalfCarState& x_dot) noexcept {
   const double c = p.cg_to_front_axle_m;
   const double d = p.cg_to_rear_axle_m;
-  const double s = std::sin(x[kPitch]);
-  const double co = std::cos(x[kPitch]);
+  const detail::SinCosValue pitch = detail::SinCos(x[kPitch]);
+  const double s = pitch.sin;
+  const double co = pitch.cos;
   const double rate_sq = x[kPitchDot] * x[kPitchDot];
   const double heave_acc = x_dot[kZsDot];
   const double pitch_acc = x_dot[kPitchDot];

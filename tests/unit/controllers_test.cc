@@ -18,6 +18,7 @@
 #include <variant>
 #include <vector>
 
+#include "suspsim/base/blocks.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/control/fuzzy_basis.h"
 #include "suspsim/control/prescribed_performance.h"
@@ -357,6 +358,35 @@ std::array<double, 5> PaperBasis(double a, double b) {
   FuzzyVector s{};
   EvaluateBasis(rules, x, s.data());
   return {s[0], s[1], s[2], s[3], s[4]};
+}
+
+// The zero-order hold integrates the weights with Hold::Derivative instead of the whole law:
+// it must be the law's own theta_dot, to the bit, at any state, time and weights (outside the
+// envelope too, where eta is clamped), for both laws.
+TEST(AdaptiveFuzzyPpfTest, HoldDerivativeIsTheLawsOwnBitForBit) {
+  static_assert(HoldableController<AdaptiveFuzzyPpf>);
+  static_assert(!HoldableController<Backstepping>);
+  Uniform u(20261217);
+  int checked = 0;
+  for (const AfppfLaw law : {AfppfLaw::kConsistent, AfppfLaw::kPrinted}) {
+    const AdaptiveFuzzyPpf c(law, AdaptiveFuzzyPpfGains{}, kNominal);
+    for (int i = 0; i < 200; ++i) {
+      const double t = 7.5 + 7.5 * u();
+      HalfCarState x = RandomStateInside(u, t);
+      if (i % 4 == 0) x[kZs] *= 3.0;  // beyond the envelope
+      AdaptiveFuzzyPpf::State s;
+      for (double& w : s) w = 50.0 * u();
+      AdaptiveFuzzyPpf::State law_dot{};
+      static_cast<void>(c.Compute(Measurement{t, x}, s, law_dot));
+      AdaptiveFuzzyPpf::State hold_dot{};
+      c.HoldAt(Measurement{t, x}).Derivative(s, hold_dot);
+      for (std::size_t j = 0; j < s.size(); ++j) {
+        EXPECT_EQ(hold_dot[j], law_dot[j]) << "sample " << i << ", weight " << j;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 400);
 }
 
 TEST(AdaptiveFuzzyPpfTest, ConsistentLawGivesHdotEqualMinusKhOnNominalModel) {

@@ -78,6 +78,17 @@ concept Controller = requires(const C& c, const typename C::Measurement& y,
   { c.StateNames() } -> std::same_as<std::span<const std::string_view>>;
 };
 
+/// A controller whose state has a cheaper derivative under a held measurement (the zero-order
+/// hold of sampled-data control) than its whole law: HoldAt(y) keeps what depends on y alone,
+/// and its Derivative(s, s_dot) gives Compute(y, s, s_dot)'s s_dot, bit for bit, without the
+/// output. The loop integrates the state between control instants with it.
+template <class C>
+concept HoldableController =
+    Controller<C> && requires(const C& c, const typename C::Measurement& y,
+                              const typename C::State& s, typename C::State& s_dot) {
+  { c.HoldAt(y).Derivative(s, s_dot) } noexcept;
+};
+
 /// The output type of a controller's Compute.
 template <Controller C>
 using ControlOutputOf = decltype(std::declval<const C&>().Compute(
@@ -104,7 +115,9 @@ concept Actuation = requires(const A& a, double t, const typename A::Command& u,
 
 /// An actuation whose state has a closed form while its command and regime are constant, as
 /// they are over every segment of sampled-data control: HoldFrom(u, r, s) is that trajectory
-/// from the state s, and its At(tau) the state tau seconds later, exactly;
+/// from the state s, its At(tau) the state tau seconds later, exactly, and its NextKink() the
+/// delay of the first instant where that trajectory is not smooth (infinity if none; the loop
+/// ends a step there);
 /// AdvancesHeldExactly() says whether the configured dynamics have that form. The loop then
 /// takes the actuation's state at each stage from it instead of integrating it.
 template <class A>
@@ -115,6 +128,7 @@ concept ExactlyHeldActuation =
   { a.AdvancesHeldExactly() } noexcept -> std::same_as<bool>;
   { a.HoldFrom(u, r, s) } noexcept -> std::same_as<typename A::HeldTrajectory>;
   { held.At(tau) } noexcept -> std::same_as<typename A::State>;
+  { held.NextKink() } noexcept -> std::same_as<double>;
 };
 
 /// The allocation of a controller's output to the actuators' command (e.g. the front/rear split

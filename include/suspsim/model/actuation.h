@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <span>
 #include <vector>
@@ -63,6 +64,11 @@ class HeldLag {
   HeldLag() = default;
   /// Needs a.has_lag().
   HeldLag(const ActuatorConfig& a, double command_N, double force_N) noexcept;
+  /// When the rate limit lets go (F' jumps from the ramp's rate to the exponential's
+  /// curvature): infinity when it never acts.
+  double RampEnd() const noexcept {
+    return ramp_s_ > 0.0 ? ramp_s_ : std::numeric_limits<double>::infinity();
+  }
   /// F at tau_s >= 0 seconds after the hold began (force_N itself at 0).
   [[gnu::always_inline]] inline double ForceAt(double tau_s) const noexcept {
     if (tau_s <= 0.0) return force_N_;
@@ -115,8 +121,9 @@ struct SensorConfig {
 }
 void Validate(const SensorConfig& sensors);
 
-/// Seeded Gaussian noise, identical on every platform (mt19937_64 and Box-Muller by hand, not
-/// the implementation-defined std::normal_distribution).
+/// Seeded Gaussian noise, the same sequence with every standard library: mt19937_64 (fully
+/// specified by the standard) and Boost.Random's ziggurat normal distribution (fixed by Boost,
+/// where std::normal_distribution's algorithm is left to the implementation).
 class SensorNoise {
  public:
   explicit SensorNoise(const SensorConfig& sensors);
@@ -129,8 +136,6 @@ class SensorNoise {
   double StandardNormal() noexcept;
   std::vector<double> std_;
   std::mt19937_64 engine_;
-  bool has_spare_{false};
-  double spare_{0.0};
 };
 
 }  // namespace suspsim

@@ -26,6 +26,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "suspsim/base/blocks.h"
+#include "suspsim/simulation/delay_line.h"
 #include "suspsim/simulation/simulation_config.h"
 
 namespace suspsim {
@@ -79,6 +80,12 @@ class MaxStepAwareAdjuster : public boost::numeric::odeint::default_step_adjuste
   explicit MaxStepAwareAdjuster(double max_dt) : Base(max_dt), max_dt_(max_dt) {}
   double increase_step(double dt, double error, int stepper_order) const {
     if (dt == max_dt_) return dt;
+    // The base grows dt by 0.9 error^(-1/order) >= 0.9 * 0.5^(-1/order) (1.034 for order 5)
+    // when error < 0.5, then clips at max_dt: a step within 3 % of the maximum (a step
+    // shortened to land on a control instant) comes back as max_dt, what the base returns.
+    if (error < 0.5 && stepper_order <= 5 && max_dt_ > 0.0 && dt * 1.03 >= max_dt_) {
+      return max_dt_;
+    }
     return Base::increase_step(dt, error, stepper_order);
   }
 
@@ -94,6 +101,16 @@ bool AllFinite(const std::array<double, N>& v) noexcept {
   for (const double a : v) probe += a * 0.0;
   return probe == 0.0;
 }
+
+/// C's Hold, or nothing for a controller without one.
+template <class C>
+struct ControllerHoldOf {
+  struct type {};
+};
+template <HoldableController C>
+struct ControllerHoldOf<C> {
+  using type = decltype(std::declval<const C&>().HoldAt(std::declval<typename C::Measurement>()));
+};
 
 /// A's HeldTrajectory, or nothing for an actuation without a closed form.
 template <class A>
@@ -135,6 +152,7 @@ typename A::Command > class LoopSystem {
   struct Held {
     Output output;
     Measurement measurement{};
+    typename detail::ControllerHoldOf<C>::type controller{};  ///< HoldableController's HoldAt
     bool exact_actuation{false};
     double segment_start_s{0.0};
     typename detail::HeldTrajectoryOf<A>::type actuation{};
@@ -176,6 +194,7 @@ typename A::Command > class LoopSystem {
     typename C::State unused{};
     h.output = controller_.Compute(y, ControllerState(xs), unused);
     h.measurement = y;
+    if constexpr (HoldableController<C>) h.controller = controller_.HoldAt(y);
     return h;
   }
 
@@ -189,6 +208,13 @@ typename A::Command > class LoopSystem {
       held.actuation =
           actuation_.HoldFrom(allocation_.Allocate(held.output), regime, ActuationState(xs));
     }
+  }
+  /// The delay after the segment's start of the held actuation's first kink (infinity if none).
+  double HeldKink(const Held& held) const noexcept {
+    if constexpr (kExactlyHeldActuation) {
+      if (held.exact_actuation) return held.actuation.NextKink();
+    }
+    return std::numeric_limits<double>::infinity();
   }
   /// Ends the segment at t: the exactly held actuation's state there, written into xs (the
   /// integrator left it where the segment started).
@@ -222,7 +248,11 @@ typename A::Command > class LoopSystem {
     // tolerance), not by one forward-Euler step of the instant's derivative.
     if constexpr (std::tuple_size_v < typename C::State >> 0) {
       if (held != nullptr) {
-        static_cast<void>(controller_.Compute(held->measurement, ControllerState(xs), cs_dot));
+        if constexpr (HoldableController<C>) {
+          held->controller.Derivative(ControllerState(xs), cs_dot);
+        } else {
+          static_cast<void>(controller_.Compute(held->measurement, ControllerState(xs), cs_dot));
+        }
       }
     }
     typename A::State as_dot{};
@@ -313,7 +343,8 @@ class LoopRun {
         consumer_(consumer),
         start_(std::chrono::steady_clock::now()) {
     MakeBreakpoints();
-    if (sampled_) in_flight_.resize(config.computation_delay_periods);
+    if (sampled_)
+      command_delay_ = DelayLine<typename System::Output>(config.computation_delay_periods);
     num_samples_ =
         static_cast<long long>(std::floor(config.duration_s / config.log_period_s + 1e-9)) + 1;
   }
@@ -418,10 +449,7 @@ class LoopRun {
     ++num_control_samples_;
     given_ = estimator_.Estimate(t, reading);
     held_ = system_.ComputeHeld(typename System::Measurement{t, given_}, xs);
-    if (!in_flight_.empty()) {
-      std::swap(held_.output, in_flight_[in_flight_slot_]);
-      in_flight_slot_ = (in_flight_slot_ + 1) % in_flight_.size();
-    }
+    held_.output = command_delay_.Push(held_.output);
     if constexpr (requires { estimator_.Command(system_.Allocate(held_.output)); }) {
       estimator_.Command(system_.Allocate(held_.output));
     }
@@ -441,6 +469,15 @@ class LoopRun {
     } else {
       return sensors_.Measure(t, x);
     }
+  }
+
+  /// Where the piece of a segment that starts at t ends: at the held actuation's next kink
+  /// when that lies inside the segment by more than the breakpoints' merge tolerance, else at
+  /// the segment's end.
+  double PieceEnd(double t, double segment_end) const noexcept {
+    const double kink = t + system_.HeldKink(held_);
+    if (kink - t > 1e-9 && !Near(kink, segment_end) && kink < segment_end) return kink;
+    return segment_end;
   }
 
   /// Hands the sample at time t to the consumer; false when it is not finite (the run then
@@ -491,19 +528,30 @@ class LoopRun {
       estimator_.Start(System::PlantState(xs));
     }
     double t = 0.0;
-    for (double segment_end : breakpoints_) {
+    for (const double segment_end : breakpoints_) {
       // The controller runs at its instants k * control_period_s only: a road or fault
       // breakpoint between two instants starts a segment but keeps the held command (as a
       // real sampled-data loop, and the C interface's host loop, would).
       if (sampled_ && Near(t, NextControlTime())) SampleController(xs, t);
       regime_ = system_.actuation().RegimeAt(0.5 * (t + segment_end));
-      if (sampled_) system_.StartSegment(held_, regime_, xs, t);
-      start_derivative_valid_ = false;
-      if (SamplesLeft() && Near(NextLogTime(), t) && !LogSegmentStart(xs, t)) return;
-      end_derivative_valid_ = false;
-      if (!advance(xs, t, segment_end)) return;
-      if (sampled_) system_.EndSegment(held_, xs, segment_end);
-      t = segment_end;
+      double end = t;
+      bool first_piece = true;
+      while (end != segment_end) {
+        // A held actuation's kink inside the segment (a rate limit letting go) ends a piece
+        // of it, with the same hold and regime, so that no step integrates across it. The
+        // right-hand side is continuous there (only the actuation's closed form changes its
+        // branch, and its state is continuous): the last piece's final derivative holds.
+        if (sampled_) system_.StartSegment(held_, regime_, xs, t);
+        end = sampled_ ? PieceEnd(t, segment_end) : segment_end;
+        start_derivative_valid_ = !first_piece && end_derivative_valid_;
+        if (start_derivative_valid_) start_derivative_ = end_derivative_;
+        first_piece = false;
+        if (SamplesLeft() && Near(NextLogTime(), t) && !LogSegmentStart(xs, t)) return;
+        end_derivative_valid_ = false;
+        if (!advance(xs, t, end)) return;
+        if (sampled_) system_.EndSegment(held_, xs, end);
+        t = end;
+      }
     }
     if (SamplesLeft() && Near(NextLogTime(), t)) Log(xs, t);  // the sample at the horizon
   }
@@ -693,9 +741,9 @@ class LoopRun {
   long long num_control_samples_{0};
   Held held_{};
   X given_{};  // what the controller was given at the last instant
-  // the outputs computed and not yet acting (computation delay), oldest at in_flight_slot_
-  std::vector<typename System::Output> in_flight_;
-  std::size_t in_flight_slot_{0};
+  // the outputs computed and not yet acting (the computation delay; a zero output before the
+  // first has come through)
+  DelayLine<typename System::Output> command_delay_;
   long long num_samples_{0};
   long long next_sample_{0};
   double last_logged_t_{0.0};

@@ -21,6 +21,7 @@
 #include "suspsim/model/plant_physics.h"
 #include "suspsim/model/road.h"
 #include "suspsim/model/vehicle_sensors.h"
+#include "suspsim/simulation/delay_line.h"
 #include "suspsim/simulation/trajectory.h"
 
 namespace suspsim {
@@ -202,6 +203,7 @@ class HalfCarActuation {
     [[gnu::always_inline]] inline State At(double tau_s) const noexcept {
       return {front.ForceAt(tau_s), rear.ForceAt(tau_s), 0.0, 0.0};
     }
+    double NextKink() const noexcept { return std::min(front.RampEnd(), rear.RampEnd()); }
   };
   /// The first-order lag has a closed form under a held command (the servo, with its
   /// back-calculated rate limit, is integrated).
@@ -243,34 +245,6 @@ struct NoActuation {
   HalfCarDelivered Deliver(const WheelForces&, const Regime&, const State&, State&) const noexcept {
     return {};
   }
-};
-
-/// A sensor's delay of whole control periods: Push gives the reading of `periods` instants
-/// ago, and before the first of them the reading at rest (Start). A ring of periods + 1
-/// readings, sized once.
-template <class Reading>
-class DelayLine {
- public:
-  explicit DelayLine(long periods = 0)
-      : periods_(periods), history_(static_cast<std::size_t>(periods + 1)) {}
-  void Start(const Reading& at_rest) noexcept {
-    at_rest_ = at_rest;
-    count_ = 0;
-  }
-  Reading Push(const Reading& now) noexcept {
-    if (periods_ == 0) return now;
-    const auto size = static_cast<long long>(history_.size());
-    history_[static_cast<std::size_t>(count_ % size)] = now;
-    const long long past = count_ - periods_;
-    ++count_;
-    return past >= 0 ? history_[static_cast<std::size_t>(past % size)] : at_rest_;
-  }
-
- private:
-  long periods_;
-  std::vector<Reading> history_;
-  Reading at_rest_{};
-  long long count_{0};
 };
 
 /// Whole control periods in a delay of delay_s (0 in continuous-time control).

@@ -40,6 +40,20 @@ struct ChannelTerms {
   Lanes load, inertia, k, kappa, adapt_rate, sigma;
 };
 
+/// eqs. (31)/(40) of both channels: theta_dot = zeta (h S - rho theta).
+[[gnu::always_inline]] inline void AdaptationRates(Lanes adapt_rate, Lanes sigma, Lanes h,
+                                                   const Basis& basis_v, const Basis& basis_psi,
+                                                   const double* theta,
+                                                   double* theta_dot) noexcept {
+  constexpr int n = AdaptiveFuzzyPpf::kRules;
+  for (int j = 0; j < n; ++j) {
+    const Lanes rate =
+        adapt_rate * (h * Lanes{basis_v[j], basis_psi[j]} - sigma * Lanes{theta[j], theta[n + j]});
+    theta_dot[j] = rate[0];
+    theta_dot[n + j] = rate[1];
+  }
+}
+
 /// Both channels on the lanes, each lane the scalar law bit for bit. basis_v/basis_psi are
 /// S(X_v) and S(X_psi); theta and theta_dot point at the 2 x 5 adaptive weights (heave first).
 ChannelLaws AfppfChannels(AfppfLaw law, const detail::TransformedLanes& te, const Basis& basis_v,
@@ -70,13 +84,7 @@ ChannelLaws AfppfChannels(AfppfLaw law, const detail::TransformedLanes& te, cons
     command = c.load + c.inertia * te.zeta_inverse * bracket;
   }
 
-  // eqs. (31)/(40): theta_dot = zeta (h S - rho theta)
-  for (int j = 0; j < n; ++j) {
-    const Lanes rate = c.adapt_rate * (h * Lanes{basis_v[j], basis_psi[j]} -
-                                       c.sigma * Lanes{theta[j], theta[n + j]});
-    theta_dot[j] = rate[0];
-    theta_dot[n + j] = rate[1];
-  }
+  AdaptationRates(c.adapt_rate, c.sigma, h, basis_v, basis_psi, theta, theta_dot);
   return {.command = command,
           .h = h,
           .theta_norm = Lanes{std::sqrt(norm_sq[0]), std::sqrt(norm_sq[1])},
@@ -116,6 +124,23 @@ AdaptiveFuzzyPpf::AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& ga
 
 ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
                                         State& s_dot) const noexcept {
+  return Evaluate(y, s, s_dot, nullptr);
+}
+
+AdaptiveFuzzyPpf::Hold AdaptiveFuzzyPpf::HoldAt(const Measurement& y) const noexcept {
+  Hold hold;
+  State unused{};
+  static_cast<void>(Evaluate(y, State{}, unused, &hold));
+  return hold;
+}
+
+void AdaptiveFuzzyPpf::Hold::Derivative(const State& s, State& s_dot) const noexcept {
+  AdaptationRates(Lanes{zeta_v, zeta_psi}, Lanes{rho_v, rho_psi}, Lanes{h_v_per_s, h_psi_per_s},
+                  basis_v, basis_psi, s.data(), s_dot.data());
+}
+
+ControlOutput AdaptiveFuzzyPpf::Evaluate(const Measurement& y, const State& s, State& s_dot,
+                                         Hold* hold) const noexcept {
   // both envelopes at once (one exponential when they decay at the same rate), both
   // transforms and both laws in lockstep
   const detail::TransformedLanes te =
@@ -148,6 +173,16 @@ ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
   const ChannelLaws law =
       AfppfChannels(law_, te, basis_v, basis_psi, s.data(), s_dot.data(), terms);
 
+  if (hold != nullptr) {
+    *hold = Hold{.basis_v = basis_v,
+                 .basis_psi = basis_psi,
+                 .h_v_per_s = law.h[0],
+                 .h_psi_per_s = law.h[1],
+                 .zeta_v = gains_.zeta_v,
+                 .zeta_psi = gains_.zeta_psi,
+                 .rho_v = gains_.rho_v,
+                 .rho_psi = gains_.rho_psi};
+  }
   ControlOutput out;
   out.command.heave_N = law.command[0];
   out.command.pitch_Nm = law.command[1];

@@ -63,6 +63,25 @@ class AdaptiveFuzzyPpf {
   /// The law uses the clamped TransformedError; the fuzzy inputs are the raw states
   /// X_v = [x1, x2], X_psi = [x3, x4] (unscaled, errata E8), with PaperRuleBase(2).
   ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
+
+  /// The adaptive law under a held measurement (zero-order hold): theta_dot =
+  /// zeta (h S - rho theta) of eqs. (31)/(40) with the sliding variables h and the fuzzy bases S
+  /// of the measurement fixed, so that between two control instants the weights follow their
+  /// ODE without the law's output being computed at every stage.
+  struct Hold {
+    std::array<double, kRules> basis_v{};
+    std::array<double, kRules> basis_psi{};
+    double h_v_per_s{0.0};
+    double h_psi_per_s{0.0};
+    double zeta_v{0.0};
+    double zeta_psi{0.0};
+    double rho_v{0.0};
+    double rho_psi{0.0};
+    /// Compute(y, s, s_dot)'s s_dot at the held y, bit for bit.
+    void Derivative(const State& s, State& s_dot) const noexcept;
+  };
+  Hold HoldAt(const Measurement& y) const noexcept;
+
   std::span<const std::string_view> SignalNames() const noexcept;
   /// The nominal parameters it was built from; the simulator splits its command by their
   /// axle distances (eq. 42 is the controller's allocation).
@@ -70,6 +89,10 @@ class AdaptiveFuzzyPpf {
   std::span<const std::string_view> StateNames() const noexcept;
 
  private:
+  /// Compute, and what a Hold keeps of y when `hold` is not null.
+  ControlOutput Evaluate(const Measurement& y, const State& s, State& s_dot,
+                         Hold* hold) const noexcept;
+
   AfppfLaw law_;
   AdaptiveFuzzyPpfGains gains_;
   HalfCarParams nominal_;
