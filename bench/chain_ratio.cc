@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
           std::min(best_deployed, TimeRun(deployed_plant, deployed_controller, deployed));
     }
     const double ratio = best_deployed / best_ideal;
-    fmt::print("| {} | {:.1f} | {:.1f} | {:.2f} | {} |\n", ControllerName(kind), 1e3 * best_ideal,
+    fmt::print("| {} | {:.1f} | {:.1f} | {:.3f} | {} |\n", ControllerName(kind), 1e3 * best_ideal,
                1e3 * best_deployed, ratio, ratio <= 2.0 ? "met" : "not met");
     std::fflush(stdout);
   }

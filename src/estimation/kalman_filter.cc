@@ -5,14 +5,13 @@
 namespace suspsim {
 
 KalmanFilter::KalmanFilter(const KalmanDesign& design)
-    : a_(design.a),
-      b_(design.b),
-      c_(design.c),
-      d_(design.d),
-      k_(design.gain),
-      num_channels_(static_cast<int>(design.channels.size())) {
-  for (int i = 0; i < num_channels_; ++i)
+    : a_(design.a), b_(design.b), num_channels_(static_cast<int>(design.channels.size())) {
+  for (int i = 0; i < num_channels_; ++i) {
     channels_[static_cast<std::size_t>(i)] = design.channels[static_cast<std::size_t>(i)];
+    c_.row(i) = design.c.row(i);
+    d_.row(i) = design.d.row(i);
+    k_.col(i) = design.gain.col(i);
+  }
 }
 
 void KalmanFilter::Start(const HalfCarState& x0) noexcept {
@@ -25,7 +24,7 @@ void KalmanFilter::Start(const HalfCarState& x0) noexcept {
 HalfCarState KalmanFilter::Update(const VehicleReading& reading) noexcept {
   if (started_) xi_ = a_ * xi_ + b_ * u_;
   started_ = true;
-  Readings y(num_channels_);
+  Readings y = Readings::Zero();  // rows past num_channels_ stay zero, as C's and D's
   for (int i = 0; i < num_channels_; ++i) {
     y(i) = reading[static_cast<std::size_t>(channels_[static_cast<std::size_t>(i)])];
   }

@@ -24,7 +24,10 @@ class KalmanFilter {
  public:
   static constexpr int kN = kNumEstimatorStates;
   using Vector = Eigen::Matrix<double, kN, 1>;
-  using Readings = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kNumVehicleChannels, 1>;
+  /// Every channel a car can have: the ones the design does not use are zero rows of C and D
+  /// and zero columns of K, so that all products have fixed sizes (unrolled, no dynamic
+  /// kernel) and add exact zeros for them.
+  using Readings = Eigen::Matrix<double, kNumVehicleChannels, 1>;
 
   explicit KalmanFilter(const KalmanDesign& design);
 
@@ -41,9 +44,12 @@ class KalmanFilter {
  private:
   Eigen::Matrix<double, kN, kN> a_;
   Eigen::Matrix<double, kN, 2> b_;
-  Eigen::Matrix<double, Eigen::Dynamic, kN, 0, kNumVehicleChannels, kN> c_;
-  Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kNumVehicleChannels, 2> d_;
-  Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kNumVehicleChannels> k_;
+  Eigen::Matrix<double, kNumVehicleChannels, kN> c_ =
+      Eigen::Matrix<double, kNumVehicleChannels, kN>::Zero();
+  Eigen::Matrix<double, kNumVehicleChannels, 2> d_ =
+      Eigen::Matrix<double, kNumVehicleChannels, 2>::Zero();
+  Eigen::Matrix<double, kN, kNumVehicleChannels> k_ =
+      Eigen::Matrix<double, kN, kNumVehicleChannels>::Zero();
   std::array<int, kNumVehicleChannels> channels_{};
   int num_channels_{0};
   Vector xi_ = Vector::Zero();

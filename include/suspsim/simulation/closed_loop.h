@@ -216,6 +216,13 @@ typename A::Command > class LoopSystem {
     }
     return std::numeric_limits<double>::infinity();
   }
+  /// Whether a new held command leaves the plant's derivative as it was: with an exactly held
+  /// actuation the forces on the plant are its state's (the command acts through the state's
+  /// trajectory), and that state is continuous, so at a control instant that is no road or
+  /// regime breakpoint the plant's derivative is the one the last segment ended with.
+  static bool PlantDerivativeContinuesAcrossCommands(const Held& held) noexcept {
+    return kExactlyHeldActuation && held.exact_actuation;
+  }
   /// Ends the segment at t: the exactly held actuation's state there, written into xs (the
   /// integrator left it where the segment started).
   void EndSegment(const Held& held, State& xs, double t) const noexcept {
@@ -234,9 +241,13 @@ typename A::Command > class LoopSystem {
   /// sampled-data mode, nullptr for continuous-time control on the exact state. dx must not
   /// alias xs. Always inlined, and every intermediate is a local initialised by its value: with
   /// e == nullptr (the integrators' right-hand side) nothing but dx is stored.
+  ///
+  /// `plant_dx_from` (not null only where the plant's derivative is known to be continuous: see
+  /// PlantDerivativeContinuesAcrossCommands) gives the plant's part of dx instead of the
+  /// plant's right-hand side.
   [[gnu::always_inline]] inline void Evaluate(const State& xs, double t, const Regime& regime,
-                                              const Held* held, State& dx,
-                                              Evaluation* e) const noexcept {
+                                              const Held* held, State& dx, Evaluation* e,
+                                              const State* plant_dx_from = nullptr) const noexcept {
     const X x = PlantState(xs);
     const Road road = RoadAt(t);
     typename C::State cs_dot{};
@@ -267,8 +278,12 @@ typename A::Command > class LoopSystem {
     }
     const Delivered delivered = actuation_.Deliver(command, regime, as, as_dot);
     if (exact_actuation) as_dot = {};  // not integrated: its closed form is exact
-    const X plant_dx = plant_.Derivatives(x, road, delivered.forces);
-    std::copy(plant_dx.begin(), plant_dx.end(), dx.begin());
+    if (plant_dx_from != nullptr) {
+      std::copy_n(plant_dx_from->begin(), kPlantStates, dx.begin());
+    } else {
+      const X plant_dx = plant_.Derivatives(x, road, delivered.forces);
+      std::copy(plant_dx.begin(), plant_dx.end(), dx.begin());
+    }
     std::copy(as_dot.begin(), as_dot.end(), dx.begin() + kActuationOffset);
     std::copy(cs_dot.begin(), cs_dot.end(), dx.begin() + kControllerOffset);
     if (e != nullptr) {
@@ -379,6 +394,7 @@ class LoopRun {
     for (double t : system_.plant().Breakpoints(t_end)) breakpoints_.push_back(t);
     breakpoints_.push_back(t_end);
     std::sort(breakpoints_.begin(), breakpoints_.end());
+    irregular_ = breakpoints_;
     sampled_ = config_.control_period_s > 0.0;
     if (sampled_) {
       // the control instants, in order already: merged, not sorted again
@@ -425,6 +441,15 @@ class LoopRun {
         return AdvanceDopriDense(dense, x, ta, tb);
       });
     }
+  }
+
+  /// Whether t is one of the road's or the actuation's breakpoints (times asked in order).
+  bool IrregularAt(double t) noexcept {
+    while (next_irregular_ < irregular_.size() && irregular_[next_irregular_] < t &&
+           !Near(irregular_[next_irregular_], t)) {
+      ++next_irregular_;
+    }
+    return next_irregular_ < irregular_.size() && Near(irregular_[next_irregular_], t);
   }
 
   double NextLogTime() const noexcept {
@@ -490,9 +515,10 @@ class LoopRun {
   }
   /// The sample at the start t of a segment, evaluated in the segment's regime: the
   /// derivative there is the one the segment's integration starts from, kept for it.
-  bool LogSegmentStart(const State& xs, double t) {
+  bool LogSegmentStart(const State& xs, double t, bool plant_derivative_continues) {
     Evaluation e;
-    system_.Evaluate(xs, t, regime_, HeldControl(), start_derivative_, &e);
+    system_.Evaluate(xs, t, regime_, HeldControl(), start_derivative_, &e,
+                     plant_derivative_continues ? &end_derivative_ : nullptr);
     start_derivative_valid_ = true;
     return Log(xs, t, start_derivative_, e);
   }
@@ -532,6 +558,9 @@ class LoopRun {
       // The controller runs at its instants k * control_period_s only: a road or fault
       // breakpoint between two instants starts a segment but keeps the held command (as a
       // real sampled-data loop, and the C interface's host loop, would).
+      // the plant's derivative is continuous across a new command only off the road's and
+      // the regime's breakpoints (the previous segment's end is this one's start)
+      const bool smooth_start = end_derivative_valid_ && !IrregularAt(t);
       if (sampled_ && Near(t, NextControlTime())) SampleController(xs, t);
       regime_ = system_.actuation().RegimeAt(0.5 * (t + segment_end));
       double end = t;
@@ -546,7 +575,11 @@ class LoopRun {
         start_derivative_valid_ = !first_piece && end_derivative_valid_;
         if (start_derivative_valid_) start_derivative_ = end_derivative_;
         first_piece = false;
-        if (SamplesLeft() && Near(NextLogTime(), t) && !LogSegmentStart(xs, t)) return;
+        if (SamplesLeft() && Near(NextLogTime(), t) &&
+            !LogSegmentStart(
+                xs, t, smooth_start && System::PlantDerivativeContinuesAcrossCommands(held_))) {
+          return;
+        }
         end_derivative_valid_ = false;
         if (!advance(xs, t, end)) return;
         if (sampled_) system_.EndSegment(held_, xs, end);
@@ -737,6 +770,8 @@ class LoopRun {
   Consumer& consumer_;
   std::chrono::steady_clock::time_point start_;
   std::vector<double> breakpoints_;
+  std::vector<double> irregular_;  // the road's and the actuation's breakpoints, in order
+  std::size_t next_irregular_{0};
   bool sampled_{false};
   long long num_control_samples_{0};
   Held held_{};
