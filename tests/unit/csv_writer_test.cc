@@ -10,12 +10,18 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 namespace suspsim {
@@ -111,6 +117,51 @@ TEST_F(AtomicFileTest, AFileThatCannotBeOpenedThrowsAndLeavesNothing) {
   const fs::path path = dir_ / "no_such_folder" / "summary.json";
   EXPECT_THROW(AtomicFile{path}, std::runtime_error);
   EXPECT_EQ(Listing(), "");
+}
+
+}  // namespace
+}  // namespace suspsim
+
+namespace suspsim {
+namespace {
+
+// The CSV number format is printf's "%.10g", which fmt's "{:.10g}" also writes: the same bytes
+// at the edges of the format (signed zero, the switch to exponents at 1e-5 and 1e10, rounding
+// up into the next power of ten, subnormals, the extremes, non-finite values) and on 1e5
+// numbers spread over 24 decades.
+TEST(CsvNumberFormat, IsPrintfsTenSignificantDigitsByteForByte) {
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1e-5,
+                                9.99999999949e-6,
+                                9.9999999995e-5,
+                                1e10,
+                                9999999999.5,
+                                123456789012.0,
+                                0.1,
+                                1.0 / 3.0,
+                                5e-324,
+                                2.2250738585072014e-308,
+                                1.7976931348623157e308,
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN()};
+  std::mt19937_64 engine(17);
+  for (int i = 0; i < 100000; ++i) {
+    const double mantissa = static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5;
+    values.push_back(mantissa * std::pow(10.0, static_cast<int>(engine() % 24) - 12));
+  }
+  int checked = 0;
+  for (const double v : values) {
+    std::string ours;
+    detail::AppendCsvNumber(ours, v);
+    std::array<char, 40> c{};
+    const int n = std::snprintf(c.data(), c.size(), "%.10g", v);
+    ASSERT_EQ(ours, std::string(c.data(), static_cast<std::size_t>(n))) << "value " << v;
+    ASSERT_EQ(ours, fmt::format("{:.10g}", v));
+    ++checked;
+  }
+  EXPECT_EQ(checked, 100016);
 }
 
 }  // namespace

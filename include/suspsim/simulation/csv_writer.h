@@ -49,8 +49,8 @@ class AtomicFile {
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 namespace detail {
-/// Appends `value` as the CSV writers format numbers: fmt's "{:.10g}", ten significant digits
-/// (the precision of every number suspsim writes to a trajectory file).
+/// Appends `value` as the CSV writers format numbers: printf's (and fmt's) "%.10g", ten
+/// significant digits (the precision of every number suspsim writes to a trajectory file).
 void AppendCsvNumber(std::string& out, double value);
 }  // namespace detail
 
