@@ -236,8 +236,9 @@ typename A::Command > class LoopSystem {
 
   /// The state derivative dx at (xs, t), and in `*e` (unless null) what else a sample logs.
   /// `regime` is the actuation's regime, frozen over a step segment at its midpoint, so an RK
-  /// stage that lands exactly on a window edge still sees the segment's regime; logging
-  /// evaluates with the regime at the sample's time. `held` is the zero-order-hold output in
+  /// stage that lands exactly on a window edge still sees the segment's regime; a sample is
+  /// evaluated with the regime at its time (the one of the segment it starts, at an edge, as
+  /// the windows are [start, end)). `held` is the zero-order-hold output in
   /// sampled-data mode, nullptr for continuous-time control on the exact state. dx must not
   /// alias xs. Always inlined, and every intermediate is a local initialised by its value: with
   /// e == nullptr (the integrators' right-hand side) nothing but dx is stored.
