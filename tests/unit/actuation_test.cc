@@ -31,22 +31,35 @@ Scenario StepScenario(double step_N) {
   return s;
 }
 
+/// The front wheel's share of a pure heave step of step_N by eq. (42) (the true geometry).
+double FrontShareOfHeaveStep(const Scenario& s, double step_N) {
+  const double c = s.truth.cg_to_front_axle_m, d = s.truth.cg_to_rear_axle_m;
+  return step_N * d / (c + d);
+}
+
+/// Expects every sample's front force to be the lag's step response, 0 before onset_s and
+/// final_N (1 - e^(-(t - onset_s)/tau_s)) after, within relative_tolerance of final_N; returns
+/// the number of samples checked.
+int CheckFrontLagStep(const SimulationResult& r, double final_N, double onset_s, double tau_s,
+                      double relative_tolerance) {
+  int checked = 0;
+  for (const Sample& smp : r.trajectory.samples) {
+    const double expected =
+        smp.t_s < onset_s ? 0.0 : final_N * (1.0 - std::exp(-(smp.t_s - onset_s) / tau_s));
+    EXPECT_NEAR(smp.wheels.front_N, expected, relative_tolerance * final_N) << "t = " << smp.t_s;
+    ++checked;
+  }
+  return checked;
+}
+
 TEST(ActuatorLag, StepResponseHasTheTimeConstantOfItsBandwidth) {
   Scenario s = StepScenario(1000.0);
   s.actuators.bandwidth_Hz = 5.0;
   const double tau = 1.0 / (2.0 * kPi * 5.0);
   const SimulationResult r = Simulate(s);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const double c = s.truth.cg_to_front_axle_m, d = s.truth.cg_to_rear_axle_m;
-  const double front_final = 1000.0 * d / (c + d);  // eq. (42) of a pure heave step
-  int checked = 0;
-  for (const Sample& smp : r.trajectory.samples) {
-    const double expected =
-        smp.t_s < 0.5 ? 0.0 : front_final * (1.0 - std::exp(-(smp.t_s - 0.5) / tau));
-    EXPECT_NEAR(smp.wheels.front_N, expected, 1e-6 * front_final) << "t = " << smp.t_s;
-    ++checked;
-  }
-  EXPECT_EQ(checked, 1001);
+  const double front_final = FrontShareOfHeaveStep(s, 1000.0);
+  EXPECT_EQ(CheckFrontLagStep(r, front_final, 0.5, tau, 1e-6), 1001);
   // One time constant after the step the force is at 1 - 1/e of its final value.
   const Sample& at_tau =
       r.trajectory.samples[static_cast<std::size_t>(std::lround((0.5 + tau) * 1e3))];
@@ -133,16 +146,7 @@ TEST(ActuatorLag, SampledDataStepResponseIsExactFromAnEdgeBetweenInstants) {
   const double tau = 1.0 / (2.0 * kPi * 5.0);
   const SimulationResult r = Simulate(s);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
-  const double c = s.truth.cg_to_front_axle_m, d = s.truth.cg_to_rear_axle_m;
-  const double front_final = 1000.0 * d / (c + d);
-  int checked = 0;
-  for (const Sample& smp : r.trajectory.samples) {
-    const double expected =
-        smp.t_s < 0.5005 ? 0.0 : front_final * (1.0 - std::exp(-(smp.t_s - 0.5005) / tau));
-    EXPECT_NEAR(smp.wheels.front_N, expected, 1e-12 * front_final) << "t = " << smp.t_s;
-    ++checked;
-  }
-  EXPECT_EQ(checked, 1001);
+  EXPECT_EQ(CheckFrontLagStep(r, FrontShareOfHeaveStep(s, 1000.0), 0.5005, tau, 1e-12), 1001);
 }
 
 TEST(ActuatorSaturation, NeverExceedsItsLimitAndReportsTheTime) {

@@ -378,11 +378,22 @@ TEST(AdaptiveFuzzyPpfTest, HoldDerivativeIsTheLawsOwnBitForBit) {
       for (double& w : s) w = 50.0 * u();
       AdaptiveFuzzyPpf::State law_dot{};
       static_cast<void>(c.Compute(Measurement{t, x}, s, law_dot));
+      // the hold is kept at the instant with other weights than those it is later applied to
+      AdaptiveFuzzyPpf::State other = s;
+      for (double& w : other) w = -w;
+      AdaptiveFuzzyPpf::State unused{};
+      AdaptiveFuzzyPpf::Hold hold;
+      const ControlOutput with_hold = c.Compute(Measurement{t, x}, other, unused, hold);
       AdaptiveFuzzyPpf::State hold_dot{};
-      c.HoldAt(Measurement{t, x}).Derivative(s, hold_dot);
+      hold.Derivative(s, hold_dot);
       for (std::size_t j = 0; j < s.size(); ++j) {
         EXPECT_EQ(hold_dot[j], law_dot[j]) << "sample " << i << ", weight " << j;
       }
+      // and the four-argument Compute is the law itself
+      AdaptiveFuzzyPpf::State other_dot{};
+      EXPECT_EQ(with_hold.command.heave_N,
+                c.Compute(Measurement{t, x}, other, other_dot).command.heave_N);
+      EXPECT_EQ(unused, other_dot);
       ++checked;
     }
   }

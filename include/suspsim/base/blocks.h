@@ -22,6 +22,7 @@
 #include <span>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace suspsim {
@@ -79,14 +80,17 @@ concept Controller = requires(const C& c, const typename C::Measurement& y,
 };
 
 /// A controller whose state has a cheaper derivative under a held measurement (the zero-order
-/// hold of sampled-data control) than its whole law: HoldAt(y) keeps what depends on y alone,
-/// and its Derivative(s, s_dot) gives Compute(y, s, s_dot)'s s_dot, bit for bit, without the
-/// output. The loop integrates the state between control instants with it.
+/// hold of sampled-data control) than its whole law: Compute(y, s, s_dot, hold) is Compute
+/// that also keeps in `hold` what depends on y alone, and hold.Derivative(s, s_dot) then gives
+/// Compute(y, s, s_dot)'s s_dot, bit for bit, without the output. The loop computes the law
+/// once per control instant that way and integrates the state between instants with the hold.
 template <class C>
 concept HoldableController =
     Controller<C> && requires(const C& c, const typename C::Measurement& y,
-                              const typename C::State& s, typename C::State& s_dot) {
-  { c.HoldAt(y).Derivative(s, s_dot) } noexcept;
+                              const typename C::State& s, typename C::State& s_dot,
+                              typename C::Hold& hold) {
+  { c.Compute(y, s, s_dot, hold) } noexcept;
+  { std::as_const(hold).Derivative(s, s_dot) } noexcept;
 };
 
 /// The output type of a controller's Compute.

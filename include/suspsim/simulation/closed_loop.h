@@ -109,7 +109,7 @@ struct ControllerHoldOf {
 };
 template <HoldableController C>
 struct ControllerHoldOf<C> {
-  using type = decltype(std::declval<const C&>().HoldAt(std::declval<typename C::Measurement>()));
+  using type = typename C::Hold;
 };
 
 /// A's HeldTrajectory, or nothing for an actuation without a closed form.
@@ -152,7 +152,7 @@ typename A::Command > class LoopSystem {
   struct Held {
     Output output;
     Measurement measurement{};
-    typename detail::ControllerHoldOf<C>::type controller{};  ///< HoldableController's HoldAt
+    typename detail::ControllerHoldOf<C>::type controller{};  ///< HoldableController's hold
     bool exact_actuation{false};
     double segment_start_s{0.0};
     typename detail::HeldTrajectoryOf<A>::type actuation{};
@@ -192,9 +192,12 @@ typename A::Command > class LoopSystem {
   Held ComputeHeld(const Measurement& y, const State& xs) const noexcept {
     Held h;
     typename C::State unused{};
-    h.output = controller_.Compute(y, ControllerState(xs), unused);
+    if constexpr (HoldableController<C>) {
+      h.output = controller_.Compute(y, ControllerState(xs), unused, h.controller);
+    } else {
+      h.output = controller_.Compute(y, ControllerState(xs), unused);
+    }
     h.measurement = y;
-    if constexpr (HoldableController<C>) h.controller = controller_.HoldAt(y);
     return h;
   }
 
@@ -221,7 +224,7 @@ typename A::Command > class LoopSystem {
   /// trajectory), and that state is continuous, so at a control instant that is no road or
   /// regime breakpoint the plant's derivative is the one the last segment ended with.
   static bool PlantDerivativeContinuesAcrossCommands(const Held& held) noexcept {
-    return kExactlyHeldActuation && held.exact_actuation;
+    return held.exact_actuation;  // set by StartSegment for an exactly held actuation only
   }
   /// Ends the segment at t: the exactly held actuation's state there, written into xs (the
   /// integrator left it where the segment started).

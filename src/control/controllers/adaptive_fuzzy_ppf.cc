@@ -127,11 +127,9 @@ ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s,
   return Evaluate(y, s, s_dot, nullptr);
 }
 
-AdaptiveFuzzyPpf::Hold AdaptiveFuzzyPpf::HoldAt(const Measurement& y) const noexcept {
-  Hold hold;
-  State unused{};
-  static_cast<void>(Evaluate(y, State{}, unused, &hold));
-  return hold;
+ControlOutput AdaptiveFuzzyPpf::Compute(const Measurement& y, const State& s, State& s_dot,
+                                        Hold& hold) const noexcept {
+  return Evaluate(y, s, s_dot, &hold);
 }
 
 void AdaptiveFuzzyPpf::Hold::Derivative(const State& s, State& s_dot) const noexcept {

@@ -67,7 +67,8 @@ class AdaptiveFuzzyPpf {
   /// The adaptive law under a held measurement (zero-order hold): theta_dot =
   /// zeta (h S - rho theta) of eqs. (31)/(40) with the sliding variables h and the fuzzy bases S
   /// of the measurement fixed, so that between two control instants the weights follow their
-  /// ODE without the law's output being computed at every stage.
+  /// ODE without the law's output being computed at every stage. Filled by the four-argument
+  /// Compute at the control instant.
   struct Hold {
     std::array<double, kRules> basis_v{};
     std::array<double, kRules> basis_psi{};
@@ -80,7 +81,9 @@ class AdaptiveFuzzyPpf {
     /// Compute(y, s, s_dot)'s s_dot at the held y, bit for bit.
     void Derivative(const State& s, State& s_dot) const noexcept;
   };
-  Hold HoldAt(const Measurement& y) const noexcept;
+  /// Compute, and in `hold` what the law's derivative needs of y until the next instant.
+  ControlOutput Compute(const Measurement& y, const State& s, State& s_dot,
+                        Hold& hold) const noexcept;
 
   std::span<const std::string_view> SignalNames() const noexcept;
   /// The nominal parameters it was built from; the simulator splits its command by their
