@@ -31,7 +31,7 @@ suspsim_layer(suspsim_core
   SOURCES
     base/validation_error.cc
     model/actuation.cc model/actuator_fault.cc model/half_car.cc model/plant_physics.cc
-    model/road.cc model/vehicle_sensors.cc
+    model/road.cc model/road_segments.cc model/vehicle_sensors.cc
     estimation/kalman_design.cc estimation/kalman_filter.cc estimation/riccati.cc
     control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc
     control/controllers/adaptive_fuzzy_ppf.cc control/controllers/afppf_ftc.cc

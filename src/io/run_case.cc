@@ -14,6 +14,7 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   // inputs first (errors of the scenario), then the outputs (errors of the file system)
   Validate(scenario);
+  if (options.keep_trajectory) ValidateKeptTrajectory(scenario.simulation);
   const AnyController controller = MakeController(scenario.controller, scenario.nominal);
   const Plant plant = BuildPlant(scenario);
 

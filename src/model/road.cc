@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -22,13 +23,16 @@
 #include "suspsim/base/units.h"
 #include "suspsim/base/validation_error.h"
 #include "suspsim/model/detail/fast_sincos.h"
+#include "suspsim/model/detail/road_segments.h"
 
 namespace suspsim {
 namespace {
 
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kIsoN0_cycle_per_m = 0.1;
-constexpr double kMaxSamples = 1e8;
+// A streamed profile keeps two segments in memory whatever its length; 1e10 samples (500 000 km
+// at 5 cm) only keeps positions far inside double precision.
+constexpr double kMaxSamples = 1e10;
 // A measured road is resampled only to even out its spacing, so a grid far finer than its rows
 // is no information and only memory: 1e7 points (500 km at 5 cm, 240 MB with the spline) is
 // the ceiling. Found by fuzz_road: a 3-row file spanning 1310 km asked for 2.6e7 points and
@@ -107,16 +111,41 @@ RoadInput EvaluateBump(const BumpRoad& road, const BumpTiming& timing, double t_
   return out;
 }
 
-RoadInput EvaluateSampled(const SampledRoad& road, double t_s) noexcept {
-  const double x_front_m = road.speed_m_per_s * t_s;
-  const ProfileSample front = EvaluateProfile(road, x_front_m);
-  const ProfileSample rear = EvaluateProfile(road, x_front_m - road.wheelbase_m);
+/// Both wheels on a profile: the front at x = V t, the rear a wheelbase behind; `profile(x)`
+/// gives height and slope, the velocity is V dh/dx.
+template <class Profile>
+RoadInput EvaluateWheelsOnProfile(double speed_m_per_s, double wheelbase_m, double t_s,
+                                  Profile&& profile) noexcept {
+  const double x_front_m = speed_m_per_s * t_s;
+  const ProfileSample front = profile(x_front_m);
+  const ProfileSample rear = profile(x_front_m - wheelbase_m);
   RoadInput out;
   out.z_front_m = front.height_m;
   out.z_rear_m = rear.height_m;
-  out.zdot_front_m_per_s = road.speed_m_per_s * front.slope_m_per_m;
-  out.zdot_rear_m_per_s = road.speed_m_per_s * rear.slope_m_per_m;
+  out.zdot_front_m_per_s = speed_m_per_s * front.slope_m_per_m;
+  out.zdot_rear_m_per_s = speed_m_per_s * rear.slope_m_per_m;
   return out;
+}
+
+RoadInput EvaluateSampled(const SampledRoad& road, double t_s) noexcept {
+  return EvaluateWheelsOnProfile(road.speed_m_per_s, road.wheelbase_m, t_s,
+                                 [&](double x_m) { return EvaluateProfile(road, x_m); });
+}
+
+RoadInput EvaluateStreamed(detail::RoadSegments& segments, double t_s) noexcept {
+  const StreamedRoad& road = segments.road();
+  return EvaluateWheelsOnProfile(road.speed_m_per_s, road.wheelbase_m, t_s,
+                                 [&](double x_m) { return segments.At(x_m); });
+}
+
+/// A streamed road evaluated without a PreparedRoad: through segments kept per thread for the
+/// last road asked for (the cache's copy of the road keeps its cosines alive, so a road at the
+/// same address is never mistaken for it).
+RoadInput EvaluateStreamedCached(const StreamedRoad& road, double t_s) noexcept {
+  thread_local std::unique_ptr<detail::RoadSegments> cache;
+  if (road.num_samples < 2 || !road.cosines) return {};
+  if (!cache || !(cache->road() == road)) cache = std::make_unique<detail::RoadSegments>(road);
+  return EvaluateStreamed(*cache, t_s);
 }
 
 // ---- validation helpers -------------------------------------------------------------------
@@ -144,6 +173,15 @@ void RequireNonNegative(std::string_view owner, std::string_view field, double v
   }
 }
 
+/// The grid and the wheels of a sampled or streamed road.
+template <class Road>
+void ValidateGrid(std::string_view owner, const Road& road) {
+  RequireFinite(owner, "start_m", road.start_m);
+  RequirePositive(owner, "spacing_m", road.spacing_m);
+  RequireNonNegative(owner, "speed_m_per_s", road.speed_m_per_s);
+  RequireNonNegative(owner, "wheelbase_m", road.wheelbase_m);
+}
+
 void ValidateSampled(const SampledRoad& road) {
   constexpr std::string_view kOwner = "SampledRoad";
   if (road.height_m.size() < 2) {
@@ -153,10 +191,7 @@ void ValidateSampled(const SampledRoad& road) {
          .form = ValidationError::Form::kClause,
          .owner = std::string(kOwner)});
   }
-  RequireFinite(kOwner, "start_m", road.start_m);
-  RequirePositive(kOwner, "spacing_m", road.spacing_m);
-  RequireNonNegative(kOwner, "speed_m_per_s", road.speed_m_per_s);
-  RequireNonNegative(kOwner, "wheelbase_m", road.wheelbase_m);
+  ValidateGrid(kOwner, road);
   for (std::size_t k = 0; k < road.height_m.size(); ++k) {
     if (!std::isfinite(road.height_m[k])) {
       ThrowField(kOwner, fmt::format("height_m[{}]", k), road.height_m[k], "finite");
@@ -169,6 +204,31 @@ void ValidateSampled(const SampledRoad& road) {
                                 road.second_derivative_per_m.size(), road.height_m.size()),
          .form = ValidationError::Form::kClause,
          .owner = std::string(kOwner)});
+  }
+}
+
+void ValidateStreamed(const StreamedRoad& road) {
+  constexpr std::string_view kOwner = "StreamedRoad";
+  if (road.num_samples < 2) {
+    throw ValidationError({.key = "num_samples",
+                           .problem = fmt::format("is {}; allowed: at least 2", road.num_samples),
+                           .form = ValidationError::Form::kClause,
+                           .owner = std::string(kOwner)});
+  }
+  ValidateGrid(kOwner, road);
+  const CosineSum* c = road.cosines.get();
+  if (c == nullptr || c->amplitude_m.size() != c->frequency_cycle_per_m.size() ||
+      c->phase_rad.size() != c->amplitude_m.size()) {
+    throw ValidationError({.key = "cosines",
+                           .problem = "are missing or their lists differ in length",
+                           .form = ValidationError::Form::kClause,
+                           .owner = std::string(kOwner)});
+  }
+  for (std::size_t i = 0; i < c->amplitude_m.size(); ++i) {
+    RequireFinite(kOwner, fmt::format("cosines.amplitude_m[{}]", i), c->amplitude_m[i]);
+    RequireFinite(kOwner, fmt::format("cosines.frequency_cycle_per_m[{}]", i),
+                  c->frequency_cycle_per_m[i]);
+    RequireFinite(kOwner, fmt::format("cosines.phase_rad[{}]", i), c->phase_rad[i]);
   }
 }
 
@@ -226,20 +286,13 @@ ProfileSample EvaluateProfile(const SampledRoad& road, double x_m) noexcept {
   std::size_t k = static_cast<std::size_t>(u);  // u in [0, n - 1), so k <= n - 2
   if (k > n - 2) k = n - 2;
   const double t = u - static_cast<double>(k);  // in [0, 1]
-  const double s = 1.0 - t;
   const double y0 = y[k];
   const double y1 = y[k + 1];
-  double height_m = s * y0 + t * y1;
-  double slope = (y1 - y0) / h;
   if (road.second_derivative_per_m.size() == n) {
-    // S(x) = s y0 + t y1 + h^2/6 [(s^3 - s) M0 + (t^3 - t) M1]
-    // S'(x) = (y1 - y0)/h + h/6 [-(3 s^2 - 1) M0 + (3 t^2 - 1) M1]
-    const double m0 = road.second_derivative_per_m[k];
-    const double m1 = road.second_derivative_per_m[k + 1];
-    height_m += h * h / 6.0 * ((s * s * s - s) * m0 + (t * t * t - t) * m1);
-    slope += h / 6.0 * ((3.0 * t * t - 1.0) * m1 - (3.0 * s * s - 1.0) * m0);
+    const double* m = road.second_derivative_per_m.data();
+    return detail::CubicSplineAt(y0, y1, m[k], m[k + 1], h, t);
   }
-  return {height_m, slope};
+  return {(1.0 - t) * y0 + t * y1, (y1 - y0) / h};
 }
 
 RoadInput EvaluateRoad(const RoadProfile& road, double t_s) noexcept {
@@ -253,10 +306,13 @@ RoadInput EvaluateRoad(const RoadProfile& road, double t_s) noexcept {
   if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
     return EvaluateSampled(*sampled, t_s);
   }
+  if (const auto* streamed = std::get_if<StreamedRoad>(&road)) {
+    return EvaluateStreamedCached(*streamed, t_s);
+  }
   return {};  // FlatRoad
 }
 
-PreparedRoad::PreparedRoad(const RoadProfile& road) noexcept : road_(&road) {
+PreparedRoad::PreparedRoad(const RoadProfile& road) : road_(&road) {
   if (const auto* sine = std::get_if<SineRoad>(&road)) {
     kind_ = Kind::kSine;
     const detail::SinCosValue phase = PhaseSinCos(sine->rear_phase_rad);
@@ -270,8 +326,17 @@ PreparedRoad::PreparedRoad(const RoadProfile& road) noexcept : road_(&road) {
     bump_delay_s_ = timing.delay_s;
   } else if (std::holds_alternative<SampledRoad>(road)) {
     kind_ = Kind::kSampled;
+  } else if (const auto* streamed = std::get_if<StreamedRoad>(&road)) {
+    if (streamed->num_samples >= 2 && streamed->cosines) {
+      kind_ = Kind::kStreamed;
+      segments_ = std::make_unique<detail::RoadSegments>(*streamed);
+    }
   }
 }
+
+PreparedRoad::PreparedRoad(const PreparedRoad& other) : PreparedRoad(*other.road_) {}
+
+PreparedRoad::~PreparedRoad() = default;
 
 RoadInput PreparedRoad::Evaluate(double t_s) const noexcept {
   switch (kind_) {
@@ -281,6 +346,7 @@ RoadInput PreparedRoad::Evaluate(double t_s) const noexcept {
       return EvaluateBump(*std::get_if<BumpRoad>(road_),
                           {bump_duration_s_, bump_rate_rad_per_s_, bump_delay_s_}, t_s);
     case Kind::kSampled: return EvaluateSampled(*std::get_if<SampledRoad>(road_), t_s);
+    case Kind::kStreamed: return EvaluateStreamed(*segments_, t_s);
     case Kind::kFlat: break;
   }
   return {};
@@ -295,16 +361,21 @@ std::vector<double> RoadBreakpoints(const RoadProfile& road, double t_end_s) {
     AddIfInside(bump->start_s + duration_s, t_end_s, &times);
     AddIfInside(rear_start_s, t_end_s, &times);
     AddIfInside(rear_start_s + duration_s, t_end_s, &times);
-  } else if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
-    const double v = sampled->speed_m_per_s;
-    if (sampled->height_m.size() >= 2 && v > 0.0) {
-      const double start_m = sampled->start_m;
-      const double end_m =
-          start_m + static_cast<double>(sampled->height_m.size() - 1) * sampled->spacing_m;
+  } else if (std::holds_alternative<SampledRoad>(road) ||
+             std::holds_alternative<StreamedRoad>(road)) {
+    const auto* sampled = std::get_if<SampledRoad>(&road);
+    const auto* streamed = std::get_if<StreamedRoad>(&road);
+    const double v = sampled ? sampled->speed_m_per_s : streamed->speed_m_per_s;
+    const std::size_t n = sampled ? sampled->height_m.size() : streamed->num_samples;
+    const double spacing_m = sampled ? sampled->spacing_m : streamed->spacing_m;
+    if (n >= 2 && v > 0.0) {
+      const double start_m = sampled ? sampled->start_m : streamed->start_m;
+      const double end_m = start_m + static_cast<double>(n - 1) * spacing_m;
       AddIfInside(start_m / v, t_end_s, &times);
       AddIfInside(end_m / v, t_end_s, &times);
-      AddIfInside((start_m + sampled->wheelbase_m) / v, t_end_s, &times);
-      AddIfInside((end_m + sampled->wheelbase_m) / v, t_end_s, &times);
+      const double wheelbase_m = sampled ? sampled->wheelbase_m : streamed->wheelbase_m;
+      AddIfInside((start_m + wheelbase_m) / v, t_end_s, &times);
+      AddIfInside((end_m + wheelbase_m) / v, t_end_s, &times);
     }
   }
   std::sort(times.begin(), times.end());
@@ -325,6 +396,8 @@ void Validate(const RoadProfile& road) {
     RequireNonNegative("BumpRoad", "wheelbase_m", bump->wheelbase_m);
   } else if (const auto* sampled = std::get_if<SampledRoad>(&road)) {
     ValidateSampled(*sampled);
+  } else if (const auto* streamed = std::get_if<StreamedRoad>(&road)) {
+    ValidateStreamed(*streamed);
   }
 }
 
@@ -398,10 +471,13 @@ void Validate(const Iso8608Spec& spec) {
   if (!(spec.length_m / spec.spacing_m <= kMaxSamples)) {
     ThrowField(
         kOwner, "spacing_m", spec.spacing_m,
-        fmt::format(">= length_m / 1e8 = {} (at most 1e8 samples)", spec.length_m / kMaxSamples));
+        fmt::format(">= length_m / 1e10 = {} (at most 1e10 samples)", spec.length_m / kMaxSamples));
   }
-  // The synthesis costs one phasor rotation per component and sample (about 1 ns): cap the
-  // product, so that a valid spec cannot ask for hours of work before a run starts.
+  // A profile synthesised whole costs one phasor rotation per component and sample (about
+  // 1 ns) before the run starts: cap the product, so that a valid spec cannot ask for hours of
+  // work up front. A streamed profile is synthesised as the run advances, at a cost in
+  // proportion to the run's.
+  if (Iso8608SampleCount(spec) > kMaxWholeRoadSamples) return;
   const double terms = static_cast<double>(spec.num_components) * spec.length_m / spec.spacing_m;
   if (!(terms <= kMaxSynthesisTerms)) {
     throw ValidationError(
@@ -416,80 +492,67 @@ void Validate(const Iso8608Spec& spec) {
   }
 }
 
-SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
-  Validate(spec);
-  const double gd_n0_m3 = Iso8608ClassCentre_m3(spec.road_class);
-  const double h = spec.spacing_m;
+std::size_t Iso8608SampleCount(const Iso8608Spec& spec) noexcept {
   // Samples at s = k h for k = 0..n-1, up to length_m (with a relative tolerance, so that
   // 400 / 0.05 gives 8001 samples whatever the rounding of the division).
-  const auto num_samples =
-      static_cast<std::size_t>(std::floor(spec.length_m / h * (1.0 + 1e-12))) + 1;
+  if (!(spec.length_m > 0.0 && spec.spacing_m > 0.0)) return 1;
+  return static_cast<std::size_t>(std::floor(spec.length_m / spec.spacing_m * (1.0 + 1e-12))) + 1;
+}
 
+CosineSum MakeIso8608Cosines(const Iso8608Spec& spec) {
+  Validate(spec);
+  const double gd_n0_m3 = Iso8608ClassCentre_m3(spec.road_class);
+  const auto num_components = static_cast<std::size_t>(spec.num_components);
+  const double dn =
+      (spec.n_max_cycle_per_m - spec.n_min_cycle_per_m) / static_cast<double>(num_components);
+  CosineSum cosines;
+  cosines.frequency_cycle_per_m.resize(num_components);
+  cosines.amplitude_m.resize(num_components);
+  cosines.phase_rad.resize(num_components);
+  // Every phase is drawn first, in component order, so that the stream does not depend on how
+  // the sum is evaluated.
+  std::mt19937_64 gen(spec.seed);
+  for (double& phase : cosines.phase_rad) {
+    phase = static_cast<double>(gen() >> 11) * 0x1.0p-53 * kTwoPi;
+  }
+  for (std::size_t i = 0; i < num_components; ++i) {
+    const double n_i = spec.n_min_cycle_per_m + (static_cast<double>(i) + 0.5) * dn;
+    const double ratio = n_i / kIsoN0_cycle_per_m;
+    cosines.frequency_cycle_per_m[i] = n_i;
+    cosines.amplitude_m[i] = std::sqrt(2.0 * gd_n0_m3 / (ratio * ratio) * dn);
+  }
+  return cosines;
+}
+
+SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
+  const CosineSum cosines = MakeIso8608Cosines(spec);
+  const std::size_t num_samples = Iso8608SampleCount(spec);
   SampledRoad road;
   road.start_m = -spec.wheelbase_m;
-  road.spacing_m = h;
+  road.spacing_m = spec.spacing_m;
   road.speed_m_per_s = spec.speed_m_per_s;
   road.wheelbase_m = spec.wheelbase_m;
   road.height_m.assign(num_samples, 0.0);
-
-  const int num_components = spec.num_components;
-  const double dn =
-      (spec.n_max_cycle_per_m - spec.n_min_cycle_per_m) / static_cast<double>(num_components);
-  // Draw every phase first, in component order, so that the stream does not depend on how the
-  // sum is evaluated below.
-  std::mt19937_64 gen(spec.seed);
-  std::vector<double> phase_rad(static_cast<std::size_t>(num_components));
-  for (double& phase : phase_rad) phase = static_cast<double>(gen() >> 11) * 0x1.0p-53 * kTwoPi;
-
-  // Each cosine is advanced along the grid by rotating its phasor (exact in exact arithmetic)
-  // and re-anchored with std::cos/std::sin every kAnchor samples, so the rounding drift stays
-  // at the 1e-15 m level at a fraction of the cost of a cosine per sample. kLanes components
-  // are advanced together for instruction-level parallelism; their sum is added in a fixed
-  // order, so the result does not depend on the compiler's vectorisation.
-  constexpr std::size_t kAnchor = 256;
-  constexpr int kLanes = 8;  // the pairwise sum below is written for 8
-  double* out = road.height_m.data();
-  for (int i0 = 0; i0 < num_components; i0 += kLanes) {
-    double n_i[kLanes] = {};
-    double amplitude_m[kLanes] = {};  // zero for the padding lanes of the last block
-    double phase[kLanes] = {};
-    double cos_step[kLanes];
-    double sin_step[kLanes];
-    for (int j = 0; j < kLanes; ++j) {
-      const int i = i0 + j;
-      if (i < num_components) {
-        n_i[j] = spec.n_min_cycle_per_m + (static_cast<double>(i) + 0.5) * dn;
-        const double ratio = n_i[j] / kIsoN0_cycle_per_m;
-        amplitude_m[j] = std::sqrt(2.0 * gd_n0_m3 / (ratio * ratio) * dn);
-        phase[j] = phase_rad[static_cast<std::size_t>(i)];
-      }
-      cos_step[j] = std::cos(kTwoPi * n_i[j] * h);
-      sin_step[j] = std::sin(kTwoPi * n_i[j] * h);
-    }
-    for (std::size_t k0 = 0; k0 < num_samples; k0 += kAnchor) {
-      double c[kLanes];
-      double s[kLanes];
-      for (int j = 0; j < kLanes; ++j) {
-        // Phase at sample k0, reduced to one cycle before scaling by 2 pi.
-        const double cycles = n_i[j] * (static_cast<double>(k0) * h);
-        const double angle = kTwoPi * (cycles - std::floor(cycles)) + phase[j];
-        c[j] = amplitude_m[j] * std::cos(angle);
-        s[j] = amplitude_m[j] * std::sin(angle);
-      }
-      const std::size_t k1 = std::min(num_samples, k0 + kAnchor);
-      for (std::size_t k = k0; k < k1; ++k) {
-        // Pairwise sum (fixed order, short dependency chain).
-        out[k] += ((c[0] + c[1]) + (c[2] + c[3])) + ((c[4] + c[5]) + (c[6] + c[7]));
-        for (int j = 0; j < kLanes; ++j) {
-          const double c_next = c[j] * cos_step[j] - s[j] * sin_step[j];
-          s[j] = s[j] * cos_step[j] + c[j] * sin_step[j];
-          c[j] = c_next;
-        }
-      }
-    }
-  }
+  detail::AddCosineSum(cosines, spec.spacing_m, 0, num_samples, road.height_m.data());
   PrepareSpline(road);
   return road;
+}
+
+StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec) {
+  StreamedRoad road;
+  road.cosines = std::make_shared<const CosineSum>(MakeIso8608Cosines(spec));
+  road.start_m = -spec.wheelbase_m;
+  road.spacing_m = spec.spacing_m;
+  road.speed_m_per_s = spec.speed_m_per_s;
+  road.wheelbase_m = spec.wheelbase_m;
+  road.num_samples = Iso8608SampleCount(spec);
+  return road;
+}
+
+RoadProfile MakeIso8608Profile(const Iso8608Spec& spec) {
+  Validate(spec);
+  if (Iso8608SampleCount(spec) <= kMaxWholeRoadSamples) return MakeIso8608Road(spec);
+  return MakeStreamedIso8608Road(spec);
 }
 
 namespace {
@@ -690,28 +753,10 @@ void PrepareSpline(SampledRoad& road) {
       ThrowField("SampledRoad", fmt::format("height_m[{}]", k), y[k], "finite");
     }
   }
-  std::vector<double>& m = road.second_derivative_per_m;
-  m.assign(n, 0.0);  // natural ends: M_0 = M_{n-1} = 0
-  if (n == 2) return;
-
-  // Interior equations, i = 1..n-2:  M_{i-1} + 4 M_i + M_{i+1} = 6 (y_{i+1} - 2 y_i + y_{i-1}) /
-  // h^2. Thomas algorithm: forward sweep storing the modified super-diagonal in `c_prime` and the
-  // modified right-hand side in m, then back substitution. Diagonally dominant, so stable.
-  const double scale = 6.0 / (road.spacing_m * road.spacing_m);
+  road.second_derivative_per_m.assign(n, 0.0);
   std::vector<double> c_prime(n, 0.0);
-  double previous_c = 0.0;  // c'_{i-1}; zero for the first interior row
-  double previous_d = 0.0;
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const double rhs = scale * (y[i + 1] - 2.0 * y[i] + y[i - 1]);
-    const double denominator = 4.0 - previous_c;
-    c_prime[i] = 1.0 / denominator;
-    m[i] = (rhs - previous_d) / denominator;
-    previous_c = c_prime[i];
-    previous_d = m[i];
-  }
-  for (std::size_t i = n - 2; i >= 1; --i) {
-    m[i] -= c_prime[i] * m[i + 1];  // m[n-1] = 0 closes the last row
-  }
+  detail::NaturalSplineMoments(y.data(), n, road.spacing_m, road.second_derivative_per_m.data(),
+                               c_prime.data());
 }
 
 }  // namespace suspsim

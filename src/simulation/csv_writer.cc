@@ -1,12 +1,13 @@
 #include "suspsim/simulation/csv_writer.h"
 
 #include <array>
-#include <charconv>
 #include <stdexcept>
 #include <system_error>
 
 #include <fmt/format.h>
 #include <unistd.h>
+
+#include "format_g10.h"
 
 namespace suspsim {
 
@@ -63,12 +64,12 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 namespace detail {
 
 void AppendCsvNumber(std::string& out, double value) {
-  // std::to_chars with a precision writes what printf's %.10g does (so fmt's "{:.10g}", byte
-  // for byte), about 1.5 times as fast as fmt's runtime format string
-  std::array<char, 32> digits;  // "-1.234567891e-308" is 17 characters
-  const std::to_chars_result r = std::to_chars(digits.data(), digits.data() + digits.size(), value,
-                                               std::chars_format::general, 10);
-  out.append(digits.data(), r.ptr);
+  // AppendG10 writes what std::to_chars with a precision of 10 writes, so printf's %.10g (and
+  // fmt's "{:.10g}") byte for byte, about 4.5 times as fast (format_g10.h proves its rounding
+  // and hands the undecidable near-ties to std::to_chars)
+  std::array<char, 32> digits;  // "-1.234567891e-308" is 17 characters; scratch up to 24
+  const char* end = AppendG10(digits.data(), value);
+  out.append(digits.data(), static_cast<std::size_t>(end - digits.data()));
 }
 
 }  // namespace detail

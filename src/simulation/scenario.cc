@@ -125,7 +125,7 @@ RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double
       return r;
     }
     RoadProfile operator()(const Iso8608Spec& spec) const {
-      return MakeIso8608Road(BuiltIso8608Spec(spec, wheelbase, duration_s));
+      return MakeIso8608Profile(BuiltIso8608Spec(spec, wheelbase, duration_s));
     }
     RoadProfile operator()(const MeasuredRoadConfig& m) const {
       return LoadMeasuredRoad(m.csv_path, m.speed_m_per_s, wheelbase, m.spacing_m);

@@ -11,9 +11,12 @@
 namespace suspsim {
 namespace {
 
-// A sample is about 450 bytes: 1e7 of them (2.8 h at the paper's 1 kHz) are 4.5 GB of trajectory,
-// the most a run may log.
-constexpr double kMaxLoggedSamples = 1e7;
+// A run hands its samples to consumers and keeps none, so the number it logs is limited only
+// for sanity: 1e10 samples is 116 days at the paper's 1 kHz.
+constexpr double kMaxLoggedSamples = 1e10;
+// A sample is about 450 bytes: 1e7 of them (2.8 h at 1 kHz) are 4.5 GB of trajectory, the most
+// a run may keep in memory (Python, the figures of `suspsim paper`).
+constexpr double kMaxKeptSamples = 1e7;
 
 // The keys are the settings' own, under the owner "simulation" (their table in a scenario
 // file), except the plant's cross-checks below, whose keys are already paths in a scenario.
@@ -30,6 +33,21 @@ void RequirePositive(double v, const char* field) {
 
 }  // namespace
 
+void ValidateKeptTrajectory(const SimulationConfig& c) {
+  // a log period that is not > 0 is Validate's error, not this one's
+  if (!(c.log_period_s > 0.0)) return;
+  const double samples = c.duration_s / c.log_period_s;
+  if (samples > kMaxKeptSamples) {
+    throw SettingError(
+        "log_period_s", c.log_period_s,
+        fmt::format("{:.3g} samples over duration_s = {} kept in memory would take {:.3g} GB; "
+                    "allowed: at most {:.0e} kept samples (a longer log period, a shorter run, or "
+                    "a run that streams to files: `suspsim run --out`)",
+                    samples, c.duration_s, samples * static_cast<double>(sizeof(Sample)) * 1e-9,
+                    kMaxKeptSamples));
+  }
+}
+
 void Validate(const SimulationConfig& c) {
   RequirePositive(c.duration_s, "duration_s");
   RequirePositive(c.fixed_step_s, "fixed_step_s");
@@ -43,13 +61,10 @@ void Validate(const SimulationConfig& c) {
                        fmt::format("must not exceed duration_s = {}", c.duration_s));
   }
   if (c.duration_s / c.log_period_s > kMaxLoggedSamples) {
-    throw SettingError(
-        "log_period_s", c.log_period_s,
-        fmt::format("{:.3g} samples over duration_s = {} would take {:.3g} GB; allowed: at most "
-                    "{:.0e} samples (a longer log period or a shorter run)",
-                    c.duration_s / c.log_period_s, c.duration_s,
-                    c.duration_s / c.log_period_s * static_cast<double>(sizeof(Sample)) * 1e-9,
-                    kMaxLoggedSamples));
+    throw SettingError("log_period_s", c.log_period_s,
+                       fmt::format("{:.3g} samples over duration_s = {}; allowed: at most {:.0e} "
+                                   "samples (a longer log period or a shorter run)",
+                                   c.duration_s / c.log_period_s, c.duration_s, kMaxLoggedSamples));
   }
   if (!std::isfinite(c.wall_time_budget_s) || c.wall_time_budget_s < 0.0) {
     throw SettingError("wall_time_budget_s", c.wall_time_budget_s,

@@ -72,6 +72,7 @@ SimulationStatus Simulate(const Plant& plant, const AnyController& controller,
 
 SimulationResult Simulate(const Plant& plant, const AnyController& controller,
                           const SimulationConfig& config, const HalfCarState& x0) {
+  ValidateKeptTrajectory(config);
   SimulationResult result;
   TrajectoryRecorder recorder(result.trajectory);
   result.status = Simulate(plant, controller, config, x0, recorder);

@@ -11,8 +11,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -151,17 +155,45 @@ TEST(CsvNumberFormat, IsPrintfsTenSignificantDigitsByteForByte) {
     const double mantissa = static_cast<double>(engine() >> 11) * 0x1.0p-53 - 0.5;
     values.push_back(mantissa * std::pow(10.0, static_cast<int>(engine() % 24) - 12));
   }
+  // every finite and non-finite double alike: random bit patterns
+  for (int i = 0; i < 300000; ++i) values.push_back(std::bit_cast<double>(engine()));
+  // The hard cases of rounding to 10 digits: the doubles nearest to a decimal tie
+  // d.ddddddddd5 x 10^e (strtod rounds correctly) and their neighbours, at every decimal
+  // exponent, with both signs.
+  for (int e = -320; e <= 308; ++e) {
+    for (int j = 0; j < 20; ++j) {
+      const std::uint64_t prefix = 1'000'000'000 + engine() % 9'000'000'000;
+      const std::string tie = fmt::format("{}5e{}", prefix, e - 10);
+      const double nearest = std::strtod(tie.c_str(), nullptr);
+      for (const double v : {nearest, std::nextafter(nearest, 0.0),
+                             std::nextafter(nearest, std::numeric_limits<double>::infinity())}) {
+        values.push_back(v);
+        values.push_back(-v);
+      }
+    }
+  }
+  // exact ties (an integer plus one half) round half to even
+  for (std::uint64_t n = 1'000'000'000; n < 1'000'000'000 + 2000; ++n) {
+    values.push_back(static_cast<double>(n) + 0.5);
+  }
   int checked = 0;
   for (const double v : values) {
     std::string ours;
     detail::AppendCsvNumber(ours, v);
     std::array<char, 40> c{};
     const int n = std::snprintf(c.data(), c.size(), "%.10g", v);
-    ASSERT_EQ(ours, std::string(c.data(), static_cast<std::size_t>(n))) << "value " << v;
-    ASSERT_EQ(ours, fmt::format("{:.10g}", v));
+    if (std::isnan(v)) {  // printf's NaN text does not follow the sign everywhere; to_chars's does
+      std::array<char, 40> t{};
+      const auto r =
+          std::to_chars(t.data(), t.data() + t.size(), v, std::chars_format::general, 10);
+      ASSERT_EQ(ours, std::string(t.data(), r.ptr));
+    } else {
+      ASSERT_EQ(ours, std::string(c.data(), static_cast<std::size_t>(n))) << "value " << v;
+      ASSERT_EQ(ours, fmt::format("{:.10g}", v));
+    }
     ++checked;
   }
-  EXPECT_EQ(checked, 100016);
+  EXPECT_EQ(checked, 100016 + 300000 + 629 * 20 * 6 + 2000);
 }
 
 }  // namespace

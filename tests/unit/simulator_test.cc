@@ -441,8 +441,8 @@ TEST(SimulatorTest, ValidateNamesTheField) {
         BadConfig{&SimulationConfig::max_step_s, "max_step_s", nan},
         BadConfig{&SimulationConfig::min_step_s, "min_step_s", 0.0},
         BadConfig{&SimulationConfig::log_period_s, "log_period_s", 0.0},
-        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 20.0},  // > duration
-        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 1e-6},  // > 1e7 samples
+        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 20.0},   // > duration
+        BadConfig{&SimulationConfig::log_period_s, "log_period_s", 1e-10},  // > 1e10 samples
         BadConfig{&SimulationConfig::wall_time_budget_s, "wall_time_budget_s", -1.0},
         BadConfig{&SimulationConfig::wall_time_budget_s, "wall_time_budget_s", nan}}) {
     SimulationConfig c;
@@ -454,17 +454,28 @@ TEST(SimulatorTest, ValidateNamesTheField) {
       EXPECT_THAT(e.what(), HasSubstr(std::string("simulation.") + bad.name));
     }
   }
-  // The log cap names the count and the memory: 3.6e7 samples of an hour-long 10 kHz log.
+  // A run streams its samples: 3.6e7 samples of an hour-long 10 kHz log are allowed, but not
+  // kept in memory; the cap on what may be kept names the count and the memory.
   SimulationConfig hour;
   hour.duration_s = 3600.0;
   hour.log_period_s = 1e-4;
-  EXPECT_THAT([&] { Validate(hour); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr(fmt::format(
-                  "3.6e+07 samples over duration_s = 3600 would take {:.3g} GB; allowed: at "
-                  "most 1e+07 samples",
-                  3.6e7 * static_cast<double>(sizeof(Sample)) * 1e-9))));
-  hour.log_period_s = 1e-3;  // 3.6e6 samples: allowed
   EXPECT_NO_THROW(Validate(hour));
+  EXPECT_THAT([&] { ValidateKeptTrajectory(hour); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(fmt::format(
+                  "3.6e+07 samples over duration_s = 3600 kept in memory would take {:.3g} GB; "
+                  "allowed: at most 1e+07 kept samples",
+                  3.6e7 * static_cast<double>(sizeof(Sample)) * 1e-9))));
+  EXPECT_THROW(Simulate(Plant{}, AnyController{Passive{}}, hour, HalfCarState{}),
+               std::invalid_argument);
+  hour.log_period_s = 1e-3;  // 3.6e6 samples: allowed to be kept
+  EXPECT_NO_THROW(ValidateKeptTrajectory(hour));
+  // The sanity cap of a streamed run: 1e11 samples.
+  SimulationConfig ages;
+  ages.duration_s = 1e8;
+  ages.log_period_s = 1e-3;
+  EXPECT_THAT([&] { Validate(ages); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr(
+                  "1e+11 samples over duration_s = 100000000; allowed: at most 1e+10 samples")));
   // Simulate validates at the boundary too.
   SimulationConfig c;
   c.duration_s = -1.0;

@@ -3,8 +3,10 @@
 /// Road profiles under the two wheels. Each profile is prepared once and then evaluated as a
 /// pure function of time, giving heights and exact vertical velocities.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -59,26 +61,66 @@ struct FlatRoad {
   bool operator==(const FlatRoad&) const = default;
 };
 
-using RoadProfile = std::variant<FlatRoad, SineRoad, BumpRoad, SampledRoad>;
+/// The cosines of a synthesised profile h(s) = sum_i amplitude_i cos(2 pi n_i s + phase_i), in
+/// the order of summation (see MakeIso8608Road).
+struct CosineSum {
+  std::vector<double> frequency_cycle_per_m;  ///< n_i
+  std::vector<double> amplitude_m;
+  std::vector<double> phase_rad;
+  bool operator==(const CosineSum&) const = default;
+};
+
+/// A synthesised road too long to keep whole in memory: the samples of a SampledRoad (at
+/// x = start_m + k spacing_m, k < num_samples) are summed and splined in segments as the wheels
+/// reach them (PreparedRoad keeps the segments under the wheels), so that memory does not grow
+/// with the length. It gives the profile that MakeIso8608Road would give for the same spec, to
+/// rounding (docs/model.md, "Roads in segments"), with the same out-of-range rule.
+struct StreamedRoad {
+  double start_m{0.0};
+  double spacing_m{0.05};
+  double speed_m_per_s{20.0};
+  double wheelbase_m{2.7};
+  std::size_t num_samples{0};
+  std::shared_ptr<const CosineSum> cosines;  ///< shared by the road's copies, never changed
+  bool operator==(const StreamedRoad& o) const {
+    return start_m == o.start_m && spacing_m == o.spacing_m && speed_m_per_s == o.speed_m_per_s &&
+           wheelbase_m == o.wheelbase_m && num_samples == o.num_samples &&
+           (cosines == o.cosines || (cosines && o.cosines && *cosines == *o.cosines));
+  }
+};
+
+using RoadProfile = std::variant<FlatRoad, SineRoad, BumpRoad, SampledRoad, StreamedRoad>;
+
+namespace detail {
+class RoadSegments;
+}
 
 /// Heights and velocities under both wheels at time t. Pure, noexcept, allocation-free and O(1).
 /// A SampledRoad whose moments do not match its samples (PrepareSpline not called) is evaluated
 /// as piecewise linear; one with no sample is flat, one with a single sample is constant.
+/// A StreamedRoad is evaluated through segments kept per thread (the synthesis of a segment
+/// costs about a millisecond, so evaluate it through a PreparedRoad where speed matters).
 RoadInput EvaluateRoad(const RoadProfile& road, double t_s) noexcept;
 
 /// A road profile made ready to be evaluated at many times: the constants of its formula (the
 /// sine's rear phase as its sine and cosine, the bump's duration, rate and rear delay) are
 /// computed once, and the alternative is chosen once. Evaluate(t) equals EvaluateRoad(road, t)
 /// exactly. Refers to `road`, which must outlive it. The simulator's right-hand side uses it.
+/// For a StreamedRoad it owns the segments under the wheels (a copy starts with none), so one
+/// PreparedRoad must not be evaluated by two threads at once.
 class PreparedRoad {
  public:
-  explicit PreparedRoad(const RoadProfile& road) noexcept;
+  explicit PreparedRoad(const RoadProfile& road);
+  PreparedRoad(const PreparedRoad& other);
+  PreparedRoad& operator=(const PreparedRoad&) = delete;
+  ~PreparedRoad();
   RoadInput Evaluate(double t_s) const noexcept;
 
  private:
-  enum class Kind { kFlat, kSine, kBump, kSampled };
+  enum class Kind { kFlat, kSine, kBump, kSampled, kStreamed };
   const RoadProfile* road_;
   Kind kind_{Kind::kFlat};
+  std::unique_ptr<detail::RoadSegments> segments_;  ///< a StreamedRoad's
   // sine: the sine and cosine of the rear wheel's phase
   double phase_sin_{};
   double phase_cos_{};
@@ -99,15 +141,18 @@ ProfileSample EvaluateProfile(const SampledRoad& road, double x_m) noexcept;
 /// Times in (0, t_end), sorted and without duplicates, where the road input is not smooth: for
 /// a BumpRoad the start and end of the bump at each wheel, t0, t0 + L/V, (t0 + wb/V) and
 /// (t0 + wb/V) + L/V (computed in that order); for a SampledRoad the times at which each wheel
-/// enters and leaves the sampled interval, start/V, end/V, (start + wb)/V, (end + wb)/V. The
-/// simulator makes each one a step boundary. Flat and sine roads have none.
+/// enters and leaves the sampled interval, start/V, end/V, (start + wb)/V, (end + wb)/V (the
+/// same for a StreamedRoad). The simulator makes each one a step boundary. Flat and sine roads
+/// have none.
 std::vector<double> RoadBreakpoints(const RoadProfile& road, double t_end_s);
 
 /// Throws ValidationError (validation_error.h) naming the field, with the type as its owner
 /// ("SineRoad.amplitude_m"), its value and the allowed range for a sine road (amplitude finite,
 /// frequency finite and >= 0, phase finite), a bump (height finite, length, speed > 0, start and
 /// wheelbase finite, wheelbase >= 0) or a sampled road (>= 2 finite samples, spacing > 0, start
-/// finite, speed finite and >= 0, wheelbase finite and >= 0, moments prepared).
+/// finite, speed finite and >= 0, wheelbase finite and >= 0, moments prepared), or a streamed
+/// road (>= 2 samples, the same geometry, cosines present with three lists of one length, every
+/// value finite).
 void Validate(const RoadProfile& road);
 
 /// ISO 8608 class centres Gd(n0), m^3, for classes 'A'..'H' (also 'a'..'h'): 16e-6 * 4^k
@@ -133,9 +178,22 @@ struct Iso8608Spec {
 /// range unless:
 /// road_class in A..H (either case); speed, length, spacing finite and > 0; wheelbase finite,
 /// >= 0 and < length; 0 < n_min < n_max, both finite; n_max <= 1 / (2 spacing) (Nyquist);
-/// 1 <= num_components <= 1e6; length / spacing <= 1e8; num_components x length / spacing
-/// <= 1e10 (the synthesis' cost, about 10 s).
+/// 1 <= num_components <= 1e6; and, for a profile synthesised whole (at most
+/// kMaxWholeRoadSamples samples), num_components x length / spacing <= 1e10 (the synthesis'
+/// cost before the run starts, about 10 s). A longer profile is synthesised in segments
+/// during the run, so its cost is part of the run's, and length / spacing <= 1e12.
 void Validate(const Iso8608Spec& spec);
+
+/// The number of samples of a spec's profile, at s = 0, spacing, ..., up to length_m.
+std::size_t Iso8608SampleCount(const Iso8608Spec& spec) noexcept;
+
+/// The longest profile synthesised whole (1 MB of heights and moments, 3.3 km at 5 cm); a
+/// longer one is a StreamedRoad (MakeIso8608Profile).
+inline constexpr std::size_t kMaxWholeRoadSamples = std::size_t{1} << 16;
+
+/// The cosines of a spec's synthesis (frequencies, amplitudes, phases as MakeIso8608Road
+/// describes them). Validates the spec first.
+CosineSum MakeIso8608Cosines(const Iso8608Spec& spec);
 
 /// Synthesises h(s) = sum_i sqrt(2 Gd(n_i) dn) cos(2 pi n_i s + phi_i), Gd(n) = Gd(n0)(n/n0)^-2,
 /// with dn = (n_max - n_min) / num_components and n_i = n_min + (i + 1/2) dn (bin centres). The
@@ -145,6 +203,13 @@ void Validate(const Iso8608Spec& spec);
 /// that at t = 0 the rear wheel is on the first sample and both wheels stay on the synthesised
 /// profile until t = (length_m - wheelbase_m) / V. Validates the spec first (see Validate).
 SampledRoad MakeIso8608Road(const Iso8608Spec& spec);
+
+/// The same profile as a StreamedRoad, whatever its length.
+StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec);
+
+/// The spec's road as the simulator takes it: whole (MakeIso8608Road) up to kMaxWholeRoadSamples
+/// samples, streamed beyond.
+RoadProfile MakeIso8608Profile(const Iso8608Spec& spec);
 
 /// Reads a measured road from a CSV file of `distance_m,height_m` rows (comma separated, spaces
 /// around fields allowed). Blank lines and lines starting with '#' are ignored; the first other

@@ -46,7 +46,7 @@ class HalfCarPlant {
   using Sample = suspsim::Sample;
 
   HalfCarPlant(const HalfCarParams& truth, MomentArms arms, const RoadProfile& road,
-               const PlantPhysics& physics = {}) noexcept
+               const PlantPhysics& physics = {})
       : truth_(truth),
         arms_(arms),
         road_(road),

@@ -48,7 +48,12 @@ struct SimulationResult {
 SimulationStatus Simulate(const Plant& plant, const AnyController& controller,
                           const SimulationConfig& config, const HalfCarState& x0, SampleSink& sink);
 
-/// The same, keeping the whole trajectory.
+/// Throws ValidationError (owner "simulation", key log_period_s) when a run of `config` logs
+/// more samples than may be kept in memory (1e7, about 4.5 GB); a run that only streams its
+/// samples to consumers is limited by Validate(SimulationConfig) alone (1e10 samples).
+void ValidateKeptTrajectory(const SimulationConfig& config);
+
+/// The same, keeping the whole trajectory (ValidateKeptTrajectory first).
 SimulationResult Simulate(const Plant& plant, const AnyController& controller,
                           const SimulationConfig& config, const HalfCarState& x0);
 
