@@ -34,15 +34,26 @@ find_package(MPI COMPONENTS CXX)  # optional: `mpirun suspsim sweep` (CLI only, 
 add_subdirectory(src)
 
 # ---- the command-line tool -----------------------------------------------------------------
-add_executable(suspsim_cli
+# `suspsim` does not link MPI, whose libraries cost about 2 ms of every process start. Launched
+# by mpirun, it hands over to `suspsim-mpi` next to it (the same commands, with the MPI glue of
+# apps/suspsim/mpi_sweep.cc; mpi_sweep.h).
+add_library(suspsim_cli_commands OBJECT
   apps/suspsim/main.cc apps/suspsim/dump_command.cc apps/suspsim/paper_command.cc
-  apps/suspsim/run_command.cc apps/suspsim/sweep_command.cc apps/suspsim/mpi_sweep.cc)
+  apps/suspsim/run_command.cc apps/suspsim/sweep_command.cc)
+target_link_libraries(suspsim_cli_commands PRIVATE suspsim suspsim_warnings fmt::fmt CLI11::CLI11
+                                                   nlohmann_json::nlohmann_json)
+add_executable(suspsim_cli apps/suspsim/mpi_sweep.cc)
 set_target_properties(suspsim_cli PROPERTIES OUTPUT_NAME suspsim)
-target_link_libraries(suspsim_cli PRIVATE suspsim suspsim_warnings fmt::fmt CLI11::CLI11
-                                          nlohmann_json::nlohmann_json)
-if(MPI_CXX_FOUND)  # the MPI glue is in apps/suspsim/mpi_sweep.cc (mpi_sweep.h) only
-  target_link_libraries(suspsim_cli PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(suspsim_cli PRIVATE SUSPSIM_HAVE_MPI=1)
+target_link_libraries(suspsim_cli PRIVATE suspsim_cli_commands suspsim suspsim_warnings fmt::fmt
+                                          CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(MPI_CXX_FOUND)
+  add_executable(suspsim_cli_mpi apps/suspsim/mpi_sweep.cc)
+  set_target_properties(suspsim_cli_mpi PROPERTIES OUTPUT_NAME suspsim-mpi)
+  target_link_libraries(suspsim_cli_mpi PRIVATE suspsim_cli_commands suspsim suspsim_warnings
+                                                fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json
+                                                MPI::MPI_CXX)
+  target_compile_definitions(suspsim_cli_mpi PRIVATE SUSPSIM_HAVE_MPI=1)
+  add_dependencies(suspsim_cli suspsim_cli_mpi)  # built together: `suspsim` hands over to it
 endif()
 
 add_subdirectory(python)

@@ -25,6 +25,9 @@ install(TARGETS suspsim ${SUSPSIM_LAYERS} suspsim_warnings EXPORT suspsimTargets
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/suspsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 install(TARGETS suspsim_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET suspsim_cli_mpi)
+  install(TARGETS suspsim_cli_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(EXPORT suspsimTargets NAMESPACE suspsim:: FILE suspsimTargets.cmake
         DESTINATION ${SUSPSIM_INSTALL_CMAKEDIR})
 

@@ -16,8 +16,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "mpi_sweep.h"
 
 int main(int argc, char** argv) {
+  suspsim::cli::HandOverToMpiBuild(argv);
   CLI::App app{
       "suspsim: half-car active suspension simulator (adaptive fuzzy PPF fault-tolerant control "
       "and its comparison laws).\n"

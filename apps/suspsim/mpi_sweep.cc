@@ -8,13 +8,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <utility>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #ifdef SUSPSIM_HAVE_MPI
 #define OMPI_SKIP_MPICXX 1  // the C API only: no deprecated C++ bindings
@@ -31,9 +34,28 @@
 
 namespace suspsim::cli {
 
+namespace {
+bool LaunchedByMpirun() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr;
+}
+}  // namespace
+
+void HandOverToMpiBuild(char** argv) {
+#ifndef SUSPSIM_HAVE_MPI
+  if (!LaunchedByMpirun()) return;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return;
+  const std::filesystem::path mpi_build = self.parent_path() / "suspsim-mpi";
+  if (::access(mpi_build.c_str(), X_OK) != 0) return;  // MpiSession reports what is missing
+  ::execv(mpi_build.c_str(), argv);                    // returns only on failure: go on without MPI
+#else
+  (void)argv;
+#endif
+}
+
 MpiSession::MpiSession() {
-  const bool launched =
-      std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMI_SIZE") != nullptr;
+  const bool launched = LaunchedByMpirun();
 #ifdef SUSPSIM_HAVE_MPI
   if (launched) {
     int provided = 0;
@@ -51,6 +73,7 @@ MpiSession::MpiSession() {
 #endif
 }
 
+// NOLINTNEXTLINE(modernize-use-equals-default): empty only in the build without MPI
 MpiSession::~MpiSession() {
 #ifdef SUSPSIM_HAVE_MPI
   if (active_) MPI_Finalize();

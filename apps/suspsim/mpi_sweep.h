@@ -14,6 +14,11 @@ class SweepOutput;
 
 namespace suspsim::cli {
 
+/// In the `suspsim` executable, which does not link MPI: when the process was started by
+/// mpirun, replaces it (execv, same arguments, same environment, same rank) by `suspsim-mpi`
+/// from the same folder, if that exists. Returns otherwise, and always in `suspsim-mpi`.
+void HandOverToMpiBuild(char** argv);
+
 /// MPI when launched by mpirun (and built with MPI); a single process otherwise.
 class MpiSession {
  public:

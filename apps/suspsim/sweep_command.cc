@@ -161,7 +161,8 @@ int Sweep(const SweepOptions& o) {
   if (mpi.unsupported()) {
     fmt::print(stderr,
                "suspsim sweep: launched by mpirun with several ranks, but this suspsim was built "
-               "without MPI; allowed: one process, or a build with OpenMPI (docs/sweeps.md)\n");
+               "without MPI and has no suspsim-mpi next to it; allowed: one process, or a build "
+               "with OpenMPI (docs/sweeps.md)\n");
     return kExitUsage;
   }
   const bool root = mpi.root();
