@@ -6,3 +6,10 @@ target_link_libraries(suspsim_bench PRIVATE suspsim suspsim_warnings benchmark::
 # a table of whole runs, timed alternately (see the file's header)
 add_executable(suspsim_chain_ratio chain_ratio.cc)
 target_link_libraries(suspsim_chain_ratio PRIVATE suspsim suspsim_warnings fmt::fmt)
+
+# a table of what a whole run costs beyond its integration, timed alternately (see the file)
+add_executable(suspsim_stream_ratio stream_ratio.cc)
+target_link_libraries(suspsim_stream_ratio PRIVATE suspsim suspsim_warnings fmt::fmt)
+target_compile_definitions(suspsim_stream_ratio PRIVATE
+  SUSPSIM_CLI_PATH="$<TARGET_FILE:suspsim_cli>" SUSPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(suspsim_stream_ratio suspsim_cli)

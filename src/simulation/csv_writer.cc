@@ -63,6 +63,8 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 
 namespace detail {
 
+char* WriteCsvNumber(char* out, double value) noexcept { return AppendG10(out, value); }
+
 void AppendCsvNumber(std::string& out, double value) {
   // AppendG10 writes what std::to_chars with a precision of 10 writes, so printf's %.10g (and
   // fmt's "{:.10g}") byte for byte, about 4.5 times as fast (format_g10.h proves its rounding

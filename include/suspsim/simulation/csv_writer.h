@@ -52,6 +52,10 @@ namespace detail {
 /// Appends `value` as the CSV writers format numbers: printf's (and fmt's) "%.10g", ten
 /// significant digits (the precision of every number suspsim writes to a trajectory file).
 void AppendCsvNumber(std::string& out, double value);
+/// The same number written at `out`, which must have room for kCsvNumberRoom characters
+/// (scratch may be written past the returned end, within that room); returns its end.
+inline constexpr std::size_t kCsvNumberRoom = 32;
+char* WriteCsvNumber(char* out, double value) noexcept;
 }  // namespace detail
 
 /// Streams samples as CSV rows: a header of column names, then one row per sample, numbers
@@ -65,30 +69,37 @@ template <class Sample, class Columns>
 class CsvWriter {
  public:
   CsvWriter(std::filesystem::path path, Columns columns)
-      : file_(std::move(path)), columns_(std::move(columns)) {
-    buffer_.reserve(kFlushBytes + 4096);
-  }
+      : file_(std::move(path)), columns_(std::move(columns)) {}
 
   void Begin(const StreamInfo& info) {
     columns_.Begin(info);
-    bool first = true;
+    std::string header;
+    std::size_t num_columns = 0;
     columns_.Visit(Sample{}, [&](std::string_view name, double) {
-      if (!first) buffer_.push_back(',');
-      buffer_.append(name);
-      first = false;
+      if (num_columns > 0) header.push_back(',');
+      header.append(name);
+      ++num_columns;
     });
-    buffer_.push_back('\n');
+    header.push_back('\n');
+    // Rows are written straight into the buffer: room for the longest one after kFlushBytes.
+    const std::size_t row_room = num_columns * (detail::kCsvNumberRoom + 1) + 1;
+    buffer_.assign(kFlushBytes + row_room + header.size(), '\0');
+    header.copy(buffer_.data(), header.size());
+    used_ = header.size();
   }
 
   void Consume(const Sample& s) {
-    bool first = true;
-    columns_.Visit(s, [&](std::string_view, double value) {
-      if (!first) buffer_.push_back(',');
-      detail::AppendCsvNumber(buffer_, value);
-      first = false;
+    if (buffer_.empty()) throw std::logic_error("CsvWriter: a sample before Begin");
+    char* const row = buffer_.data() + used_;
+    char* p = row;
+    columns_.Visit(s, [&p](std::string_view, double value) {
+      p = detail::WriteCsvNumber(p, value);
+      *p++ = ',';
     });
-    buffer_.push_back('\n');
-    if (buffer_.size() >= kFlushBytes) Flush();
+    if (p == row) return;  // no column
+    p[-1] = '\n';
+    used_ += static_cast<std::size_t>(p - row);
+    if (used_ >= kFlushBytes) Flush();
   }
 
   /// Writes what is buffered and renames the file into place.
@@ -100,13 +111,14 @@ class CsvWriter {
  private:
   static constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
   void Flush() {
-    file_.Write(buffer_);
-    buffer_.clear();
+    file_.Write(std::string_view(buffer_.data(), used_));
+    used_ = 0;
   }
 
   AtomicFile file_;
   Columns columns_;
-  std::string buffer_;
+  std::vector<char> buffer_;  ///< sized in Begin
+  std::size_t used_{0};
 };
 
 }  // namespace suspsim
