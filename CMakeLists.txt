@@ -27,6 +27,8 @@ find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
 # SLICOT (Debian's libslicot-dev, linked with LAPACK and BLAS): the Riccati equation of the
 # Kalman filter's design (src/estimation/riccati.cc).
 find_library(SUSPSIM_SLICOT_LIBRARY NAMES slicot REQUIRED)
+# Debian's serial libhdf5 (libhdf5-dev), C API: trajectories as HDF5 files (io layer, PRIVATE)
+find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(TBB REQUIRED)        # oneTBB: the threads of `suspsim sweep` (library, PRIVATE)
 find_package(MPI COMPONENTS CXX)  # optional: `mpirun suspsim sweep` (CLI only, docs/sweeps.md)
 

@@ -42,7 +42,7 @@ endforeach()
 set(SUSPSIM_FIND_DEPENDENCIES "")
 foreach(pair IN ITEMS "fmt::=fmt" "tomlplusplus::=tomlplusplus" "nlohmann_json::=nlohmann_json"
                       "Eigen3::=Eigen3 NO_MODULE" "Boost::=Boost" "TBB::=TBB" "OpenMP::=OpenMP"
-                      "Threads::=Threads" "MPI::=MPI")
+                      "Threads::=Threads" "MPI::=MPI" "hdf5::=HDF5 COMPONENTS C")
   string(REPLACE "=" ";" pair "${pair}")
   list(GET pair 0 prefix)
   list(GET pair 1 call)

@@ -10,6 +10,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtbb-dev libopenmpi-dev openmpi-bin
+  libhdf5-dev python3-h5py            # trajectories as HDF5 (serial libhdf5, C API); h5py reads them in tests
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-scipy
   gnuplot-nox
   clang-14 clang-tidy-14 clang-format-14 libclang-rt-14-dev  # scripts/lint.sh, fuzz/

@@ -6,8 +6,8 @@
 #                   the Kalman filter, the loop that owns time, metrics; Boost.Odeint, Eigen
 #                   and fmt, and SLICOT (with LAPACK) for the Riccati equation of the filter's
 #                   design only (the filter's update is Eigen alone)
-#   suspsim_io      io/: scenario files (toml++), summaries (JSON), RunCase, the C interface's
-#                   scenario functions
+#   suspsim_io      io/: scenario files (toml++), summaries (JSON), trajectories in HDF5
+#                   (libhdf5, serial, C API), RunCase, the C interface's scenario functions
 #   suspsim_report  report/: the paper reproduction and its gnuplot figures
 #   suspsim_sweep   sweep/: studies on oneTBB
 #
@@ -45,10 +45,13 @@ suspsim_layer(suspsim_core
 
 suspsim_layer(suspsim_io
   SOURCES
-    io/builtin_scenarios.cc io/output.cc io/run_case.cc io/scenario_edit.cc io/scenario_io.cc io/scenario_overrides.cc
+    io/builtin_scenarios.cc io/column_units.cc io/hdf5_trajectory.cc io/output.cc io/run_case.cc
+    io/scenario_edit.cc io/scenario_io.cc io/scenario_overrides.cc
     c_api/controller_c_scenario.cc c_api/plant_c.cc
   PUBLIC suspsim_core
-  PRIVATE fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json hdf5::hdf5)
+# the version the HDF5 files name as their writer
+target_compile_definitions(suspsim_io PRIVATE SUSPSIM_VERSION="${PROJECT_VERSION}")
 
 suspsim_layer(suspsim_report
   SOURCES report/figures.cc report/paper.cc report/paper_outputs.cc

@@ -22,6 +22,7 @@ struct RunOptions {
   std::string controller;         // empty: the scenario's
   std::string fault{"scenario"};  // on | off | scenario
   std::string out_dir;            // empty: no files
+  std::string format{"csv"};      // csv | hdf5: the trajectory file of out_dir
   std::string integrator;         // empty: the scenario's
   double step_s{0.0};
   double rtol{0.0};
@@ -39,6 +40,7 @@ int List(const std::string& what);
 struct PaperOptions {
   std::string out_dir{"paper-out"};
   bool no_figures{false};
+  std::string format{"csv"};  // csv | hdf5: the per-run trajectories
   std::string integrator;
   std::vector<std::string> sets;  // KEY=VALUE, any key of the paper scenario
   bool quiet{false};

@@ -18,6 +18,11 @@ namespace suspsim::cli {
 void AddPaperOptions(CLI::App& cmd, PaperOptions& o) {
   cmd.add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   cmd.add_flag("--no-figures", o.no_figures, "Skip the gnuplot figures");
+  cmd.add_option("--format", o.format,
+                 "The per-run trajectories: csv (runs/STEM.csv) | hdf5 (runs/STEM.h5; the CSVs "
+                 "too unless --no-figures, for the figures' gnuplot scripts)")
+      ->check(CLI::IsMember({"csv", "hdf5"}))
+      ->capture_default_str();
   cmd.add_option("--integrator", o.integrator, "dopri5 (default) | rk4 (fixed 1e-4 s)")
       ->check(CLI::IsMember({"dopri5", "rk4"}));
   cmd.add_option("--set", o.sets,
@@ -84,6 +89,7 @@ int PaperChain(const PaperOptions& o, Scenario scenario, const std::filesystem::
   bool drawing = false;
   PaperOutputOptions output;
   output.figures = !o.no_figures;
+  if (o.format == "hdf5") output.trajectories = TrajectoryFormat::kHdf5;
   output.before_figures = [&] {
     if (!GnuplotAvailable()) {
       gnuplot_missing = true;

@@ -32,7 +32,16 @@ void AddRunOptions(CLI::App& cmd, RunOptions& o) {
                  "on: the scenario's fault schedule; off: no fault; scenario: as the scenario says")
       ->check(CLI::IsMember({"on", "off", "scenario"}))
       ->capture_default_str();
-  cmd.add_option("--out", o.out_dir, "Output folder for trajectory.csv and summary.json");
+  CLI::Option* out =
+      cmd.add_option("--out", o.out_dir,
+                     "Output folder for trajectory.csv (or trajectory.h5), summary.json and "
+                     "scenario.toml");
+  cmd.add_option("--format", o.format,
+                 "The trajectory file of --out: csv (trajectory.csv) | hdf5 (trajectory.h5, one "
+                 "dataset per column; docs/trajectory_files.md)")
+      ->check(CLI::IsMember({"csv", "hdf5"}))
+      ->capture_default_str()
+      ->needs(out);
   cmd.add_option("--integrator", o.integrator, "dopri5 (adaptive, default) | rk4 (fixed step)")
       ->check(CLI::IsMember({"dopri5", "rk4"}));
   cmd.add_option("--step", o.step_s, "RK4 step, s (default 1e-4)")->check(CLI::PositiveNumber);
@@ -146,7 +155,11 @@ int Run(const RunOptions& o) {
   try {
     if (!o.out_dir.empty()) {
       std::filesystem::create_directories(dir);
-      options.trajectory_csv = dir / "trajectory.csv";
+      if (o.format == "hdf5") {
+        options.trajectory_hdf5 = dir / "trajectory.h5";
+      } else {
+        options.trajectory_csv = dir / "trajectory.csv";
+      }
     }
     result = RunCase(scenario, options);
   } catch (const OutputError& e) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "suspsim/io/hdf5_trajectory.h"
 #include "suspsim/io/scenario_io.h"
 #include "suspsim/simulation/metrics.h"
 
@@ -31,6 +32,13 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
     csv.emplace(options.trajectory_csv, scenario.heave_envelope, scenario.pitch_envelope, extra);
     sinks.push_back(&*csv);
   }
+  std::optional<Hdf5TrajectoryWriter> hdf5;
+  if (!options.trajectory_hdf5.empty()) {
+    hdf5.emplace(options.trajectory_hdf5,
+                 HalfCarColumns(scenario.heave_envelope, scenario.pitch_envelope, extra),
+                 CaseAttributes(scenario));
+    sinks.push_back(&*hdf5);
+  }
   CaseRun result;
   TrajectoryRecorder recorder(result.trajectory);
   if (options.keep_trajectory) sinks.push_back(&recorder);
@@ -38,6 +46,7 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
 
   result.status = Simulate(plant, controller, scenario.simulation, scenario.initial_state, fanout);
   if (csv) csv->Commit();
+  if (hdf5) hdf5->Commit();
 
   RunReport& r = result.report;
   r.status = result.status;

@@ -206,7 +206,8 @@ std::string PaperSummaryMarkdown(const std::vector<PaperCase>& cases, const Scen
   return fmt::to_string(b);
 }
 
-std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario& scenario) {
+std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario& scenario,
+                             PaperRunFiles files) {
   nlohmann::ordered_json j;
   j["scenario"] = scenario.name;
   j["paper_claimed_reduction_percent"] = kPaperClaimedReductionPercent;
@@ -229,7 +230,8 @@ std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario
                             {"heave_vs_passive", p.heave_percent},
                             {"pitch_vs_passive", p.pitch_percent}});
     }
-    r["run_csv"] = fmt::format("runs/{}.csv", PaperCaseStem(c));
+    if (files.csv) r["run_csv"] = fmt::format("runs/{}.csv", PaperCaseStem(c));
+    if (files.hdf5) r["run_hdf5"] = fmt::format("runs/{}.h5", PaperCaseStem(c));
     runs.push_back(std::move(r));
   }
   return j.dump(2) + "\n";

@@ -21,7 +21,7 @@ endfunction()
 suspsim_cli_test(help 0 "Subcommands:" "\n  run " "\n  list " "\n  paper " "Exit codes"
                  -- ${SUSPSIM_CLI} --help)
 suspsim_cli_test(run_help 0 "--controller" "--fault" "on, off, scenario|on,off,scenario"
-                 "--out" "--duration" "--gain"
+                 "--out" "--format" "--duration" "--gain"
                  -- ${SUSPSIM_CLI} run --help)
 suspsim_cli_test(list_controllers 0 "(^|\n)passive " "(^|\n)backstepping " "(^|\n)back-ppf "
                  "(^|\n)afppf-printed " "(^|\n)afppf "
@@ -59,6 +59,12 @@ suspsim_cli_test(bad_fault 1 "--fault" "maybe" -- ${SUSPSIM_CLI} run --fault may
 suspsim_cli_test(negative_duration 1 "--duration" -- ${SUSPSIM_CLI} run --duration -1)
 suspsim_cli_test(zero_duration 1 "--duration" -- ${SUSPSIM_CLI} run --duration 0)
 suspsim_cli_test(bad_integrator 1 "--integrator" -- ${SUSPSIM_CLI} run --integrator euler)
+suspsim_cli_test(bad_format 1 "--format" "xml" "csv.*hdf5"
+                 -- ${SUSPSIM_CLI} run --format xml --out ${CLI_WORK_DIR}/bad_format)
+suspsim_cli_test(format_needs_out 1 "--format.*--out"
+                 -- ${SUSPSIM_CLI} run --format hdf5 --duration 0.1)
+suspsim_cli_test(paper_bad_format 1 "--format" "csv.*hdf5"
+                 -- ${SUSPSIM_CLI} paper --format parquet --out ${CLI_WORK_DIR}/bad_format)
 suspsim_cli_test(no_subcommand 1 "subcommand" -- ${SUSPSIM_CLI})
 suspsim_cli_test(unknown_subcommand 1 "subcommand" -- ${SUSPSIM_CLI} frobnicate)
 suspsim_cli_test(unknown_option 1 "--nosuch" -- ${SUSPSIM_CLI} run --nosuch)
@@ -114,6 +120,61 @@ add_test(NAME cli.out_file_unwritable
     echo ok
   ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${CLI_WORK_DIR})
 set_tests_properties(cli.out_file_unwritable PROPERTIES TIMEOUT 60 LABELS cli)
+
+# run --format hdf5 writes trajectory.h5 (an HDF5 file: its signature) instead of trajectory.csv,
+# and no temporary; its contents are read back by tests/python/test_hdf5.py and the unit tests.
+add_test(NAME cli.out_dir_hdf5
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -eu
+    cli="$1"; dir="$2/out_dir_hdf5"
+    rm -rf "$dir"
+    "$cli" run --controller back-ppf --fault on --duration 0.5 --out "$dir" --format hdf5 --quiet
+    test -s "$dir/trajectory.h5" || { echo "no trajectory.h5"; exit 1; }
+    [ "$(head -c 4 "$dir/trajectory.h5" | tail -c 3)" = "HDF" ] || { echo "not HDF5"; exit 1; }
+    test -e "$dir/trajectory.csv" && { echo "trajectory.csv written too"; exit 1; }
+    test -s "$dir/summary.json" || { echo "no summary.json"; exit 1; }
+    if ls -A "$dir" | grep -q '\.tmp'; then echo "temporary file left: $(ls -A "$dir")"; exit 1; fi
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${CLI_WORK_DIR})
+set_tests_properties(cli.out_dir_hdf5 PROPERTIES TIMEOUT 60 LABELS cli)
+
+# trajectory.h5 cannot be put in place (a folder holds its name): exit 4 naming it, the folder
+# is untouched and no temporary is left; an out dir that is a file exits 4 as with the CSV.
+add_test(NAME cli.out_hdf5_unwritable
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; expect="$2"; dir="$3/hdf5_unwritable"
+    rm -rf "$dir"; mkdir -p "$dir/out/trajectory.h5/occupied"
+    "$expect" 4 "suspsim run: .*trajectory\.h5" -- "$cli" run --controller passive --fault off \
+        --duration 0.2 --quiet --format hdf5 --out "$dir/out" || exit 1
+    test -d "$dir/out/trajectory.h5/occupied" || { echo "the folder was modified"; exit 1; }
+    if ls -A "$dir/out" | grep -q '\.tmp'; then echo "temporary left: $(ls -A "$dir/out")"; exit 1; fi
+    printf 'not a directory\n' > "$dir/file"
+    "$expect" 4 "suspsim run: .*file" -- "$cli" run --controller passive --fault off \
+        --duration 0.2 --quiet --format hdf5 --out "$dir/file" || exit 1
+    [ "$(ls -A "$dir")" = "$(printf 'file\nout')" ] || { echo "files left: $(ls -A "$dir")"; exit 1; }
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${CLI_WORK_DIR})
+set_tests_properties(cli.out_hdf5_unwritable PROPERTIES TIMEOUT 60 LABELS cli)
+
+# paper --format hdf5 --no-figures: runs/STEM.h5 for every case instead of runs/STEM.csv, and
+# summary.json names them.
+add_test(NAME cli.paper_hdf5
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; dir="$2/paper_hdf5"
+    rm -rf "$dir"
+    "$cli" paper --format hdf5 --no-figures --out "$dir" -q || { echo "paper exited $?"; exit 1; }
+    n=$(ls "$dir/runs" | grep -c '\.h5$')
+    [ "$n" -eq 12 ] || { echo "$n HDF5 files in runs/, expected 6 controllers x 2"; exit 1; }
+    test -s "$dir/runs/back-ppf_fault-on.h5" || { echo "no back-ppf_fault-on.h5"; exit 1; }
+    ls "$dir/runs" | grep -q '\.csv$' && { echo "CSVs written without figures"; exit 1; }
+    grep -q '"run_hdf5": "runs/afppf_fault-off.h5"' "$dir/summary.json" || { echo "no run_hdf5"; exit 1; }
+    grep -q '"run_csv"' "$dir/summary.json" && { echo "run_csv of a file not written"; exit 1; }
+    if find "$dir" -name '*.tmp*' | grep -q .; then echo "temporary file left"; exit 1; fi
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${CLI_WORK_DIR})
+set_tests_properties(cli.paper_hdf5 PROPERTIES TIMEOUT 120 LABELS cli)
 
 # A diverging run (back-ppf behind a 30 Hz actuator lag) stops as physically invalid: exit 3,
 # the message names the quantity, its key and the time, and the partial trajectory and the

@@ -28,6 +28,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "support/temp_folder.h"
+
 namespace suspsim {
 namespace {
 
@@ -43,30 +45,8 @@ void WriteAll(const fs::path& p, const std::string& text) {
   out << text;
 }
 
-/// A fresh folder per test, removed at the end.
-class AtomicFileTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           (std::string("suspsim_atomic_") + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// The names in the folder, sorted.
-  std::string Listing() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    std::string out;
-    for (const auto& n : names) out += n + ";";
-    return out;
-  }
-
-  fs::path dir_;
-};
+/// A fresh folder per test (dir_), removed at the end.
+class AtomicFileTest : public testing::TempFolderTest {};
 
 TEST_F(AtomicFileTest, PathKeepsTheOldContentUntilCommit) {
   const fs::path path = dir_ / "summary.json";

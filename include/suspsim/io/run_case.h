@@ -3,7 +3,7 @@
 /// One library call per case, for every front end (the CLI's `run`, the paper reproduction,
 /// the sweep engine, Python): validate the scenario, build its controller and plant, simulate
 /// with every consumer streaming (the window metrics, the envelope exits, the trajectory CSV
-/// if asked for, the stored trajectory if asked for), and report.
+/// and HDF5 files if asked for, the stored trajectory if asked for), and report.
 
 #include <filesystem>
 
@@ -18,6 +18,9 @@ struct CaseOptions {
   /// When not empty, the trajectory CSV streamed to this file (written to a temporary, renamed
   /// into place after the run, also when the run stopped early; removed on an exception).
   std::filesystem::path trajectory_csv;
+  /// When not empty, the trajectory as HDF5 streamed to this file, likewise (hdf5_trajectory.h;
+  /// its root group names the scenario, the controller and the fault case).
+  std::filesystem::path trajectory_hdf5;
   bool keep_trajectory{false};      ///< keep every sample in memory (figures, Python)
   bool embed_scenario_toml{false};  ///< the resolved scenario in the report (summary.json)
 };
@@ -30,7 +33,7 @@ struct CaseRun {
 
 /// Runs one case. Throws std::invalid_argument / ScenarioError for a scenario that does not
 /// validate or whose parts cannot be built (a gain a controller rejects, a road file that does
-/// not load), and OutputError (csv_writer.h) when the trajectory file cannot be written.
+/// not load), and OutputError (csv_writer.h) when a trajectory file cannot be written.
 CaseRun RunCase(const Scenario& scenario, const CaseOptions& options = {});
 
 }  // namespace suspsim

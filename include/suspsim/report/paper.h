@@ -36,27 +36,42 @@ struct Reduction {
 };
 Reduction AccelerationReduction(const WindowMetrics& value, const WindowMetrics& reference);
 
+/// The per-run trajectory files `suspsim paper` writes, which summary.json names (run_csv,
+/// run_hdf5).
+struct PaperRunFiles {
+  bool csv{true};    ///< runs/STEM.csv
+  bool hdf5{false};  ///< runs/STEM.h5 (hdf5_trajectory.h)
+};
+
 /// Tables of every metric for every controller x fault case x window, with the reductions
 /// against back-ppf and passive and the envelope exits.
 std::string PaperSummaryCsv(const std::vector<PaperCase>& cases);
 std::string PaperSummaryMarkdown(const std::vector<PaperCase>& cases, const Scenario& scenario);
-std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario& scenario);
+std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario& scenario,
+                             PaperRunFiles files = {});
 
 /// File stem of a case, e.g. "back-ppf_fault-on".
 std::string PaperCaseStem(const PaperCase& c);
 
+/// The format of the per-run trajectory files.
+enum class TrajectoryFormat { kCsv, kHdf5 };
+
 struct PaperOutputOptions {
   bool figures{true};  ///< draw figures 3-11 (figures.h) after the data files
+  /// kHdf5: runs/STEM.h5 for every case, and runs/STEM.csv only with `figures` (the figures'
+  /// gnuplot scripts read the CSVs).
+  TrajectoryFormat trajectories{TrajectoryFormat::kCsv};
   /// Called once the data files are written, before the figures are drawn (only when `figures`
   /// is set); returning false skips the figures (e.g. when gnuplot is missing).
   std::function<bool()> before_figures;
 };
 
 /// Writes the files of `suspsim paper` into `out` (created as needed), each atomically
-/// (WriteFileAtomically): runs/STEM.csv for every case, scenario.toml, summary.csv, summary.md,
+/// (WriteFileAtomically): runs/STEM.csv (or .h5, options.trajectories) for every case,
+/// scenario.toml, summary.csv, summary.md,
 /// summary.json and, with options.figures, figures/ (WritePaperFigures; the fault window shaded
 /// is the scenario's first heave fault, if any). Returns the images written (none without
-/// figures). Throws what WriteFileAtomically and WritePaperFigures throw.
+/// figures). Throws what WriteFileAtomically, WriteTrajectoryHdf5 and WritePaperFigures throw.
 std::vector<std::filesystem::path> WritePaperOutputs(const std::filesystem::path& out,
                                                      const std::vector<PaperCase>& cases,
                                                      const Scenario& scenario,
