@@ -63,6 +63,7 @@ struct SweepOptions {
   long draws{0};   // 0: the study's
   int threads{0};  // 0: all cores
   bool resume{false};
+  bool keep_trajectories{false};  // every run's trajectories in OUT/trajectories.h5
   bool no_figures{false};
   bool quiet{false};
   long stop_after{0};  // hidden, for tests: stop after this many runs (0: never)

@@ -21,6 +21,7 @@
 #include "suspsim/sweep/runs_csv.h"
 #include "suspsim/sweep/study.h"
 #include "suspsim/sweep/sweep_output.h"
+#include "suspsim/sweep/sweep_trajectories.h"
 
 namespace suspsim::cli {
 
@@ -34,6 +35,9 @@ void AddSweepOptions(CLI::App& cmd, SweepOptions& o) {
       ->check(CLI::PositiveNumber);
   cmd.add_flag("--resume", o.resume,
                "Continue the study in --out: do only the runs missing from its runs.csv");
+  cmd.add_flag("--keep-trajectories", o.keep_trajectories,
+               "Write every case of every run to OUT/trajectories.h5 (HDF5, a group per run "
+               "and case; not with --resume or several MPI ranks)");
   cmd.add_flag("--no-figures", o.no_figures, "Skip the gnuplot figures");
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
   // For tests of --resume: stop (exit 3) after this many runs, as if killed.
@@ -44,10 +48,32 @@ namespace {
 
 using sweep::RunResult;
 
-void PrintOutcome(const sweep::SweepOutput& output, bool figures) {
-  fmt::print("suspsim sweep: wrote {0}/runs.csv, {0}/summary.md, {0}/summary.json{1}\n",
+void PrintOutcome(const sweep::SweepOutput& output, bool figures, bool trajectories) {
+  fmt::print("suspsim sweep: wrote {0}/runs.csv, {0}/summary.md, {0}/summary.json{1}{2}\n",
              output.dir().string(),
+             trajectories ? fmt::format(", {}/trajectories.h5", output.dir().string()) : "",
              figures ? fmt::format(", {}/figures/", output.dir().string()) : "");
+}
+
+// Kept trajectories cover every run only when this process does all of them at once: a resumed
+// study has no trajectories of the runs done before, and other ranks would have to send theirs.
+int CheckKeepTrajectories(const SweepOptions& o, const MpiSession& mpi) {
+  if (!o.keep_trajectories) return kExitOk;
+  std::string why;
+  if (o.resume) {
+    why = "--keep-trajectories with --resume: the runs done before have no trajectories to keep";
+  } else if (mpi.size() > 1) {
+    why = fmt::format("--keep-trajectories with {} MPI ranks: only one process writes them",
+                      mpi.size());
+  }
+  if (why.empty()) return kExitOk;
+  if (mpi.root()) {
+    fmt::print(stderr,
+               "suspsim sweep: {}; allowed: a whole study in one process (--threads N) into a "
+               "new --out\n",
+               why);
+  }
+  return kExitBadInput;
 }
 
 // Reads the study file and applies --draws.
@@ -117,22 +143,31 @@ struct LocalOutcome {
   bool stopped{false};  // by --stop-after
 };
 
-// One process: the engine's callback appends directly (the engine serialises the calls).
+// One process: the engine's callback appends directly (the engine serialises the calls, so
+// the HDF5 file of `trajectories`, when kept, is written by one thread at a time).
 LocalOutcome RunInThisProcess(const SweepOptions& o, const sweep::Study& study,
                               const std::vector<long>& runs, sweep::SweepOutput& output,
+                              sweep::SweepTrajectories* trajectories,
                               sweep::ProgressMeter& progress) {
   LocalOutcome outcome;
+  const sweep::Trajectories keep =
+      trajectories != nullptr ? sweep::Trajectories::kKeep : sweep::Trajectories::kDrop;
   try {
-    sweep::RunSweep(study, runs, o.threads, [&](RunResult&& r) {
-      output.Append(sweep::RunsCsvRows(study, r));
-      progress.Advance();
-      ++outcome.appended;
-      if (o.stop_after > 0 && outcome.appended >= o.stop_after) {
-        outcome.stopped = true;
-        return false;
-      }
-      return true;
-    });
+    sweep::RunSweep(
+        study, runs, o.threads,
+        [&](RunResult&& r) {
+          output.Append(sweep::RunsCsvRows(study, r));
+          if (trajectories != nullptr) trajectories->Append(r);
+          progress.Advance();
+          ++outcome.appended;
+          if (o.stop_after > 0 && outcome.appended >= o.stop_after) {
+            outcome.stopped = true;
+            return false;
+          }
+          return true;
+        },
+        keep);
+    if (trajectories != nullptr && !outcome.stopped) trajectories->Commit();
   } catch (const std::exception& e) {
     fmt::print(stderr, "\nsuspsim sweep: {}\n", e.what());
     outcome.status = kExitCannotWrite;
@@ -150,7 +185,7 @@ int WriteSummaries(const SweepOptions& o, sweep::SweepOutput& output) {
     fmt::print(stderr, "suspsim sweep: {}\n", e.what());
     return kExitCannotWrite;
   }
-  if (!o.quiet) PrintOutcome(output, !o.no_figures);
+  if (!o.quiet) PrintOutcome(output, !o.no_figures, o.keep_trajectories);
   return kExitOk;
 }
 
@@ -166,6 +201,7 @@ int Sweep(const SweepOptions& o) {
     return kExitUsage;
   }
   const bool root = mpi.root();
+  if (const int status = CheckKeepTrajectories(o, mpi); status != kExitOk) return status;
 
   sweep::Study study;
   if (const int status = LoadStudy(o, root, &study); status != kExitOk) return status;
@@ -173,6 +209,15 @@ int Sweep(const SweepOptions& o) {
   std::vector<long> missing;
   if (const int status = OpenOutput(o, mpi, study, &output, &missing); status != kExitOk) {
     return status;
+  }
+  std::unique_ptr<sweep::SweepTrajectories> trajectories;  // one process only
+  if (o.keep_trajectories) {
+    try {
+      trajectories = std::make_unique<sweep::SweepTrajectories>(output->dir(), study);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "suspsim sweep: {}\n", e.what());
+      return kExitCannotWrite;
+    }
   }
   const std::vector<long> mine = RunsOfThisRank(missing, mpi);
   std::unique_ptr<sweep::ProgressMeter> progress;  // rank 0 only
@@ -185,7 +230,7 @@ int Sweep(const SweepOptions& o) {
 
   LocalOutcome outcome;
   if (mpi.size() == 1) {
-    outcome = RunInThisProcess(o, study, mine, *output, *progress);
+    outcome = RunInThisProcess(o, study, mine, *output, trajectories.get(), *progress);
     if (outcome.status != kExitOk) return outcome.status;
   } else {
     RunSweepOnRanks(mpi, study, mine, o.threads, output.get(), progress.get());

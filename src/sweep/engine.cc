@@ -19,7 +19,7 @@
 
 namespace suspsim::sweep {
 
-RunResult ExecuteRun(const Study& study, long run) {
+RunResult ExecuteRun(const Study& study, long run, Trajectories trajectories) {
   RunResult result;
   result.point = DrawRun(study, run);
   Scenario scenario;
@@ -40,8 +40,14 @@ RunResult ExecuteRun(const Study& study, long run) {
     }
     try {
       const Scenario s = CaseScenario(scenario, c);
-      // metrics only, streamed: the trajectory is not stored
-      suspsim::CaseRun simulated = RunCase(s);
+      // metrics streamed; the trajectory is stored only when it is to be kept
+      CaseOptions options;
+      options.keep_trajectory = trajectories == Trajectories::kKeep;
+      suspsim::CaseRun simulated = RunCase(s, options);
+      if (options.keep_trajectory) {
+        r.trajectory = std::move(simulated.trajectory);
+        r.columns.emplace(s.heave_envelope, s.pitch_envelope, ExtraColumnsOf(s));
+      }
       const SimulationStatus& status = simulated.status;
       r.report = std::move(simulated.report);
       r.report.provenance.clear();
@@ -62,6 +68,8 @@ RunResult ExecuteRun(const Study& study, long run) {
       r.status = kStatusInvalid;
       r.cause = e.what();
       r.has_report = false;
+      r.trajectory = Trajectory{};
+      r.columns.reset();
     }
     result.cases.push_back(std::move(r));
   }
@@ -79,7 +87,8 @@ int EffectiveThreads(int threads) {
   return threads > 0 ? threads : tbb::info::default_concurrency();
 }
 
-long RunSweep(const Study& study, std::span<const long> runs, int threads, const RunDone& done) {
+long RunSweep(const Study& study, std::span<const long> runs, int threads, const RunDone& done,
+              Trajectories trajectories) {
   const int n_threads = EffectiveThreads(threads);
   tbb::task_arena arena(n_threads);
   std::atomic<std::size_t> next{0};
@@ -91,7 +100,7 @@ long RunSweep(const Study& study, std::span<const long> runs, int threads, const
       while (!stop.load(std::memory_order_relaxed)) {
         const std::size_t i = next.fetch_add(1);
         if (i >= runs.size()) return;
-        RunResult result = ExecuteRun(study, runs[i]);
+        RunResult result = ExecuteRun(study, runs[i], trajectories);
         const std::lock_guard lock(report_mutex);
         if (stop.load()) return;
         ++reported;

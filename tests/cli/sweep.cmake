@@ -6,12 +6,15 @@
 #  - a study stopped midway (--stop-after, then a torn line appended, as a kill leaves it) or
 #    killed by SIGKILL, then resumed, ends with the same runs.csv as an uninterrupted one;
 #  - every broken study of tests/studies_bad exits 2 with exactly its "# expect:" message and
-#    runs nothing; an existing runs.csv without --resume is refused.
+#    runs nothing; an existing runs.csv without --resume is refused;
+#  - --keep-trajectories writes trajectories.h5 (read back by tests/python/test_hdf5.py), none
+#    when the study stops early, and is refused with --resume and several MPI ranks.
 
 set(SUSPSIM_QUICK_STUDY ${PROJECT_SOURCE_DIR}/studies/quick.toml)
 set(SUSPSIM_BAD_STUDY_DIR ${PROJECT_SOURCE_DIR}/tests/studies_bad)
 
-suspsim_cli_test(sweep_help 0 "--out" "--draws" "--threads" "--resume" "!--stop-after"
+suspsim_cli_test(sweep_help 0 "--out" "--draws" "--threads" "--resume" "--keep-trajectories"
+                 "!--stop-after"
                  -- ${SUSPSIM_CLI} sweep --help)
 
 # The uninterrupted reference run, with figures (when gnuplot is there) and every file.
@@ -68,6 +71,13 @@ if(SUSPSIM_MPIRUN AND MPI_CXX_FOUND)
         cmp "$dir/runs.csv" "$work/sweep_ref/runs.csv" || { echo "-np $np differs"; exit 1; }
       done
       grep -q "1 thread x 2 processes" "$work/sweep_mpi2.log" || { cat "$work/sweep_mpi2.log"; echo "not 2 ranks"; exit 1; }
+      # the trajectories of other ranks' runs are not gathered: refused before anything runs
+      dir="$work/sweep_mpi_keep"; rm -rf "$dir"
+      "${mpi[@]}" -np 2 "$cli" sweep "$study" --out "$dir" --threads 1 --keep-trajectories \
+        > "$dir.log" 2>&1
+      code=$?; [ $code -eq 2 ] || { cat "$dir.log"; echo "-np 2 --keep-trajectories exited $code"; exit 1; }
+      grep -q "keep-trajectories with 2 MPI ranks" "$dir.log" || { cat "$dir.log"; exit 1; }
+      test -e "$dir" && { echo "created $dir"; exit 1; }
       echo ok
     ]=] _ ${SUSPSIM_CLI} ${SUSPSIM_QUICK_STUDY} ${CLI_WORK_DIR} ${SUSPSIM_MPIRUN})
   set_tests_properties(cli.sweep.mpi_1_equals_2 PROPERTIES TIMEOUT 120 LABELS "cli;sweep" FIXTURES_REQUIRED sweep_ref)
@@ -144,6 +154,34 @@ add_test(NAME cli.sweep.existing_out_needs_resume
        ${CLI_WORK_DIR})
 set_tests_properties(cli.sweep.existing_out_needs_resume PROPERTIES
                      TIMEOUT 60 LABELS "cli;sweep")
+
+# --keep-trajectories: trajectories.h5 beside runs.csv; a study stopped early (--stop-after)
+# leaves neither it nor its temporary; with --resume it is refused (exit 2) before anything runs.
+add_test(NAME cli.sweep.keep_trajectories
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; expect="$2"; study="$3"; work="$4"
+    dir="$work/sweep_keep"; rm -rf "$dir"
+    "$cli" sweep "$study" --out "$dir" --threads 2 --no-figures --keep-trajectories > "$dir.log" \
+      2>&1 || { cat "$dir.log"; echo "sweep exited $?"; exit 1; }
+    test -s "$dir/trajectories.h5" || { echo "no trajectories.h5"; exit 1; }
+    grep -q "trajectories.h5" "$dir.log" || { cat "$dir.log"; echo "not reported"; exit 1; }
+    cmp "$dir/runs.csv" "$work/sweep_ref/runs.csv" || { echo "runs.csv differs"; exit 1; }
+    if find "$dir" -name '*.tmp*' | grep -q .; then echo "temporary file left"; exit 1; fi
+    stopped="$work/sweep_keep_stopped"; rm -rf "$stopped"
+    "$cli" sweep "$study" --out "$stopped" --threads 2 --no-figures -q --keep-trajectories \
+      --stop-after 2
+    code=$?; [ $code -eq 3 ] || { echo "--stop-after exited $code, expected 3"; exit 1; }
+    ls -A "$stopped" | grep -q trajectories && { echo "stopped: $(ls -A "$stopped")"; exit 1; }
+    "$expect" 2 "--keep-trajectories with --resume" "allowed: " -- \
+      "$cli" sweep "$study" --out "$stopped" --resume --keep-trajectories -q || exit 1
+    rows=$(($(wc -l < "$stopped/runs.csv") - 1))
+    [ "$rows" -eq 12 ] || { echo "the refused resume changed runs.csv: $rows rows"; exit 1; }
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh ${SUSPSIM_QUICK_STUDY}
+       ${CLI_WORK_DIR})
+set_tests_properties(cli.sweep.keep_trajectories PROPERTIES TIMEOUT 120 LABELS "cli;sweep"
+                     FIXTURES_REQUIRED sweep_ref)
 
 file(GLOB SUSPSIM_BAD_STUDIES CONFIGURE_DEPENDS ${SUSPSIM_BAD_STUDY_DIR}/*.toml)
 if(NOT SUSPSIM_BAD_STUDIES)

@@ -5,8 +5,12 @@
   significant digits: each HDF5 value printed with "%.10g" is the CSV's text, and the text read
   back (float(), strtod) is within 5e-10 relative of the stored double. Every dataset carries a
   `units` string attribute and the file names its scenario, controller, fault case and writer.
+- `suspsim sweep --keep-trajectories` writes a group per run and case (runs x cases of them, as
+  runs.csv has rows), and a case's datasets are exactly those of a separate `suspsim run` of that
+  case with the run's values set.
 """
 import csv
+import math
 import tomllib
 
 import h5py
@@ -106,3 +110,59 @@ def test_the_pandas_recipes_get_every_column_aligned(run_pair):
     assert list(columns) == header
     assert {len(v) for v in columns.values()} == {5001}
     assert np.all(np.diff(columns["t_s"]) > 0)
+
+
+@pytest.fixture(scope="module")
+def kept_sweep(cli, source_dir, tmp_path_factory):
+    out = tmp_path_factory.mktemp("hdf5_sweep") / "out"
+    code, _, err = run_cli(cli, "sweep", source_dir / "studies" / "quick.toml", "--out", out,
+                           "--threads", "2", "--no-figures", "--keep-trajectories", "-q")
+    assert code == 0, err
+    return out
+
+
+def test_sweep_has_a_group_per_run_and_case(kept_sweep, source_dir):
+    study = tomllib.loads((source_dir / "studies" / "quick.toml").read_text())
+    cases = [f"{c}_fault-{fault}" for c in study["controllers"] for fault in study["faults"]]
+    with open(kept_sweep / "runs.csv", newline="") as f:
+        runs_rows = list(csv.DictReader(f))
+    with h5py.File(kept_sweep / "trajectories.h5", "r") as f:
+        assert f.attrs["study"] == "quick"
+        runs = list(f)
+        assert runs == [f"run_{i:06d}" for i in range(8)]
+        groups = [(r, c) for r in runs for c in f[r]]
+        assert len(groups) == len(runs) * len(cases) == len(runs_rows) == 48
+        for r in runs:
+            assert list(f[r]) == cases
+        for row in runs_rows:
+            g = f[f"run_{int(row['run']):06d}/{row['controller']}_fault-{row['fault']}"]
+            assert g.attrs["status"] == row["status"]
+            assert g.attrs["controller"] == row["controller"]
+            assert int(f[f"run_{int(row['run']):06d}"].attrs["draw"]) == int(row["draw"])
+            assert len(g["t_s"]) == 2001
+
+
+def test_a_sweep_case_equals_a_separate_run(cli, kept_sweep, source_dir, tmp_path):
+    study = tomllib.loads((source_dir / "studies" / "quick.toml").read_text())
+    run_group, case = "run_000005", "back-ppf_fault-on"
+    with h5py.File(kept_sweep / "trajectories.h5", "r") as f:
+        run_attrs = dict(f[run_group].attrs)
+        kept = {k: v[:] for k, v in f[run_group][case].items()}  # a group: in column order
+    sets = [f"{k}={v!r}" if isinstance(v, float) else f"{k}={v}"
+            for k, v in study["set"].items()]
+    for key, value in run_attrs.items():
+        if key in ("run", "draw"):
+            continue
+        sets.append(f"{key}={float(value)!r}")
+    assert len(sets) == len(study["set"]) + 4  # amplitude, mass, and two effectiveness keys
+    args = ["run", study["scenario"], "--controller", "back-ppf", "--fault", "on",
+            "--format", "hdf5", "--out", tmp_path / "alone", "--quiet"]
+    for s in sets:
+        args += ["--set", s]
+    code, _, err = run_cli(cli, *args)
+    assert code == 0, err
+    with h5py.File(tmp_path / "alone" / "trajectory.h5", "r") as f:
+        assert list(f["/"]) == list(kept)
+        for name in f:
+            assert np.array_equal(f[name][:], kept[name]), name
+    assert len(kept["t_s"]) == 2001 and math.isclose(kept["t_s"][-1], 2.0)

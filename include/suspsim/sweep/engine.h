@@ -6,6 +6,7 @@
 /// exception and never dropped.
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,10 @@ namespace suspsim::sweep {
 /// "invalid" in runs.csv: the run's values were rejected (the scenario could not be built).
 inline constexpr std::string_view kStatusInvalid = "invalid";
 
+/// Whether the cases of a run keep their trajectories in memory (`suspsim sweep
+/// --keep-trajectories`: until the run's results are handed over) or only stream metrics.
+enum class Trajectories { kDrop, kKeep };
+
 /// One case of one run.
 struct CaseResult {
   StudyCase study_case;
@@ -30,6 +35,10 @@ struct CaseResult {
   /// Time outside the envelope per channel (episodes at output-sample resolution, s) and the
   /// worst |e| / bound of all episodes (0 when none).
   double envelope_exit_heave_s{0.0}, envelope_exit_pitch_s{0.0}, envelope_worst_ratio{0.0};
+  /// With Trajectories::kKeep: the samples (partial for a failed run, none for an invalid one)
+  /// and the columns they are written with (the case's envelopes and optional groups).
+  Trajectory trajectory;
+  std::optional<HalfCarColumns> columns;
 };
 
 struct RunResult {
@@ -39,7 +48,7 @@ struct RunResult {
 
 /// Simulates every case of run `run`. Never throws for a rejected value or a numerical
 /// failure (they are recorded in the cases); throws std::out_of_range for a bad index.
-RunResult ExecuteRun(const Study& study, long run);
+RunResult ExecuteRun(const Study& study, long run, Trajectories trajectories = Trajectories::kDrop);
 
 /// The full simulation of one case of one run (for the worst run's time history). Throws
 /// what BuildRunScenario throws.
@@ -53,7 +62,8 @@ using RunDone = std::function<bool(RunResult&&)>;
 
 /// Does `runs` with at most `threads` threads (0: all cores, tbb::info::default_concurrency).
 /// Returns the number of runs reported to `done`.
-long RunSweep(const Study& study, std::span<const long> runs, int threads, const RunDone& done);
+long RunSweep(const Study& study, std::span<const long> runs, int threads, const RunDone& done,
+              Trajectories trajectories = Trajectories::kDrop);
 
 /// The threads RunSweep uses for `threads` (0: all cores).
 int EffectiveThreads(int threads);
