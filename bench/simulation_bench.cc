@@ -1,11 +1,22 @@
 // Speed goals of the simulator and the controllers, measured with Google Benchmark:
 //   one plant right-hand side <= 50 ns; one control step <= 100 ns per controller;
 //   a 15 s passive paper run <= 5 ms (Dormand-Prince rtol 1e-9, 1 ms max step), <= 15 ms
-//   (RK4 at 1e-4 s); a 15 s back-ppf run <= 10 ms (Dormand-Prince).
+//   (RK4 at 1e-4 s); a 15 s back-ppf run <= 10 ms (Dormand-Prince); the trajectory file of a
+//   15 s run <= 40 ms as CSV, <= 10 ms as HDF5.
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/io/hdf5_trajectory.h"
+#include "suspsim/io/output.h"
 #include "suspsim/simulation/metrics.h"
 #include "suspsim/simulation/scenario.h"
 #include "suspsim/simulation/simulator.h"
@@ -112,5 +123,47 @@ void BM_WindowMetrics(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WindowMetrics)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// The trajectory file of `suspsim run --out` for the 15 s paper run of back-ppf with the fault
+/// (15 001 rows, 48 columns), fed from a recorded trajectory so that only the writing is timed:
+/// trajectory.csv (state.range(0) = 0) or trajectory.h5 (1), each through its streaming writer
+/// into a new file (in a folder of $TMPDIR, default /tmp) renamed into place.
+void BM_TrajectoryFile(benchmark::State& state) {
+  Scenario s = BuiltinScenario("paper");
+  s.controller.kind = ControllerKind::kBacksteppingPpf;
+  const SimulationResult r = Simulate(s);
+  const std::vector<std::string_view> signals(r.trajectory.signal_names.begin(),
+                                              r.trajectory.signal_names.end());
+  const StreamInfo info{signals, static_cast<long long>(r.trajectory.samples.size()),
+                        s.simulation.log_period_s};
+  const bool hdf5 = state.range(0) != 0;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("suspsim_bench_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path path = dir / (hdf5 ? "trajectory.h5" : "trajectory.csv");
+  const auto write = [&](auto&& writer) {
+    writer.Begin(info);
+    for (const Sample& sample : r.trajectory.samples) writer.Consume(sample);
+    writer.Commit();
+  };
+  for (auto _ : state) {
+    // a new file each time, as into a new --out folder: not timed, the removal of the last one
+    // (a rename onto an existing file would also make ext4 start writing the new one back)
+    state.PauseTiming();
+    std::filesystem::remove(path);
+    state.ResumeTiming();
+    if (hdf5) {
+      write(Hdf5TrajectoryWriter(path, HalfCarColumns(s.heave_envelope, s.pitch_envelope),
+                                 CaseAttributes(s)));
+    } else {
+      write(TrajectoryCsvWriter(path, s.heave_envelope, s.pitch_envelope));
+    }
+  }
+  state.SetLabel(fmt::format("{}, {} rows, {:.1f} MB", hdf5 ? "HDF5" : "CSV",
+                             r.trajectory.samples.size(),
+                             1e-6 * static_cast<double>(std::filesystem::file_size(path))));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_TrajectoryFile)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
