@@ -45,13 +45,20 @@ suspsim_layer(suspsim_core
 
 suspsim_layer(suspsim_io
   SOURCES
-    io/builtin_scenarios.cc io/column_units.cc io/hdf5_trajectory.cc io/output.cc io/run_case.cc
+    io/builtin_scenarios.cc io/column_units.cc io/hdf5_api.cc io/hdf5_trajectory.cc io/output.cc
+    io/run_case.cc
     io/scenario_edit.cc io/scenario_io.cc io/scenario_overrides.cc
     c_api/controller_c_scenario.cc c_api/plant_c.cc
   PUBLIC suspsim_core
-  PRIVATE fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json hdf5::hdf5)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # the version the HDF5 files name as their writer
 target_compile_definitions(suspsim_io PRIVATE SUSPSIM_VERSION="${PROJECT_VERSION}")
+# libhdf5 is loaded on first use (io/hdf5_api.h), not linked: only its headers at build time,
+# and the path of the shared library itself (not the -dev symlink) to open at run time.
+file(REAL_PATH "${HDF5_C_LIBRARY_hdf5}" SUSPSIM_HDF5_SHARED_LIBRARY)
+target_include_directories(suspsim_io SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(suspsim_io PRIVATE ${HDF5_DEFINITIONS}
+                           SUSPSIM_HDF5_LIBRARY="${SUSPSIM_HDF5_SHARED_LIBRARY}")
 
 suspsim_layer(suspsim_report
   SOURCES report/figures.cc report/paper.cc report/paper_outputs.cc

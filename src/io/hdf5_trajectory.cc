@@ -11,9 +11,9 @@
 #include <utility>
 
 #include <fmt/format.h>
-#include <hdf5.h>
 #include <unistd.h>
 
+#include "hdf5_api.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/column_units.h"
 #include "suspsim/simulation/csv_writer.h"
@@ -38,7 +38,7 @@ std::mutex& Hdf5Mutex() {
 /// OutputError with a message of its own.
 void SilenceErrorStack() {
   static std::once_flag once;
-  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+  std::call_once(once, [] { Hdf5().H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
 }
 
 /// An HDF5 identifier, closed by the function that matches its kind.
@@ -69,12 +69,13 @@ class Id {
 
 /// Objects created with `properties` carry no time stamps, so that the same trajectory gives
 /// the same bytes whenever it is written.
-bool SetNoTimes(hid_t properties) { return H5Pset_obj_track_times(properties, false) >= 0; }
+bool SetNoTimes(hid_t properties) { return Hdf5().H5Pset_obj_track_times(properties, false) >= 0; }
 
 /// Members of a group created with `properties` are listed in creation order (h5py iterates
 /// such a group in that order too), so the datasets keep the CSV's column order.
 bool SetCreationOrder(hid_t properties) {
-  return H5Pset_link_creation_order(properties, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) >= 0;
+  return Hdf5().H5Pset_link_creation_order(properties,
+                                           H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) >= 0;
 }
 
 /// The smallest chunk that holds `rows` rows, at most kHdf5ChunkRows (a short run does not
@@ -96,15 +97,15 @@ class Hdf5File {
     SilenceErrorStack();
     tmp_ = path_;
     tmp_ += fmt::format(".tmp{}", static_cast<long>(::getpid()));
-    const Id create(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    const Id create(Hdf5().H5Pcreate(H5P_FILE_CREATE), Hdf5().H5Pclose);
     // closing the file closes whatever is still open in it, so an abandoned file is released
-    const Id access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    const Id access(Hdf5().H5Pcreate(H5P_FILE_ACCESS), Hdf5().H5Pclose);
     if (!create.valid() || !access.valid() || !SetNoTimes(create.get()) ||
         (ordered_root && !SetCreationOrder(create.get())) ||
-        H5Pset_fclose_degree(access.get(), H5F_CLOSE_STRONG) < 0) {
+        Hdf5().H5Pset_fclose_degree(access.get(), H5F_CLOSE_STRONG) < 0) {
       Fail("cannot set up the HDF5 library");
     }
-    file_ = H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, create.get(), access.get());
+    file_ = Hdf5().H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, create.get(), access.get());
     if (file_ < 0) {
       RemoveTemporary();
       Fail("cannot open for writing");
@@ -112,7 +113,7 @@ class Hdf5File {
   }
   ~Hdf5File() {
     if (file_ < 0) return;
-    H5Fclose(file_);
+    Hdf5().H5Fclose(file_);
     RemoveTemporary();
   }
   Hdf5File(const Hdf5File&) = delete;
@@ -127,8 +128,8 @@ class Hdf5File {
 
   void Commit() {
     if (file_ < 0) throw std::logic_error("HDF5 file: committed twice");
-    const bool flushed = H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
-    const bool closed = H5Fclose(file_) >= 0;
+    const bool flushed = Hdf5().H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
+    const bool closed = Hdf5().H5Fclose(file_) >= 0;
     file_ = H5I_INVALID_HID;
     if (!flushed || !closed) {
       RemoveTemporary();
@@ -156,31 +157,31 @@ class Hdf5File {
 namespace {
 
 void WriteAttribute(const Hdf5File& file, hid_t object, const Hdf5Attribute& attribute) {
-  const Id space(H5Screate(H5S_SCALAR), H5Sclose);
+  const Id space(Hdf5().H5Screate(H5S_SCALAR), Hdf5().H5Sclose);
   if (!space.valid()) file.Fail("cannot create a dataspace");
   const auto create = [&](hid_t stored_type) {
-    Id id(H5Acreate2(object, attribute.name.c_str(), stored_type, space.get(), H5P_DEFAULT,
-                     H5P_DEFAULT),
-          H5Aclose);
+    Id id(Hdf5().H5Acreate2(object, attribute.name.c_str(), stored_type, space.get(), H5P_DEFAULT,
+                            H5P_DEFAULT),
+          Hdf5().H5Aclose);
     if (!id.valid()) file.Fail(fmt::format("cannot create the attribute {}", attribute.name));
     return id;
   };
   herr_t written = -1;
   if (const auto* text = std::get_if<std::string>(&attribute.value)) {
-    const Id type(H5Tcopy(H5T_C_S1), H5Tclose);
-    if (!type.valid() || H5Tset_size(type.get(), H5T_VARIABLE) < 0 ||
-        H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0) {
+    const Id type(Hdf5().H5Tcopy(H5T_C_S1), Hdf5().H5Tclose);
+    if (!type.valid() || Hdf5().H5Tset_size(type.get(), H5T_VARIABLE) < 0 ||
+        Hdf5().H5Tset_cset(type.get(), H5T_CSET_UTF8) < 0) {
       file.Fail("cannot create a string type");
     }
     const Id id = create(type.get());
     const char* chars = text->c_str();
-    written = H5Awrite(id.get(), type.get(), static_cast<const void*>(&chars));
+    written = Hdf5().H5Awrite(id.get(), type.get(), static_cast<const void*>(&chars));
   } else if (const auto* integer = std::get_if<std::int64_t>(&attribute.value)) {
     const Id id = create(H5T_STD_I64LE);
-    written = H5Awrite(id.get(), H5T_NATIVE_INT64, integer);
+    written = Hdf5().H5Awrite(id.get(), H5T_NATIVE_INT64, integer);
   } else {
     const Id id = create(H5T_IEEE_F64LE);
-    written = H5Awrite(id.get(), H5T_NATIVE_DOUBLE, &std::get<double>(attribute.value));
+    written = Hdf5().H5Awrite(id.get(), H5T_NATIVE_DOUBLE, &std::get<double>(attribute.value));
   }
   if (written < 0) file.Fail(fmt::format("cannot write the attribute {}", attribute.name));
 }
@@ -213,16 +214,16 @@ class Hdf5ColumnGroup {
         buffer_(names.size() * stride_) {
     const hsize_t empty = 0;
     const hsize_t unlimited = H5S_UNLIMITED;
-    const Id space(H5Screate_simple(1, &empty, &unlimited), H5Sclose);
-    const Id create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+    const Id space(Hdf5().H5Screate_simple(1, &empty, &unlimited), Hdf5().H5Sclose);
+    const Id create(Hdf5().H5Pcreate(H5P_DATASET_CREATE), Hdf5().H5Pclose);
     // Every value of a chunk is written before it is read, so no fill values are written
     // first; and a chunk is written whole, once, so it goes to the file directly rather than
     // through the chunk cache (a copy less: about 1.5 ms of 8 for a 15 s run).
-    const Id access(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
+    const Id access(Hdf5().H5Pcreate(H5P_DATASET_ACCESS), Hdf5().H5Pclose);
     if (!space.valid() || !create.valid() || !access.valid() ||
-        H5Pset_chunk(create.get(), 1, &chunk_rows_) < 0 || !SetNoTimes(create.get()) ||
-        H5Pset_fill_time(create.get(), H5D_FILL_TIME_NEVER) < 0 ||
-        H5Pset_chunk_cache(access.get(), 0, 0, H5D_CHUNK_CACHE_W0_DEFAULT) < 0) {
+        Hdf5().H5Pset_chunk(create.get(), 1, &chunk_rows_) < 0 || !SetNoTimes(create.get()) ||
+        Hdf5().H5Pset_fill_time(create.get(), H5D_FILL_TIME_NEVER) < 0 ||
+        Hdf5().H5Pset_chunk_cache(access.get(), 0, 0, H5D_CHUNK_CACHE_W0_DEFAULT) < 0) {
       file_.Fail("cannot set up a dataset");
     }
     datasets_.reserve(names.size());
@@ -232,9 +233,9 @@ class Hdf5ColumnGroup {
         throw std::logic_error(fmt::format(
             "trajectory column {} has no unit rule (ColumnUnit, column_units.h)", name));
       }
-      datasets_.emplace_back(H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.get(),
-                                        H5P_DEFAULT, create.get(), access.get()),
-                             H5Dclose);
+      datasets_.emplace_back(Hdf5().H5Dcreate2(group, name.c_str(), H5T_IEEE_F64LE, space.get(),
+                                               H5P_DEFAULT, create.get(), access.get()),
+                             Hdf5().H5Dclose);
       if (!datasets_.back().valid()) file_.Fail(fmt::format("cannot create the dataset {}", name));
       WriteAttribute(file_, datasets_.back().get(), {"units", std::string(*unit)});
     }
@@ -255,16 +256,17 @@ class Hdf5ColumnGroup {
     const hsize_t start = written_;
     const hsize_t count = std::exchange(buffered_, 0);
     const hsize_t size = written_ + count;
-    const Id memory(H5Screate_simple(1, &count, nullptr), H5Sclose);
+    const Id memory(Hdf5().H5Screate_simple(1, &count, nullptr), Hdf5().H5Sclose);
     if (!memory.valid()) file_.Fail("cannot create a dataspace");
     for (std::size_t c = 0; c < datasets_.size(); ++c) {
       const hid_t dataset = datasets_[c].get();
-      if (H5Dset_extent(dataset, &size) < 0) file_.Fail("cannot extend a dataset");
-      const Id stored(H5Dget_space(dataset), H5Sclose);
+      if (Hdf5().H5Dset_extent(dataset, &size) < 0) file_.Fail("cannot extend a dataset");
+      const Id stored(Hdf5().H5Dget_space(dataset), Hdf5().H5Sclose);
       if (!stored.valid() ||
-          H5Sselect_hyperslab(stored.get(), H5S_SELECT_SET, &start, nullptr, &count, nullptr) < 0 ||
-          H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory.get(), stored.get(), H5P_DEFAULT,
-                   &buffer_[c * stride_]) < 0) {
+          Hdf5().H5Sselect_hyperslab(stored.get(), H5S_SELECT_SET, &start, nullptr, &count,
+                                     nullptr) < 0 ||
+          Hdf5().H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory.get(), stored.get(), H5P_DEFAULT,
+                          &buffer_[c * stride_]) < 0) {
         file_.Fail("write failed");
       }
     }
@@ -400,13 +402,14 @@ namespace {
 /// is destroyed.
 detail::Id CreateGroup(const detail::Hdf5File& file, std::string_view name) {
   const std::string path(name);
-  const detail::Id create(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  const detail::Id create(detail::Hdf5().H5Pcreate(H5P_GROUP_CREATE), detail::Hdf5().H5Pclose);
   if (!create.valid() || !detail::SetNoTimes(create.get()) ||
       !detail::SetCreationOrder(create.get())) {
     file.Fail("cannot set up a group");
   }
-  detail::Id group(H5Gcreate2(file.id(), path.c_str(), H5P_DEFAULT, create.get(), H5P_DEFAULT),
-                   H5Gclose);
+  detail::Id group(
+      detail::Hdf5().H5Gcreate2(file.id(), path.c_str(), H5P_DEFAULT, create.get(), H5P_DEFAULT),
+      detail::Hdf5().H5Gclose);
   if (!group.valid()) file.Fail(fmt::format("cannot create the group {}", path));
   return group;
 }

@@ -29,6 +29,14 @@ suspsim_cli_test(list_controllers 0 "(^|\n)passive " "(^|\n)backstepping " "(^|\
 suspsim_cli_test(list_scenarios 0 "(^|\n)paper " -- ${SUSPSIM_CLI} list scenarios)
 suspsim_cli_test(version 0 "suspsim 0\\.1\\.0" -- ${SUSPSIM_CLI} --version)
 
+# The executable links neither MPI (suspsim-mpi does) nor libhdf5 (loaded when a file is
+# written): their dozens of shared libraries would cost every process start (docs/sweeps.md,
+# docs/trajectory_files.md). ldd lists what the loader maps at start.
+add_test(NAME cli.starts_without_mpi_and_hdf5
+         COMMAND ${SUSPSIM_BASH} -c "l=$(ldd \"$1\") || exit 1; echo \"$l\" | grep -q libstdc || exit 1; ! echo \"$l\" | grep -E 'libmpi|libhdf5|libcurl'"
+                 _ ${SUSPSIM_CLI})
+set_tests_properties(cli.starts_without_mpi_and_hdf5 PROPERTIES TIMEOUT 60 LABELS cli)
+
 # ---- a run -------------------------------------------------------------------------------------
 suspsim_cli_test(run_passive 0 "reached_end" "paper / passive / fault off" "rms_zs_m"
                  -- ${SUSPSIM_CLI} run --controller passive --fault off --duration 1)
