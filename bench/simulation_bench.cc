@@ -17,6 +17,7 @@
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/hdf5_trajectory.h"
 #include "suspsim/io/output.h"
+#include "suspsim/model/road.h"
 #include "suspsim/simulation/metrics.h"
 #include "suspsim/simulation/scenario.h"
 #include "suspsim/simulation/simulator.h"
@@ -46,6 +47,17 @@ void BM_RoadSine(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RoadSine);
+
+/// The default ISO 8608 synthesis of 400 m (8001 samples, 2000 cosines) and its spline.
+void BM_Iso8608Synthesis(benchmark::State& state) {
+  const Iso8608Spec spec;
+  for (auto _ : state) {
+    SampledRoad road = MakeIso8608Road(spec);
+    benchmark::DoNotOptimize(road.height_m.data());
+  }
+  state.SetLabel("400 m, 2000 components");
+}
+BENCHMARK(BM_Iso8608Synthesis)->Unit(benchmark::kMillisecond);
 
 void BM_ControlStep(benchmark::State& state) {
   Scenario s = BuiltinScenario("paper");

@@ -6,7 +6,8 @@
 // machine whose speed drifts slows both sides alike.
 //   suspsim_stream_ratio [rounds] [--long]      (default 7 rounds)
 // Goals (README, "Speed"): whole process <= 1.3x the integration, <= 2.5x with --out; the
-// trajectory.csv in <= 40 ms; the drive <= 1.3x 240 times the 15 s drive's integration in
+// trajectory.csv in <= 40 ms, its HDF5 in <= 10 ms; the drive <= 1.3x 240 times the 15 s drive's
+// integration in
 // <= 50 MB; the study in <= 40 s on 2 threads.
 #include <fcntl.h>
 #include <spawn.h>
@@ -164,6 +165,17 @@ int main(int argc, char** argv) {
              static_cast<double>(std::filesystem::file_size(csv.trajectory_csv)) * 1e-6,
              1e3 * csv_s, csv_s <= 0.040 ? "met" : "not met");
 
+  CaseOptions hdf5;
+  hdf5.trajectory_hdf5 = out / "trajectory.h5";
+  TimeRunCase(paper, hdf5);  // loads libhdf5 outside the clock, as a long run would
+  const auto [i2b, with_hdf5] = Alternate(
+      rounds, [&] { return integration.Time(); }, [&] { return TimeRunCase(paper, hdf5); });
+  Row("RunCase in process, trajectory.h5", with_hdf5, i2b, "", true);
+  const double hdf5_s = with_hdf5 - in_process * i2b / i1;
+  fmt::print("| the trajectory.h5 itself ({:.1f} MB) | {:.1f} ms | | <= 10 ms | {} |\n",
+             static_cast<double>(std::filesystem::file_size(hdf5.trajectory_hdf5)) * 1e-6,
+             1e3 * hdf5_s, hdf5_s <= 0.010 ? "met" : "not met");
+
   const std::vector<std::string> run_args = {cli,        "run",     "paper", "--controller",
                                              "back-ppf", "--fault", "on",    "-q"};
   std::vector<std::string> out_args = run_args;
@@ -191,16 +203,19 @@ int main(int argc, char** argv) {
     Scenario drive = LoadScenarioFile(iso);
     drive.controller.kind = ControllerKind::kBacksteppingPpf;
     const Integration drive15(drive);
+    long peak_kib = 0;
     const auto [j, hour] = Alternate(
         2, [&] { return drive15.Time(); },
         [&] {
           const ProcessResult r =
               RunProcess({cli, "run", iso, "--controller", "back-ppf", "--duration", "3600", "-q"});
-          fmt::print("| 1-hour drive: peak resident memory | {:.1f} MB | | <= 50 MB | {} |\n",
-                     static_cast<double>(r.peak_kib) / 1024.0,
-                     r.peak_kib <= 50 * 1024 ? "met" : "not met");
+          peak_kib = std::max(peak_kib, r.peak_kib);
           return r.seconds;
         });
+    fmt::print(
+        "| 1-hour drive: peak resident memory (as the parent's wait4 sees it) | {:.1f} MB | "
+        "| <= 50 MB | {} |\n",
+        static_cast<double>(peak_kib) / 1024.0, peak_kib <= 50 * 1024 ? "met" : "not met");
     fmt::print("| ISO 8608 C, 72 km/h, back-ppf, 15 s: integration alone | {:.1f} ms | | | |\n",
                1e3 * j);
     Row("1-hour drive, metrics only (whole process) / (240 x the 15 s)", hour, 240.0 * j, "<= 1.3x",
