@@ -210,8 +210,9 @@ class Hdf5ColumnGroup {
                   hsize_t chunk_rows)
       : file_(file),
         chunk_rows_(chunk_rows),
-        stride_(chunk_rows + kPadRows),
-        buffer_(names.size() * stride_) {
+        num_columns_(names.size()),
+        rows_(names.size() * chunk_rows),
+        columns_(kTransposeColumns * chunk_rows) {
     const hsize_t empty = 0;
     const hsize_t unlimited = H5S_UNLIMITED;
     const Id space(Hdf5().H5Screate_simple(1, &empty, &unlimited), Hdf5().H5Sclose);
@@ -243,7 +244,7 @@ class Hdf5ColumnGroup {
 
   /// The value of `column` in the current row.
   void Set(std::size_t column, double value) noexcept {
-    buffer_[column * stride_ + buffered_] = value;
+    rows_[buffered_ * num_columns_ + column] = value;
   }
   /// Ends the current row; true when the buffer is full (Flush it before the next row).
   bool EndRow() noexcept { return ++buffered_ == chunk_rows_; }
@@ -258,16 +259,25 @@ class Hdf5ColumnGroup {
     const hsize_t size = written_ + count;
     const Id memory(Hdf5().H5Screate_simple(1, &count, nullptr), Hdf5().H5Sclose);
     if (!memory.valid()) file_.Fail("cannot create a dataspace");
-    for (std::size_t c = 0; c < datasets_.size(); ++c) {
-      const hid_t dataset = datasets_[c].get();
-      if (Hdf5().H5Dset_extent(dataset, &size) < 0) file_.Fail("cannot extend a dataset");
-      const Id stored(Hdf5().H5Dget_space(dataset), Hdf5().H5Sclose);
-      if (!stored.valid() ||
-          Hdf5().H5Sselect_hyperslab(stored.get(), H5S_SELECT_SET, &start, nullptr, &count,
-                                     nullptr) < 0 ||
-          Hdf5().H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory.get(), stored.get(), H5P_DEFAULT,
-                          &buffer_[c * stride_]) < 0) {
-        file_.Fail("write failed");
+    for (std::size_t c0 = 0; c0 < num_columns_; c0 += kTransposeColumns) {
+      // the rows' values of kTransposeColumns columns (one cache line of each row) gathered
+      // into one contiguous stretch per column
+      const std::size_t block = std::min(kTransposeColumns, num_columns_ - c0);
+      for (hsize_t r = 0; r < count; ++r) {
+        const double* row = &rows_[r * num_columns_ + c0];
+        for (std::size_t j = 0; j < block; ++j) columns_[j * chunk_rows_ + r] = row[j];
+      }
+      for (std::size_t j = 0; j < block; ++j) {
+        const hid_t dataset = datasets_[c0 + j].get();
+        if (Hdf5().H5Dset_extent(dataset, &size) < 0) file_.Fail("cannot extend a dataset");
+        const Id stored(Hdf5().H5Dget_space(dataset), Hdf5().H5Sclose);
+        if (!stored.valid() ||
+            Hdf5().H5Sselect_hyperslab(stored.get(), H5S_SELECT_SET, &start, nullptr, &count,
+                                       nullptr) < 0 ||
+            Hdf5().H5Dwrite(dataset, H5T_NATIVE_DOUBLE, memory.get(), stored.get(), H5P_DEFAULT,
+                            &columns_[j * chunk_rows_]) < 0) {
+          file_.Fail("write failed");
+        }
       }
     }
     written_ = size;
@@ -283,14 +293,15 @@ class Hdf5ColumnGroup {
 
  private:
   const Hdf5File& file_;
-  // A row writes one value into each column's stretch of the buffer. With stretches a power of
-  // two apart (4096 rows of 8 bytes) all of a row's stores would fall into the same set of the
-  // L1 cache and evict one another; one cache line of padding per column spreads them (it
-  // halves the time of writing a 15 s run).
-  static constexpr hsize_t kPadRows = 8;
+  // Rows are buffered as they come (row after row, the stores of one sample contiguous): a
+  // buffer by column took one cache line per column and sample, and between two samples the
+  // integration evicts them, so a run paid a cache miss per value. A chunk is turned into
+  // columns when it is written, kTransposeColumns columns (a cache line of each row) at a time.
+  static constexpr std::size_t kTransposeColumns = 8;
   hsize_t chunk_rows_;
-  hsize_t stride_;
-  std::vector<double> buffer_;
+  std::size_t num_columns_;
+  std::vector<double> rows_;     ///< chunk_rows x num_columns, row-major
+  std::vector<double> columns_;  ///< kTransposeColumns stretches of chunk_rows
   std::vector<Id> datasets_;
   hsize_t buffered_{0};
   hsize_t written_{0};

@@ -11,10 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -125,7 +125,21 @@ TEST_F(Hdf5TrajectoryTest, TheFileNamesItsCaseAndItsWriter) {
   EXPECT_EQ(with.TextAttribute("/", "fault"), "on");
   const std::optional<std::string> version = with.TextAttribute("/", "suspsim_version");
   ASSERT_TRUE(version.has_value());
-  EXPECT_TRUE(std::regex_match(*version, std::regex(R"(\d+\.\d+\.\d+)"))) << *version;
+  // MAJOR.MINOR.PATCH (no std::regex: g++ 12 warns inside <regex> under -O1 with sanitizers)
+  const auto is_version = [](std::string_view v) {
+    int parts = 0;
+    while (true) {
+      const std::size_t dot = v.find('.');
+      const std::string_view part = v.substr(0, dot);
+      if (part.empty() || part.find_first_not_of("0123456789") != std::string_view::npos) {
+        return false;
+      }
+      ++parts;
+      if (dot == std::string_view::npos) return parts == 3;
+      v.remove_prefix(dot + 1);
+    }
+  };
+  EXPECT_TRUE(is_version(*version)) << *version;
   const Hdf5Reader without(dir_ / "without_fault.h5");
   EXPECT_EQ(without.TextAttribute("/", "controller"), "passive");
   EXPECT_EQ(without.TextAttribute("/", "fault"), "off");
