@@ -151,30 +151,30 @@ int main(int argc, char** argv) {
   const Integration integration(paper);
 
   fmt::print("| what | time | / integration | goal | |\n|---|---:|---:|---|---|\n");
-  CaseOptions csv;
-  csv.trajectory_csv = out / "trajectory.csv";
   const auto [i1, in_process] = Alternate(
       rounds, [&] { return integration.Time(); }, [&] { return TimeRunCase(paper, {}); });
   Row("integration alone (15 s, back-ppf, fault on)", i1, i1, "", true);
   Row("RunCase in process, no output", in_process, i1, "", true);
-  const auto [i2, with_csv] = Alternate(
-      rounds, [&] { return integration.Time(); }, [&] { return TimeRunCase(paper, csv); });
-  Row("RunCase in process, trajectory.csv", with_csv, i2, "", true);
-  const double csv_s = with_csv - in_process * i2 / i1;
-  fmt::print("| the trajectory.csv itself ({:.1f} MB) | {:.1f} ms | | <= 40 ms | {} |\n",
-             static_cast<double>(std::filesystem::file_size(csv.trajectory_csv)) * 1e-6,
-             1e3 * csv_s, csv_s <= 0.040 ? "met" : "not met");
-
+  // A run writing `file`, and the file's own cost: the run less the run without output, scaled
+  // by the integration of its own pair (the machine's speed drifts).
+  const auto file_rows = [&](const std::filesystem::path& file, const CaseOptions& options,
+                             double goal_s) {
+    const auto [i, with_file] = Alternate(
+        rounds, [&] { return integration.Time(); }, [&] { return TimeRunCase(paper, options); });
+    const std::string name = file.filename().string();
+    Row("RunCase in process, " + name, with_file, i, "", true);
+    const double file_s = with_file - in_process * i / i1;
+    fmt::print("| the {} itself ({:.1f} MB) | {:.1f} ms | | <= {:.0f} ms | {} |\n", name,
+               static_cast<double>(std::filesystem::file_size(file)) * 1e-6, 1e3 * file_s,
+               1e3 * goal_s, file_s <= goal_s ? "met" : "not met");
+  };
+  CaseOptions csv;
+  csv.trajectory_csv = out / "trajectory.csv";
+  file_rows(csv.trajectory_csv, csv, 0.040);
   CaseOptions hdf5;
   hdf5.trajectory_hdf5 = out / "trajectory.h5";
   TimeRunCase(paper, hdf5);  // loads libhdf5 outside the clock, as a long run would
-  const auto [i2b, with_hdf5] = Alternate(
-      rounds, [&] { return integration.Time(); }, [&] { return TimeRunCase(paper, hdf5); });
-  Row("RunCase in process, trajectory.h5", with_hdf5, i2b, "", true);
-  const double hdf5_s = with_hdf5 - in_process * i2b / i1;
-  fmt::print("| the trajectory.h5 itself ({:.1f} MB) | {:.1f} ms | | <= 10 ms | {} |\n",
-             static_cast<double>(std::filesystem::file_size(hdf5.trajectory_hdf5)) * 1e-6,
-             1e3 * hdf5_s, hdf5_s <= 0.010 ? "met" : "not met");
+  file_rows(hdf5.trajectory_hdf5, hdf5, 0.010);
 
   const std::vector<std::string> run_args = {cli,        "run",     "paper", "--controller",
                                              "back-ppf", "--fault", "on",    "-q"};

@@ -4,7 +4,6 @@
 
 #include <dlfcn.h>
 
-#include <mutex>
 #include <string>
 
 #include <fmt/format.h>
@@ -92,15 +91,8 @@ Hdf5Api Load() {
 }  // namespace
 
 const Hdf5Api& Hdf5() {
-  // a failed load is retried on the next call (and reported again), not cached
-  static std::mutex mutex;
-  static Hdf5Api api{};
-  static bool loaded = false;
-  const std::lock_guard<std::mutex> lock(mutex);
-  if (!loaded) {
-    api = Load();
-    loaded = true;
-  }
+  // initialised once, thread-safe; a load that throws is tried again by the next call
+  static const Hdf5Api api = Load();
   return api;
 }
 

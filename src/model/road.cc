@@ -550,7 +550,7 @@ StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec) {
 }
 
 RoadProfile MakeIso8608Profile(const Iso8608Spec& spec) {
-  Validate(spec);
+  // both builders validate the spec first
   if (Iso8608SampleCount(spec) <= kMaxWholeRoadSamples) return MakeIso8608Road(spec);
   return MakeStreamedIso8608Road(spec);
 }

@@ -63,14 +63,14 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 
 namespace detail {
 
+// AppendG10 writes what std::to_chars with a precision of 10 writes, so printf's %.10g (and
+// fmt's "{:.10g}") byte for byte, about 4.5 times as fast (format_g10.h proves its rounding and
+// hands the undecidable near-ties to std::to_chars)
 char* WriteCsvNumber(char* out, double value) noexcept { return AppendG10(out, value); }
 
 void AppendCsvNumber(std::string& out, double value) {
-  // AppendG10 writes what std::to_chars with a precision of 10 writes, so printf's %.10g (and
-  // fmt's "{:.10g}") byte for byte, about 4.5 times as fast (format_g10.h proves its rounding
-  // and hands the undecidable near-ties to std::to_chars)
-  std::array<char, 32> digits;  // "-1.234567891e-308" is 17 characters; scratch up to 24
-  const char* end = AppendG10(digits.data(), value);
+  std::array<char, kCsvNumberRoom> digits;  // "-1.234567891e-308" is 17; scratch up to 24
+  const char* end = WriteCsvNumber(digits.data(), value);
   out.append(digits.data(), static_cast<std::size_t>(end - digits.data()));
 }
 

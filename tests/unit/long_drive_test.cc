@@ -39,6 +39,16 @@ Scenario IsoDrive(double duration_s) {
   return s;
 }
 
+// The drive's profile kept whole, the way BuildRoad synthesised every ISO 8608 road before
+// streaming: the true wheelbase, long enough for the run.
+SampledRoad WholeRoadOf(const Scenario& s) {
+  Iso8608Spec spec = std::get<Iso8608Spec>(s.road);
+  spec.wheelbase_m = s.truth.cg_to_front_axle_m + s.truth.cg_to_rear_axle_m;
+  spec.length_m = std::max(spec.length_m,
+                           spec.speed_m_per_s * s.simulation.duration_s + spec.wheelbase_m + 1.0);
+  return MakeIso8608Road(spec);
+}
+
 std::vector<double> MetricValues(WindowMetrics m) {
   std::vector<double> values;
   VisitMetricFields(m, [&](const char*, double& v) { values.push_back(v); });
@@ -56,11 +66,8 @@ TEST(LongDriveTest, StreamedDriveEqualsTheStoredWholeRoadDrive) {
   ASSERT_EQ(streamed.status.reason, Termination::kReachedEnd);
   ASSERT_TRUE(streamed.trajectory.samples.empty());  // nothing was kept
 
-  Iso8608Spec spec = std::get<Iso8608Spec>(s.road);
-  spec.wheelbase_m = s.truth.cg_to_front_axle_m + s.truth.cg_to_rear_axle_m;
-  spec.length_m = std::max(spec.length_m, spec.speed_m_per_s * 200.0 + spec.wheelbase_m + 1.0);
   Plant plant = BuildPlant(s);
-  plant.road = MakeIso8608Road(spec);  // whole
+  plant.road = WholeRoadOf(s);
   const SimulationResult stored =
       Simulate(plant, MakeController(s.controller, s.nominal), s.simulation, s.initial_state);
   ASSERT_EQ(stored.trajectory.samples.size(), 200'001u);
@@ -90,11 +97,8 @@ long PeakResidentKiB(double duration_s, bool whole_road) {
     s.controller.kind = ControllerKind::kPassive;
     int code = 0;
     if (whole_road) {
-      Iso8608Spec spec = std::get<Iso8608Spec>(s.road);
-      spec.wheelbase_m = s.truth.cg_to_front_axle_m + s.truth.cg_to_rear_axle_m;
-      spec.length_m = spec.speed_m_per_s * duration_s + spec.wheelbase_m + 1.0;
       Plant plant = BuildPlant(s);
-      plant.road = MakeIso8608Road(spec);
+      plant.road = WholeRoadOf(s);
       WindowMetricsSink metrics(s.metric_windows);
       const SimulationStatus status = Simulate(plant, MakeController(s.controller, s.nominal),
                                                s.simulation, s.initial_state, metrics);
