@@ -137,6 +137,10 @@ typedef struct suspsim_afppf_ftc_gains {
   double bias_rate_heave;
   double bias_rate_pitch;
   double mu_min;
+  double actuator_bandwidth_Hz;
+  double actuator_max_force_N;
+  double command_lead_s;
+  double lead_filter_per_s;
   suspsim_envelope heave;
   suspsim_envelope pitch;
 } suspsim_afppf_ftc_gains;

@@ -94,6 +94,13 @@ Scenario DeployedVariant(Scenario ideal) {
   s.actuators.bandwidth_Hz = 30.0;
   s.actuators.max_force_N = 6000.0;
   s.actuators.max_rate_N_per_s = 1e5;
+  // afppf-ftc is designed for the actuators and the loop it is deployed with
+  s.controller.afppf_ftc =
+      ForActuators(s.controller.afppf_ftc,
+                   FtcChain{.actuator_bandwidth_Hz = s.actuators.bandwidth_Hz,
+                            .actuator_max_force_N = s.actuators.max_force_N,
+                            .control_period_s = s.simulation.control_period_s,
+                            .computation_delay_periods = s.simulation.computation_delay_periods});
   s.sensors.feedback = Feedback::kEstimated;
   s.sensors.vehicle = VehicleSensorConfig{};
   s.sensors.vehicle.wheel_accelerometers = true;

@@ -291,6 +291,10 @@ void VisitFields(AfppfFtcGains& g, V& v) {
   v.Number("bias_rate_heave", g.bias_rate_heave);
   v.Number("bias_rate_pitch", g.bias_rate_pitch);
   v.Number("mu_min", g.mu_min);
+  v.Number("actuator_bandwidth_Hz", g.actuator_bandwidth_Hz);
+  v.Number("actuator_max_force_N", g.actuator_max_force_N);
+  v.Number("command_lead_s", g.command_lead_s);
+  v.Number("lead_filter_per_s", g.lead_filter_per_s);
   v.Table("heave", g.heave);
   v.Table("pitch", g.pitch);
 }

@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <stdexcept>
 
 namespace suspsim {
@@ -27,15 +28,16 @@ constexpr std::array<std::string_view, 10> kSignalNames{"z1",
                                                         "fuzzy1_m_per_s2",
                                                         "fuzzy2_rad_per_s2"};
 
-constexpr std::array<std::string_view, std::size_t{2} * AfppfFtc::kChannelStates> kStateNames{
-    "p1",        "mu_dev1",   "phi_hat1",  "theta1_01", "theta1_02", "theta1_03", "theta1_04",
-    "theta1_05", "theta1_06", "theta1_07", "theta1_08", "theta1_09", "theta1_10", "theta1_11",
-    "theta1_12", "theta1_13", "theta1_14", "theta1_15", "theta1_16", "theta1_17", "theta1_18",
-    "theta1_19", "theta1_20", "theta1_21", "theta1_22", "theta1_23", "theta1_24", "theta1_25",
-    "p2",        "mu_dev2",   "phi_hat2",  "theta2_01", "theta2_02", "theta2_03", "theta2_04",
-    "theta2_05", "theta2_06", "theta2_07", "theta2_08", "theta2_09", "theta2_10", "theta2_11",
-    "theta2_12", "theta2_13", "theta2_14", "theta2_15", "theta2_16", "theta2_17", "theta2_18",
-    "theta2_19", "theta2_20", "theta2_21", "theta2_22", "theta2_23", "theta2_24", "theta2_25"};
+constexpr std::array<std::string_view, std::tuple_size_v<AfppfFtc::State>> kStateNames{
+    "p1",          "mu_dev1",     "phi_hat1",   "theta1_01", "theta1_02", "theta1_03", "theta1_04",
+    "theta1_05",   "theta1_06",   "theta1_07",  "theta1_08", "theta1_09", "theta1_10", "theta1_11",
+    "theta1_12",   "theta1_13",   "theta1_14",  "theta1_15", "theta1_16", "theta1_17", "theta1_18",
+    "theta1_19",   "theta1_20",   "theta1_21",  "theta1_22", "theta1_23", "theta1_24", "theta1_25",
+    "p2",          "mu_dev2",     "phi_hat2",   "theta2_01", "theta2_02", "theta2_03", "theta2_04",
+    "theta2_05",   "theta2_06",   "theta2_07",  "theta2_08", "theta2_09", "theta2_10", "theta2_11",
+    "theta2_12",   "theta2_13",   "theta2_14",  "theta2_15", "theta2_16", "theta2_17", "theta2_18",
+    "theta2_19",   "theta2_20",   "theta2_21",  "theta2_22", "theta2_23", "theta2_24", "theta2_25",
+    "F_model_f_N", "F_model_r_N", "F_lead_f_N", "F_lead_r_N"};
 
 using detail::FtcChannelConstants;
 
@@ -146,6 +148,32 @@ ChannelLaw FtcChannel(const TransformedError& te, const FuzzyRuleBase& rules,
   return {.command = command, .s = s, .d_hat = d_hat, .mu_hat = mu_hat, .fuzzy = fuzzy};
 }
 
+struct DeployedChannel {
+  double force{};  ///< F_des (N or N m)
+  double s{};
+  double d_hat{};
+};
+
+/// One channel of the deployed design: the PPF core of FtcChannel and its observer, driven by
+/// the force the actuator model delivers (`delivered`), not by the one asked for: the observer
+/// then sees, as the unknown, only what the model does not know (the true car, the fault), and
+/// an actuator at its limit or behind its lag does not wind it up. p is the observer's state.
+DeployedChannel DeployedChannelLaw(const TransformedError& te, const FtcChannelConstants& g,
+                                   double v, double load, double delivered, double p,
+                                   double& p_dot) noexcept {
+  const double z_over_zeta = te.z * te.zeta_inverse;
+  const double alpha = te.e * te.rate - g.k1 * z_over_zeta;
+  const double s = te.e_dot - alpha;
+  const double alpha_dot = te.r - g.k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
+  const double a_ppf = alpha_dot - g.barrier_weight * te.zeta * te.z - g.k2 * s;
+  const bool observer = g.omega_o > 0.0;
+  const double d_hat = observer ? p + g.omega_o * v : 0.0;
+  // d_hat = p + w_o v, p_dot = -w_o (d_hat + a_model): d_hat_dot = w_o (v_dot - a_model - d_hat)
+  const double a_model = (delivered - load) * g.inv_inertia;
+  p_dot = observer ? -g.omega_o * (d_hat + a_model) : 0.0;
+  return {.force = load + g.inertia * (a_ppf - d_hat), .s = s, .d_hat = d_hat};
+}
+
 /// 1/c_s = (omega_b/zeta_inf)^2, zeta_inf = 1/(beta delta_inf) the slope of z at e = 0 for
 /// t -> inf (beta: the mean of the two bounds)
 double BarrierWeight(const PerformanceEnvelope& env, double omega_b) {
@@ -204,8 +232,32 @@ void Validate(const AfppfFtcGains& gains) {
   if (!(gains.mu_min > 0.0 && gains.mu_min <= 1.0)) {
     throw ValidationError("mu_min", detail::ValueText(gains.mu_min), "must be in (0, 1]");
   }
+  RequireNonNegative(gains.actuator_bandwidth_Hz, "actuator_bandwidth_Hz");
+  RequireNonNegative(gains.actuator_max_force_N, "actuator_max_force_N");
+  RequireNonNegative(gains.command_lead_s, "command_lead_s");
+  if (gains.command_lead_s > 0.1) {
+    throw ValidationError("command_lead_s", detail::ValueText(gains.command_lead_s),
+                          "must be <= 0.1 s (a lead of the order of the actuator's lag)");
+  }
+  RequirePositive(gains.lead_filter_per_s, "lead_filter_per_s");
   Validate(gains.heave, "heave");
   Validate(gains.pitch, "pitch");
+}
+
+AfppfFtcGains ForActuators(AfppfFtcGains gains, const FtcChain& chain) {
+  RequirePositive(chain.actuator_bandwidth_Hz, "actuator_bandwidth_Hz");
+  const double w_a = 2.0 * std::numbers::pi * chain.actuator_bandwidth_Hz;
+  gains.actuator_bandwidth_Hz = chain.actuator_bandwidth_Hz;
+  gains.actuator_max_force_N = chain.actuator_max_force_N;
+  gains.observer_bandwidth_per_s = w_a / 2.0;
+  gains.k2_per_s = w_a / 6.0;
+  gains.k1_per_s = w_a / 9.0;
+  gains.barrier_rate_heave_per_s = w_a / 18.0;
+  gains.barrier_rate_pitch_per_s = w_a / 18.0;
+  gains.command_lead_s =
+      1.0 / w_a + (chain.computation_delay_periods + 0.5) * chain.control_period_s;
+  gains.lead_filter_per_s = 300.0;
+  return gains;
 }
 
 AfppfFtc::AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal)
@@ -227,6 +279,9 @@ AfppfFtc::AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal)
 AfppfFtc::State AfppfFtc::InitialState() const noexcept { return {}; }
 
 ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s, State& s_dot) const noexcept {
+  if (gains_.actuator_bandwidth_Hz > 0.0) return ComputeDeployed(y, s, s_dot);
+  // the actuator model and the lead filter belong to the deployed design: at rest here
+  std::fill(s_dot.begin() + kActuatorModel, s_dot.end(), 0.0);
   // both envelopes at once (one exponential when they decay at the same rate), both
   // transforms in lockstep
   const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, y.x[kZs],
@@ -247,6 +302,53 @@ ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s, State& s_d
                  law2.d_hat, law1.mu_hat, law2.mu_hat, law1.fuzzy, law2.fuzzy};
   out.clamped_heave = heave.clamped;
   out.clamped_pitch = pitch.clamped;
+  return out;
+}
+
+ControlOutput AfppfFtc::ComputeDeployed(const Measurement& y, const State& s,
+                                        State& s_dot) const noexcept {
+  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, y.x[kZs],
+                                                  y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
+  const BodyLoads loads = detail::SuspensionBodyLoadsOf(nominal_, y.x);
+  const double c = nominal_.cg_to_front_axle_m;
+  const double d = nominal_.cg_to_rear_axle_m;
+  // what the actuator model says reaches the body now
+  const WheelForces modelled{s[kActuatorModel], s[kActuatorModel + 1]};
+  const VirtualForces delivered = CombineForces(modelled, c, d);
+
+  s_dot = {};  // the fuzzy weights, mu_hat and phi_hat are not part of this design
+  const DeployedChannel heave = DeployedChannelLaw(te.first, heave_, y.x[kZsDot], loads.heave_N,
+                                                   delivered.heave_N, s[kP], s_dot[kP]);
+  const DeployedChannel pitch =
+      DeployedChannelLaw(te.second, pitch_, y.x[kPitchDot], -loads.pitch_Nm, delivered.pitch_Nm,
+                         s[kChannelStates + kP], s_dot[kChannelStates + kP]);
+
+  // the wheel forces wanted, led by the lag and the delay through a filtered derivative
+  // (F_lead_dot = w_l (F_want - F_lead) is the derivative of F_want low-passed at w_l)
+  const WheelForces want = SplitForces({heave.force, pitch.force}, c, d);
+  const double w_l = gains_.lead_filter_per_s;
+  const double rate_f = w_l * (want.front_N - s[kLeadFilter]);
+  const double rate_r = w_l * (want.rear_N - s[kLeadFilter + 1]);
+  s_dot[kLeadFilter] = rate_f;
+  s_dot[kLeadFilter + 1] = rate_r;
+  const WheelForces command{want.front_N + gains_.command_lead_s * rate_f,
+                            want.rear_N + gains_.command_lead_s * rate_r};
+
+  // the actuator model: the limit, then the first-order lag, per wheel
+  const double limit = gains_.actuator_max_force_N;
+  const auto saturate = [limit](double f) {
+    return limit > 0.0 ? std::clamp(f, -limit, limit) : f;
+  };
+  const double w_a = 2.0 * std::numbers::pi * gains_.actuator_bandwidth_Hz;
+  s_dot[kActuatorModel] = w_a * (saturate(command.front_N) - modelled.front_N);
+  s_dot[kActuatorModel + 1] = w_a * (saturate(command.rear_N) - modelled.rear_N);
+
+  ControlOutput out;
+  out.command = CombineForces(command, c, d);
+  out.signals = {te.first.z,  te.second.z, heave.s, pitch.s, heave.d_hat,
+                 pitch.d_hat, 1.0,         1.0,     0.0,     0.0};
+  out.clamped_heave = te.first.clamped;
+  out.clamped_pitch = te.second.clamped;
   return out;
 }
 

@@ -27,7 +27,15 @@
 /// Each part switches off with its gain at 0 (omega_o = 0: no observer; gamma_f = 0: no fuzzy
 /// term; gamma_mu = gamma_phi = 0: mu_hat = 1, phi_hat = 0), which is how the designs A, B, C
 /// of docs/ftc-design.md are compared. The defaults are the chosen design (B: core + DOB).
+///
+/// With actuator_bandwidth_Hz > 0 the law is designed for a lagging, force-limited actuator
+/// (ComputeDeployed, docs/ftc-design.md section 7): the observer is driven by the force a model
+/// of the actuators (the limit, then the lag, per wheel) says reaches the body instead of the
+/// force asked for, so that neither the lag nor saturation winds it up, and the wheel commands
+/// lead the lag and the computation delay by command_lead_s through a filtered derivative.
+/// ForActuators chooses every gain of that design from the chain's bandwidths.
 
+#include <cstdint>
 #include <optional>
 
 #include "suspsim/control/controller.h"
@@ -59,6 +67,12 @@ struct AfppfFtcGains {
   double bias_rate_heave{0.0};
   double bias_rate_pitch{0.0};
   double mu_min{0.1};  ///< lower projection bound of mu_hat (upper bound 1)
+  /// The actuators the law is designed for (docs/ftc-design.md, section 7). 0 = the ideal
+  /// actuator of the paper: the law of sections 1-4 above, unchanged.
+  double actuator_bandwidth_Hz{0.0};  ///< first-order lag corner of the actuators, Hz
+  double actuator_max_force_N{0.0};   ///< force limit per actuator, N (0: unlimited)
+  double command_lead_s{0.0};         ///< lag and delay the command leads by, s
+  double lead_filter_per_s{300.0};    ///< bandwidth of the lead's derivative filter, rad/s
   PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};  ///< metres
   PerformanceEnvelope pitch{
       {0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2}, 0.98, 0.98, 0.999};  ///< radians
@@ -68,6 +82,19 @@ struct AfppfFtcGains {
 /// the leakage and omega_o are finite and >= 0, omega_x > 0, 0 < mu_min <= 1, omega_o <= 500
 /// (the poles stay physically sensible) and both envelopes are valid.
 void Validate(const AfppfFtcGains& gains);
+
+/// The actuators and the digital loop a deployed afppf-ftc is designed for.
+struct FtcChain {
+  double actuator_bandwidth_Hz{30.0};          ///< first-order lag corner f_a, Hz (> 0)
+  double actuator_max_force_N{0.0};            ///< per actuator, N (0: unlimited)
+  double control_period_s{0.0};                ///< T (0: continuous)
+  std::uint32_t computation_delay_periods{0};  ///< the command of instant k acts from k + n
+};
+/// `gains` with the design for `chain` (docs/ftc-design.md, section 7), w_a = 2 pi f_a:
+/// observer w_o = w_a/2, k2 = w_a/6, k1 = w_a/9, barrier w_b = w_a/18 on both channels, the
+/// lead 1/w_a + (n + 1/2) T (the lag, the delay and the hold's half period), its derivative
+/// filter at 300 rad/s. The envelopes and the fuzzy and adaptation gains are kept.
+AfppfFtcGains ForActuators(AfppfFtcGains gains, const FtcChain& chain);
 
 namespace detail {
 /// One channel's gains of AfppfFtc and the constants derived from them, once at construction,
@@ -91,7 +118,11 @@ class AfppfFtc {
   ///   p (observer, d_hat = p + omega_o v), mu_hat - 1, phi_hat, theta_1..theta_25.
   static constexpr int kChannelStates = 3 + kRules;
   enum ChannelIndex : int { kP = 0, kMuDev = 1, kPhiHat = 2, kTheta = 3 };
-  using State = std::array<double, std::size_t{2} * kChannelStates>;
+  /// After both channels: the actuator model (front, rear delivered force, N) and the lead's
+  /// filtered wheel commands (front, rear, N), used only with an actuator bandwidth.
+  static constexpr int kActuatorModel = 2 * kChannelStates;
+  static constexpr int kLeadFilter = kActuatorModel + 2;
+  using State = std::array<double, std::size_t{2} * kChannelStates + 4>;
   using Measurement = suspsim::Measurement;
 
   AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal);
@@ -105,6 +136,8 @@ class AfppfFtc {
   ///   mu_hat1, mu_hat2           effectiveness estimate
   ///   fuzzy1_m_per_s2, fuzzy2_rad_per_s2   theta^T S(X)
   ControlOutput Compute(const Measurement& y, const State& s, State& s_dot) const noexcept;
+  /// The law for a lagging, limited actuator (actuator_bandwidth_Hz > 0).
+  ControlOutput ComputeDeployed(const Measurement& y, const State& s, State& s_dot) const noexcept;
   std::span<const std::string_view> SignalNames() const noexcept;
   /// The nominal parameters it was built from; the simulator splits its command by their
   /// axle distances (eq. 42 is the controller's allocation).
