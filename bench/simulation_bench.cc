@@ -78,6 +78,23 @@ void BM_ControlStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ControlStep)->DenseRange(0, static_cast<int>(ControllerKind::kAfppfFtc));
 
+/// afppf-ftc as the deployment chain builds it (docs/ftc-design.md, section 7): the law for a
+/// lagging, force-limited actuator.
+void BM_ControlStepDeployedFtc(benchmark::State& state) {
+  const Scenario s = DeployedVariant(BuiltinScenario("paper"));
+  const AfppfFtc law(s.controller.afppf_ftc, s.nominal);
+  Measurement y{1.0, {0.002, 0.01, 0.01, -0.02, 0.001, 0.1, -0.001, 0.05}};
+  AfppfFtc::State cs = law.InitialState();
+  cs[AfppfFtc::kActuatorModel] = 900.0;  // a modelled force behind the command
+  AfppfFtc::State ds{};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(y);
+    benchmark::DoNotOptimize(law.Compute(y, cs, ds));
+  }
+  state.SetLabel("afppf-ftc, deployed design");
+}
+BENCHMARK(BM_ControlStepDeployedFtc);
+
 void BM_PaperRun(benchmark::State& state) {
   Scenario s = BuiltinScenario("paper");
   s.controller.kind = static_cast<ControllerKind>(state.range(0));

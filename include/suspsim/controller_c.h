@@ -141,6 +141,7 @@ typedef struct suspsim_afppf_ftc_gains {
   double actuator_max_force_N;
   double command_lead_s;
   double lead_filter_per_s;
+  double position_filter_per_s;
   suspsim_envelope heave;
   suspsim_envelope pitch;
 } suspsim_afppf_ftc_gains;

@@ -107,6 +107,10 @@ Scenario DeployedVariant(Scenario ideal) {
   s.sensors.vehicle.noise_std = {0.05, 0.05, 5e-4, 5e-4, 0.5, 0.5};
   s.sensors.vehicle.resolution = {0.01, 0.01, 1e-4, 1e-4, 0.05, 0.05};
   s.estimator = EstimatorConfig{};
+  // The filter's force error stands for what its model does not know: here a lag of 30 Hz
+  // (about 300 N of a 5 kN force at the paper road's 2 Hz) and faults of tens of percent
+  // (1.9 kN on the paper's case); at the default 100 N the filter explains a fault away.
+  s.estimator.force_noise_std_N = 500.0;
   if (const auto* bump = std::get_if<BumpRoad>(&s.road)) {
     s.estimator.road_speed_m_per_s = bump->speed_m_per_s;
   } else if (const auto* iso = std::get_if<Iso8608Spec>(&s.road)) {

@@ -295,6 +295,7 @@ void VisitFields(AfppfFtcGains& g, V& v) {
   v.Number("actuator_max_force_N", g.actuator_max_force_N);
   v.Number("command_lead_s", g.command_lead_s);
   v.Number("lead_filter_per_s", g.lead_filter_per_s);
+  v.Number("position_filter_per_s", g.position_filter_per_s);
   v.Table("heave", g.heave);
   v.Table("pitch", g.pitch);
 }

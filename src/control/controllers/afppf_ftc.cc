@@ -29,15 +29,17 @@ constexpr std::array<std::string_view, 10> kSignalNames{"z1",
                                                         "fuzzy2_rad_per_s2"};
 
 constexpr std::array<std::string_view, std::tuple_size_v<AfppfFtc::State>> kStateNames{
-    "p1",          "mu_dev1",     "phi_hat1",   "theta1_01", "theta1_02", "theta1_03", "theta1_04",
-    "theta1_05",   "theta1_06",   "theta1_07",  "theta1_08", "theta1_09", "theta1_10", "theta1_11",
-    "theta1_12",   "theta1_13",   "theta1_14",  "theta1_15", "theta1_16", "theta1_17", "theta1_18",
-    "theta1_19",   "theta1_20",   "theta1_21",  "theta1_22", "theta1_23", "theta1_24", "theta1_25",
-    "p2",          "mu_dev2",     "phi_hat2",   "theta2_01", "theta2_02", "theta2_03", "theta2_04",
-    "theta2_05",   "theta2_06",   "theta2_07",  "theta2_08", "theta2_09", "theta2_10", "theta2_11",
-    "theta2_12",   "theta2_13",   "theta2_14",  "theta2_15", "theta2_16", "theta2_17", "theta2_18",
-    "theta2_19",   "theta2_20",   "theta2_21",  "theta2_22", "theta2_23", "theta2_24", "theta2_25",
-    "F_model_f_N", "F_model_r_N", "F_lead_f_N", "F_lead_r_N"};
+    "p1",           "mu_dev1",         "phi_hat1",    "theta1_01",   "theta1_02",  "theta1_03",
+    "theta1_04",    "theta1_05",       "theta1_06",   "theta1_07",   "theta1_08",  "theta1_09",
+    "theta1_10",    "theta1_11",       "theta1_12",   "theta1_13",   "theta1_14",  "theta1_15",
+    "theta1_16",    "theta1_17",       "theta1_18",   "theta1_19",   "theta1_20",  "theta1_21",
+    "theta1_22",    "theta1_23",       "theta1_24",   "theta1_25",   "p2",         "mu_dev2",
+    "phi_hat2",     "theta2_01",       "theta2_02",   "theta2_03",   "theta2_04",  "theta2_05",
+    "theta2_06",    "theta2_07",       "theta2_08",   "theta2_09",   "theta2_10",  "theta2_11",
+    "theta2_12",    "theta2_13",       "theta2_14",   "theta2_15",   "theta2_16",  "theta2_17",
+    "theta2_18",    "theta2_19",       "theta2_20",   "theta2_21",   "theta2_22",  "theta2_23",
+    "theta2_24",    "theta2_25",       "F_model_f_N", "F_model_r_N", "F_lead_f_N", "F_lead_r_N",
+    "z_filtered_m", "psi_filtered_rad"};
 
 using detail::FtcChannelConstants;
 
@@ -235,6 +237,7 @@ void Validate(const AfppfFtcGains& gains) {
   RequireNonNegative(gains.actuator_bandwidth_Hz, "actuator_bandwidth_Hz");
   RequireNonNegative(gains.actuator_max_force_N, "actuator_max_force_N");
   RequireNonNegative(gains.command_lead_s, "command_lead_s");
+  RequireNonNegative(gains.position_filter_per_s, "position_filter_per_s");
   if (gains.command_lead_s > 0.1) {
     throw ValidationError("command_lead_s", detail::ValueText(gains.command_lead_s),
                           "must be <= 0.1 s (a lead of the order of the actuator's lag)");
@@ -249,7 +252,7 @@ AfppfFtcGains ForActuators(AfppfFtcGains gains, const FtcChain& chain) {
   const double w_a = 2.0 * std::numbers::pi * chain.actuator_bandwidth_Hz;
   gains.actuator_bandwidth_Hz = chain.actuator_bandwidth_Hz;
   gains.actuator_max_force_N = chain.actuator_max_force_N;
-  gains.observer_bandwidth_per_s = w_a / 2.0;
+  gains.observer_bandwidth_per_s = w_a / 4.0;
   gains.k2_per_s = w_a / 6.0;
   gains.k1_per_s = w_a / 9.0;
   gains.barrier_rate_heave_per_s = w_a / 18.0;
@@ -257,6 +260,7 @@ AfppfFtcGains ForActuators(AfppfFtcGains gains, const FtcChain& chain) {
   gains.command_lead_s =
       1.0 / w_a + (chain.computation_delay_periods + 0.5) * chain.control_period_s;
   gains.lead_filter_per_s = 300.0;
+  gains.position_filter_per_s = 0.5;
   return gains;
 }
 
@@ -307,8 +311,11 @@ ControlOutput AfppfFtc::Compute(const Measurement& y, const State& s, State& s_d
 
 ControlOutput AfppfFtc::ComputeDeployed(const Measurement& y, const State& s,
                                         State& s_dot) const noexcept {
-  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, y.x[kZs],
-                                                  y.x[kZsDot], y.x[kPitch], y.x[kPitchDot]);
+  const bool filtered = gains_.position_filter_per_s > 0.0;
+  const double heave_position = filtered ? s[kPosition] : y.x[kZs];
+  const double pitch_position = filtered ? s[kPosition + 1] : y.x[kPitch];
+  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, heave_position,
+                                                  y.x[kZsDot], pitch_position, y.x[kPitchDot]);
   const BodyLoads loads = detail::SuspensionBodyLoadsOf(nominal_, y.x);
   const double c = nominal_.cg_to_front_axle_m;
   const double d = nominal_.cg_to_rear_axle_m;
@@ -331,6 +338,12 @@ ControlOutput AfppfFtc::ComputeDeployed(const Measurement& y, const State& s,
   const double rate_r = w_l * (want.rear_N - s[kLeadFilter + 1]);
   s_dot[kLeadFilter] = rate_f;
   s_dot[kLeadFilter + 1] = rate_r;
+  // the complementary filter of the positions: x_c' = v + w_c (x - x_c)
+  if (filtered) {
+    s_dot[kPosition] = y.x[kZsDot] + gains_.position_filter_per_s * (y.x[kZs] - s[kPosition]);
+    s_dot[kPosition + 1] =
+        y.x[kPitchDot] + gains_.position_filter_per_s * (y.x[kPitch] - s[kPosition + 1]);
+  }
   const WheelForces command{want.front_N + gains_.command_lead_s * rate_f,
                             want.rear_N + gains_.command_lead_s * rate_r};
 

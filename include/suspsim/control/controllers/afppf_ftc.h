@@ -73,6 +73,11 @@ struct AfppfFtcGains {
   double actuator_max_force_N{0.0};   ///< force limit per actuator, N (0: unlimited)
   double command_lead_s{0.0};         ///< lag and delay the command leads by, s
   double lead_filter_per_s{300.0};    ///< bandwidth of the lead's derivative filter, rad/s
+  /// > 0: the heave and pitch errors are taken from a complementary filter of the measured
+  /// position and velocity with this corner, rad/s (x_c' = v + w_c (x - x_c): the position
+  /// below w_c, the integrated velocity above it), instead of the measured position itself,
+  /// which output feedback knows only at low frequency; 0: the measured position.
+  double position_filter_per_s{0.0};
   PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};  ///< metres
   PerformanceEnvelope pitch{
       {0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2}, 0.98, 0.98, 0.999};  ///< radians
@@ -91,9 +96,11 @@ struct FtcChain {
   std::uint32_t computation_delay_periods{0};  ///< the command of instant k acts from k + n
 };
 /// `gains` with the design for `chain` (docs/ftc-design.md, section 7), w_a = 2 pi f_a:
-/// observer w_o = w_a/2, k2 = w_a/6, k1 = w_a/9, barrier w_b = w_a/18 on both channels, the
+/// observer w_o = w_a/4, k2 = w_a/6, k1 = w_a/9, barrier w_b = w_a/18 on both channels, the
 /// lead 1/w_a + (n + 1/2) T (the lag, the delay and the hold's half period), its derivative
-/// filter at 300 rad/s. The envelopes and the fuzzy and adaptation gains are kept.
+/// filter at 300 rad/s, and the positions from the complementary filter at 0.5 rad/s (below
+/// it the measured position, above it the integrated velocity). The envelopes and the fuzzy and
+/// adaptation gains are kept.
 AfppfFtcGains ForActuators(AfppfFtcGains gains, const FtcChain& chain);
 
 namespace detail {
@@ -122,7 +129,8 @@ class AfppfFtc {
   /// filtered wheel commands (front, rear, N), used only with an actuator bandwidth.
   static constexpr int kActuatorModel = 2 * kChannelStates;
   static constexpr int kLeadFilter = kActuatorModel + 2;
-  using State = std::array<double, std::size_t{2} * kChannelStates + 4>;
+  static constexpr int kPosition = kLeadFilter + 2;  ///< filtered heave (m), pitch (rad)
+  using State = std::array<double, std::size_t{2} * kChannelStates + 6>;
   using Measurement = suspsim::Measurement;
 
   AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal);
