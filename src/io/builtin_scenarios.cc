@@ -94,13 +94,6 @@ Scenario DeployedVariant(Scenario ideal) {
   s.actuators.bandwidth_Hz = 30.0;
   s.actuators.max_force_N = 6000.0;
   s.actuators.max_rate_N_per_s = 1e5;
-  // afppf-ftc is designed for the actuators and the loop it is deployed with
-  s.controller.afppf_ftc =
-      ForActuators(s.controller.afppf_ftc,
-                   FtcChain{.actuator_bandwidth_Hz = s.actuators.bandwidth_Hz,
-                            .actuator_max_force_N = s.actuators.max_force_N,
-                            .control_period_s = s.simulation.control_period_s,
-                            .computation_delay_periods = s.simulation.computation_delay_periods});
   s.sensors.feedback = Feedback::kEstimated;
   s.sensors.vehicle = VehicleSensorConfig{};
   s.sensors.vehicle.wheel_accelerometers = true;
@@ -129,6 +122,17 @@ Scenario DeployedVariant(Scenario ideal) {
     s.provenance["sensors.vehicle.noise_std." + channel] = "assumed";
     s.provenance["sensors.vehicle.resolution." + channel] = "assumed";
   }
+  // afppf-ftc is designed for the actuators and the loop it is deployed with
+  return WithFtcForItsChain(std::move(s));
+}
+
+Scenario WithFtcForItsChain(Scenario s) {
+  s.controller.afppf_ftc =
+      ForActuators(s.controller.afppf_ftc,
+                   FtcChain{.actuator_bandwidth_Hz = s.actuators.bandwidth_Hz,
+                            .actuator_max_force_N = s.actuators.max_force_N,
+                            .control_period_s = s.simulation.control_period_s,
+                            .computation_delay_periods = s.simulation.computation_delay_periods});
   return s;
 }
 

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "suspsim/control/controllers/afppf_ftc.h"
+#include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
 #include "suspsim/model/detail/half_car_inline.h"
@@ -160,12 +161,7 @@ TEST_P(DeployedExactState, HoldsTheEnvelopeWithoutLiftOffOrEndStop) {
   s.sensors.feedback = Feedback::kState;
   if (x.actuator_Hz > 0.0) s.actuators.bandwidth_Hz = x.actuator_Hz;
   if (x.period_s > 0.0) s.simulation.control_period_s = x.period_s;
-  s.controller.afppf_ftc =
-      ForActuators(s.controller.afppf_ftc,
-                   FtcChain{.actuator_bandwidth_Hz = s.actuators.bandwidth_Hz,
-                            .actuator_max_force_N = s.actuators.max_force_N,
-                            .control_period_s = s.simulation.control_period_s,
-                            .computation_delay_periods = s.simulation.computation_delay_periods});
+  s = WithFtcForItsChain(std::move(s));
   CaseOptions keep;
   keep.keep_trajectory = true;
   const CaseRun run = RunCase(s, keep);
@@ -281,13 +277,7 @@ void PrintTo(const Chain& c, std::ostream* os) { *os << c.name; }
 Scenario InChain(Scenario s, const Chain& chain) {
   if (chain.actuator_Hz > 0.0) s.actuators.bandwidth_Hz = chain.actuator_Hz;
   if (chain.period_s > 0.0) s.simulation.control_period_s = chain.period_s;
-  s.controller.afppf_ftc =
-      ForActuators(s.controller.afppf_ftc,
-                   FtcChain{.actuator_bandwidth_Hz = s.actuators.bandwidth_Hz,
-                            .actuator_max_force_N = s.actuators.max_force_N,
-                            .control_period_s = s.simulation.control_period_s,
-                            .computation_delay_periods = s.simulation.computation_delay_periods});
-  return s;
+  return WithFtcForItsChain(std::move(s));
 }
 
 class DeployedEstimated : public ::testing::TestWithParam<Chain> {};

@@ -27,4 +27,9 @@ Scenario BuiltinScenario(std::string_view name);
 /// says so).
 Scenario DeployedVariant(Scenario ideal);
 
+/// `s` with afppf-ftc designed for its actuators and control loop (ForActuators of
+/// controllers/afppf_ftc.h: the bandwidth and force limit of `s.actuators`, the control period
+/// and delay of `s.simulation`), as DeployedVariant does; for a chain changed after that.
+Scenario WithFtcForItsChain(Scenario s);
+
 }  // namespace suspsim
