@@ -84,6 +84,7 @@ typedef struct suspsim_envelope {
   double beta_lower;
   double beta_upper;
   double eta_clamp_fraction;
+  double eta_knee_fraction; /* 0: eta clamped; in (0, 1): saturated smoothly from this fraction */
 } suspsim_envelope;
 
 typedef enum suspsim_controller_kind {

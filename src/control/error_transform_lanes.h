@@ -8,6 +8,7 @@
 /// the arithmetic is the scalar arithmetic of TransformError: the same bits.
 
 #include <cmath>
+#include <utility>
 
 #include "control/simd_lanes.h"
 #include "suspsim/control/prescribed_performance.h"
@@ -49,18 +50,54 @@ inline PerformanceLanes EvaluateLanes(const PerformanceFunction& first,
 /// One channel's clamp of eta = e/delta to (-f b_l, f b_u): at or beyond it, eta is set to the
 /// bound and e = eta delta. The comparisons are written so that a NaN error also lands on the
 /// clamp: whatever the input, the transform stays finite.
+/// With a knee (eta_knee_fraction k > 0) the smooth saturation instead: the identity inside
+/// k times the bounds, beyond it k H + (1 - k) H tanh((eta - k H)/((1 - k) H)) towards the bound
+/// H (C2 at the knee: the tanh has slope 1 and no curvature at 0), with its slope d eta_s/d eta;
+/// a NaN error goes to the upper bound with slope 0, as with the clamp. `clamped` says that the
+/// raw eta reached the clamp's bound (the envelope was left) in both forms.
 struct ClampedError {
   double eta;
   double e;
   bool clamped;
+  double slope{0.0};  ///< d eta_s / d eta of the smooth saturation (unused by the clamp)
 };
 inline ClampedError ClampToEnvelope(const PerformanceEnvelope& env, double eta, double e,
                                     double delta) noexcept {
   const double eta_high = env.eta_clamp_fraction * env.beta_upper;
   const double eta_low = -env.eta_clamp_fraction * env.beta_lower;
+  if (env.eta_knee_fraction > 0.0) {
+    const double k = env.eta_knee_fraction;
+    if (eta != eta) return {eta_high, eta_high * delta, true, 0.0};
+    const auto beyond = [&](double excess, double bound) {  // excess > 0 beyond k bound
+      const double span = (1.0 - k) * bound;
+      const double t = std::tanh(excess / span);
+      return std::pair{k * bound + span * t, 1.0 - t * t};
+    };
+    if (eta > k * eta_high) {
+      const auto [s, slope] = beyond(eta - k * eta_high, eta_high);
+      return {s, s * delta, !(eta < eta_high), slope};
+    }
+    if (eta < k * eta_low) {
+      const auto [s, slope] = beyond(k * eta_low - eta, -eta_low);
+      return {-s, -s * delta, !(eta > eta_low), slope};
+    }
+    return {eta, e, false, 1.0};
+  }
   if (!(eta < eta_high)) return {eta_high, eta_high * delta, true};
   if (!(eta > eta_low)) return {eta_low, eta_low * delta, true};
   return {eta, e, false};
+}
+
+/// The rate of the error the law uses: with the clamp, e delta_dot/delta on it (eta_dot = 0)
+/// and the raw rate inside; with the smooth saturation, the chain rule: d/dt(eta_s delta) =
+/// slope (e_dot - e delta_dot/delta) + e_s delta_dot/delta, the raw error's w scaled by the slope.
+inline double UsedErrorRate(const PerformanceEnvelope& env, const ClampedError& c, double e_raw,
+                            double e_dot_raw, double rate, double used_rate) noexcept {
+  if (env.eta_knee_fraction > 0.0 && c.slope > 0.0) {
+    if (c.slope == 1.0) return e_dot_raw;  // inside the knee: the raw error itself
+    return c.slope * (e_dot_raw - e_raw * rate) + used_rate;
+  }
+  return c.clamped || env.eta_knee_fraction > 0.0 ? used_rate : e_dot_raw;
 }
 
 inline TransformedLanes TransformLanes(const PerformanceEnvelope& first,
@@ -87,7 +124,8 @@ inline TransformedLanes TransformLanes(const PerformanceEnvelope& first,
   const Lanes eta = {c0.eta, c1.eta};
   const Lanes e = {c0.e, c1.e};
   const Lanes e_rate = e * rate;
-  const Lanes e_dot = {c0.clamped ? e_rate[0] : e_dot_first, c1.clamped ? e_rate[1] : e_dot_second};
+  const Lanes e_dot = {UsedErrorRate(first, c0, e_first, e_dot_first, rate[0], e_rate[0]),
+                       UsedErrorRate(second, c1, e_second, e_dot_second, rate[1], e_rate[1])};
 
   const Lanes inv_low = 1.0 / (eta + b_l);
   const Lanes inv_high = 1.0 / (b_u - eta);

@@ -75,6 +75,10 @@ void Validate(const PerformanceEnvelope& env, const char* name) {
     throw ValidationError(Field(name, "eta_clamp_fraction"), ValueText(env.eta_clamp_fraction),
                           "must be in (0, 1)");
   }
+  if (!(env.eta_knee_fraction >= 0.0 && env.eta_knee_fraction < 1.0)) {
+    throw ValidationError(Field(name, "eta_knee_fraction"), ValueText(env.eta_knee_fraction),
+                          "must be in [0, 1) (0: the clamp)");
+  }
 }
 
 TransformedError TransformError(const PerformanceEnvelope& env, double t_s, double e,

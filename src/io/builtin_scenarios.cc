@@ -58,6 +58,7 @@ Scenario MakePaperScenario() {
         key.starts_with("sensors.resolution.") || key.starts_with("sensors.vehicle.") ||
         key.starts_with("estimator.") || key == "actuators.natural_frequency_Hz" ||
         key == "actuators.damping_ratio" || key.ends_with(".eta_clamp_fraction") ||
+        key.ends_with(".eta_knee_fraction") ||
         (key.starts_with("controller.") && !is_paper_controller(key))) {
       continue;
     }

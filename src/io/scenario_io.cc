@@ -39,15 +39,15 @@ static_assert(sizeof(Iso8608Spec) == 9 * sizeof(double), "update VisitFields(Iso
 static_assert(sizeof(FaultWindow) == 4 * sizeof(double), "update VisitFields(FaultWindow)");
 static_assert(sizeof(FaultSchedule) == 4 * sizeof(std::vector<FaultWindow>),
               "update VisitFields(FaultSchedule)");
-static_assert(sizeof(PerformanceEnvelope) == 6 * sizeof(double),
+static_assert(sizeof(PerformanceEnvelope) == 7 * sizeof(double),
               "update VisitFields(PerformanceEnvelope)");
 static_assert(sizeof(BacksteppingGains) == 2 * sizeof(double),
               "update VisitFields(BacksteppingGains)");
-static_assert(sizeof(BacksteppingPpfGains) == 14 * sizeof(double),
+static_assert(sizeof(BacksteppingPpfGains) == 16 * sizeof(double),
               "update VisitFields(BacksteppingPpfGains)");
-static_assert(sizeof(AdaptiveFuzzyPpfGains) == 20 * sizeof(double),
+static_assert(sizeof(AdaptiveFuzzyPpfGains) == 22 * sizeof(double),
               "update VisitFields(AdaptiveFuzzyPpfGains)");
-static_assert(sizeof(AfppfFtcGains) == 31 * sizeof(double), "update VisitFields(AfppfFtcGains)");
+static_assert(sizeof(AfppfFtcGains) == 33 * sizeof(double), "update VisitFields(AfppfFtcGains)");
 static_assert(sizeof(SimulationConfig) == 11 * sizeof(double),
               "update VisitFields(SimulationConfig)");
 static_assert(sizeof(ActuatorConfig) == 5 * sizeof(double), "update VisitFields(ActuatorConfig)");

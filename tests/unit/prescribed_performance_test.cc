@@ -117,6 +117,11 @@ TEST(PerformanceEnvelopeTest, ValidateNamesField) {
   env.eta_clamp_fraction = 1.0;
   EXPECT_THAT(message(env), HasSubstr("pitch.eta_clamp_fraction = 1: must be in (0, 1)"));
   env = {};
+  env.eta_knee_fraction = 1.0;
+  EXPECT_THAT(message(env), HasSubstr("pitch.eta_knee_fraction = 1: must be in [0, 1)"));
+  env.eta_knee_fraction = -0.1;
+  EXPECT_THAT(message(env), HasSubstr("pitch.eta_knee_fraction = -0.1"));
+  env = {};
   env.delta.delta_inf = 0.1;
   EXPECT_THAT(message(env), HasSubstr("pitch.delta_0 = 0.058"));  // the file's key
 }
@@ -244,6 +249,74 @@ TEST(TransformErrorTest, ClampAtAndBeyondTheEnvelopeIsFiniteAndFlagged) {
   EXPECT_DOUBLE_EQ(inside.e_dot, 0.3);
   const TransformedError edge = TransformError(env, t, eta_high * (1 - 1e-12) * d.delta, 0.0);
   EXPECT_NEAR(edge.z, z_clamp, 1e-6);
+}
+
+// The smooth saturation (eta_knee_fraction > 0): the identity inside the knee, continuous and
+// continuously differentiable through it, monotone, towards the clamp's bound and never beyond,
+// finite for any input; and the transform's identities hold along an error that crosses the
+// knee and runs far beyond the envelope (z_dot = zeta w with the used e_dot, the chain rule).
+TEST(TransformErrorTest, SmoothSaturationIsTheIdentityInsideAndContinuousThroughTheKnee) {
+  PerformanceEnvelope env = AsymmetricEnvelope();
+  env.eta_knee_fraction = 0.9;
+  const double t = 0.8;
+  const PerformanceValue d = Evaluate(env.delta, t);
+  const double high = env.eta_clamp_fraction * env.beta_upper;
+  const double low = -env.eta_clamp_fraction * env.beta_lower;
+  const auto eta_of = [&](double eta_raw) {
+    return TransformError(env, t, eta_raw * d.delta, 0.0).eta;
+  };
+  // inside the knee, bit for bit the clamp's transform
+  PerformanceEnvelope clamp = env;
+  clamp.eta_knee_fraction = 0.0;
+  for (const double eta : {-0.6, -0.1, 0.0, 0.4, 0.9 * high * 0.999}) {
+    const TransformedError a = TransformError(env, t, eta * d.delta, 0.37);
+    const TransformedError b = TransformError(clamp, t, eta * d.delta, 0.37);
+    EXPECT_EQ(a.z, b.z);
+    EXPECT_EQ(a.e_dot, b.e_dot);
+    EXPECT_EQ(a.zeta_dot, b.zeta_dot);
+  }
+  // through the knees: continuous with slope 1 (second-order finite differences)
+  for (const double knee : {0.9 * high, 0.9 * low}) {
+    const double h = 1e-6;
+    EXPECT_NEAR(eta_of(knee + h) - eta_of(knee - h), 2 * h, 1e-12);
+  }
+  // monotone (strictly, until tanh rounds to 1), within the bounds, towards them
+  double previous = -10.0;
+  for (double eta = -5.0; eta <= 5.0; eta += 1e-3) {
+    const double s = eta_of(eta);
+    if (std::abs(eta) < 1.2) {
+      EXPECT_GT(s, previous) << eta;
+    } else {
+      EXPECT_GE(s, previous) << eta;
+    }
+    EXPECT_LE(s, high);
+    EXPECT_GE(s, low);
+    previous = s;
+  }
+  EXPECT_NEAR(eta_of(50.0), high, 1e-12);
+  EXPECT_NEAR(eta_of(-50.0), low, 1e-12);
+  // the flag says the raw error left the clamp's bound
+  EXPECT_FALSE(TransformError(env, t, 0.95 * high * d.delta, 0.0).clamped);
+  EXPECT_TRUE(TransformError(env, t, 1.01 * high * d.delta, 0.0).clamped);
+  // finite for anything
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double e : {inf, -inf, std::nan(""), 1e300}) {
+    const TransformedError te = TransformError(env, t, e, 1.0);
+    for (const double v : {te.eta, te.z, te.zeta, te.zeta_dot, te.w, te.r, te.e_dot}) {
+      EXPECT_TRUE(std::isfinite(v)) << "e = " << e;
+    }
+  }
+  // along an error that crosses the knee and leaves the envelope: z_dot = zeta w, and w is the
+  // raw w scaled by the saturation's slope (eta_dot of the used eta is continuous in time)
+  const auto e_of = [&](double s) { return (0.2 + 1.5 * s) * Evaluate(env.delta, s).delta; };
+  const auto e_dot_of = [&](double s) { return (e_of(s + 1e-7) - e_of(s - 1e-7)) / 2e-7; };
+  const auto at = [&](double s) { return TransformError(env, s, e_of(s), e_dot_of(s)); };
+  for (const double s : {0.4, 0.6, 0.65, 0.7, 0.8, 1.2}) {  // eta 0.8 .. 2.0, knee at 1.17
+    const double h = 1e-5;
+    const TransformedError te = at(s);
+    ExpectClose(te.zeta * te.w, (at(s + h).z - at(s - h).z) / (2 * h), 1e-5, 1e-3, "z_dot", s);
+    ExpectClose(te.e_dot, (at(s + h).e - at(s - h).e) / (2 * h), 1e-5, 1e-4, "e_dot", s);
+  }
 }
 
 }  // namespace

@@ -40,11 +40,17 @@ struct PerformanceEnvelope {
   double beta_lower{0.98};
   double beta_upper{0.98};
   double eta_clamp_fraction{0.999};  ///< eta is clamped at this fraction of beta (never NaN)
+  /// 0: the clamp (errata C), discontinuous in eta_dot where it engages. In (0, 1): a smooth
+  /// saturation instead, eta the identity up to this fraction k of the clamp's bound f b and
+  /// k f b + (1 - k) f b tanh((eta - k f b)/((1 - k) f b)) beyond it (likewise below), so that the
+  /// transformed error and its rate are continuous in the raw error (twice differentiable).
+  double eta_knee_fraction{0.0};
   bool operator==(const PerformanceEnvelope&) const = default;
 };
-/// Throws ValidationError unless the function is valid, both betas are finite and > 0, and
-/// 0 < eta_clamp_fraction < 1. The keys are those of a scenario file, under `name` (may be
-/// empty): "<name>.delta_0" (the function's keys sit beside the betas), "<name>.beta_lower", ...
+/// Throws ValidationError unless the function is valid, both betas are finite and > 0,
+/// 0 < eta_clamp_fraction < 1 and 0 <= eta_knee_fraction < 1. The keys are those of a scenario
+/// file, under `name` (may be empty): "<name>.delta_0" (the function's keys sit beside the betas),
+/// "<name>.beta_lower", ...
 void Validate(const PerformanceEnvelope& env, const char* name);
 
 /// Everything the PPF laws need from one channel's error, at one instant.

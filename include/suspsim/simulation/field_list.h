@@ -245,6 +245,7 @@ void VisitFields(PerformanceEnvelope& e, V& v) {
   v.Number("beta_lower", e.beta_lower);
   v.Number("beta_upper", e.beta_upper);
   v.Number("eta_clamp_fraction", e.eta_clamp_fraction);
+  v.Number("eta_knee_fraction", e.eta_knee_fraction);
 }
 
 template <class V>
