@@ -143,6 +143,7 @@ typedef struct suspsim_afppf_ftc_gains {
   double command_lead_s;
   double lead_filter_per_s;
   double position_filter_per_s;
+  double auxiliary_gain;
   suspsim_envelope heave;
   suspsim_envelope pitch;
 } suspsim_afppf_ftc_gains;

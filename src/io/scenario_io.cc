@@ -47,7 +47,7 @@ static_assert(sizeof(BacksteppingPpfGains) == 16 * sizeof(double),
               "update VisitFields(BacksteppingPpfGains)");
 static_assert(sizeof(AdaptiveFuzzyPpfGains) == 22 * sizeof(double),
               "update VisitFields(AdaptiveFuzzyPpfGains)");
-static_assert(sizeof(AfppfFtcGains) == 33 * sizeof(double), "update VisitFields(AfppfFtcGains)");
+static_assert(sizeof(AfppfFtcGains) == 34 * sizeof(double), "update VisitFields(AfppfFtcGains)");
 static_assert(sizeof(SimulationConfig) == 11 * sizeof(double),
               "update VisitFields(SimulationConfig)");
 static_assert(sizeof(ActuatorConfig) == 5 * sizeof(double), "update VisitFields(ActuatorConfig)");

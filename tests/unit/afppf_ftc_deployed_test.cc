@@ -49,10 +49,11 @@ TEST(AfppfFtcDeployed, ForActuatorsDerivesEveryGainFromTheChain) {
 // The derivatives of the observer, the actuator model and the lead filter, at a state where
 // each is non-trivial and the front command is beyond the limit.
 TEST(AfppfFtcDeployed, DerivativesMatchTheirFormulas) {
-  const AfppfFtcGains g = ForActuators(AfppfFtcGains{}, FtcChain{.actuator_bandwidth_Hz = 30.0,
-                                                                 .actuator_max_force_N = 1500.0,
-                                                                 .control_period_s = 1e-3,
-                                                                 .computation_delay_periods = 1});
+  AfppfFtcGains g = ForActuators(AfppfFtcGains{}, FtcChain{.actuator_bandwidth_Hz = 30.0,
+                                                           .actuator_max_force_N = 1500.0,
+                                                           .control_period_s = 1e-3,
+                                                           .computation_delay_periods = 1});
+  g.auxiliary_gain = 1.0;
   const AfppfFtc law(g, kNominal);
   AfppfFtc::State s{};
   s[AfppfFtc::kP] = 0.3;
@@ -61,6 +62,8 @@ TEST(AfppfFtcDeployed, DerivativesMatchTheirFormulas) {
   s[AfppfFtc::kActuatorModel + 1] = -450.0;
   s[AfppfFtc::kLeadFilter] = 1200.0;
   s[AfppfFtc::kLeadFilter + 1] = -300.0;
+  const std::array<double, 4> aux{2e-3, -0.01, -4e-3, 0.03};  // lambda1, lambda2 heave, pitch
+  std::copy(aux.begin(), aux.end(), s.begin() + AfppfFtc::kAuxiliary);
   const Measurement y{1.25, {0.004, -0.05, 0.01, 0.08, 0.02, 0.6, -0.015, -0.4}};
   AfppfFtc::State s_dot{};
   s_dot.fill(42.0);
@@ -93,6 +96,20 @@ TEST(AfppfFtcDeployed, DerivativesMatchTheirFormulas) {
   EXPECT_NEAR(
       s_dot[AfppfFtc::kChannelStates + AfppfFtc::kP],
       -w_o * (d_hat2 + (delivered.pitch_Nm + loads.pitch_Nm) / kNominal.pitch_inertia_kg_m2), 1e-9);
+  // the auxiliary system: lambda1' = -k1 lambda1 + lambda2, lambda2' = -k2 lambda2 + Delta/J,
+  // Delta the wanted force beyond the limit
+  const double want_r =
+      (command.rear_N + g.command_lead_s * w_l * -300.0) / (1.0 + g.command_lead_s * w_l);
+  const WheelForces lost_w{std::clamp(want_f, -1500.0, 1500.0) - want_f,
+                           std::clamp(want_r, -1500.0, 1500.0) - want_r};
+  ASSERT_NE(lost_w.front_N, 0.0);
+  const VirtualForces lost = CombineForces(lost_w, c, d);
+  const auto aux_dot = [&](int i) { return s_dot[AfppfFtc::kAuxiliary + i]; };
+  EXPECT_NEAR(aux_dot(0), -g.k1_per_s * aux[0] + aux[1], 1e-12);
+  EXPECT_NEAR(aux_dot(1), -g.k2_per_s * aux[1] + lost.heave_N / kNominal.sprung_mass_kg, 1e-9);
+  EXPECT_NEAR(aux_dot(2), -g.k1_per_s * aux[2] + aux[3], 1e-12);
+  EXPECT_NEAR(aux_dot(3), -g.k2_per_s * aux[3] + lost.pitch_Nm / kNominal.pitch_inertia_kg_m2,
+              1e-9);
   // the parts of the ideal-actuator design are at rest
   for (int j = AfppfFtc::kMuDev; j < AfppfFtc::kChannelStates; ++j) {
     EXPECT_EQ(s_dot[static_cast<std::size_t>(j)], 0.0);

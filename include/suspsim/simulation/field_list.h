@@ -297,6 +297,7 @@ void VisitFields(AfppfFtcGains& g, V& v) {
   v.Number("command_lead_s", g.command_lead_s);
   v.Number("lead_filter_per_s", g.lead_filter_per_s);
   v.Number("position_filter_per_s", g.position_filter_per_s);
+  v.Number("auxiliary_gain", g.auxiliary_gain);
   v.Table("heave", g.heave);
   v.Table("pitch", g.pitch);
 }

@@ -29,17 +29,72 @@ constexpr std::array<std::string_view, 10> kSignalNames{"z1",
                                                         "fuzzy2_rad_per_s2"};
 
 constexpr std::array<std::string_view, std::tuple_size_v<AfppfFtc::State>> kStateNames{
-    "p1",           "mu_dev1",         "phi_hat1",    "theta1_01",   "theta1_02",  "theta1_03",
-    "theta1_04",    "theta1_05",       "theta1_06",   "theta1_07",   "theta1_08",  "theta1_09",
-    "theta1_10",    "theta1_11",       "theta1_12",   "theta1_13",   "theta1_14",  "theta1_15",
-    "theta1_16",    "theta1_17",       "theta1_18",   "theta1_19",   "theta1_20",  "theta1_21",
-    "theta1_22",    "theta1_23",       "theta1_24",   "theta1_25",   "p2",         "mu_dev2",
-    "phi_hat2",     "theta2_01",       "theta2_02",   "theta2_03",   "theta2_04",  "theta2_05",
-    "theta2_06",    "theta2_07",       "theta2_08",   "theta2_09",   "theta2_10",  "theta2_11",
-    "theta2_12",    "theta2_13",       "theta2_14",   "theta2_15",   "theta2_16",  "theta2_17",
-    "theta2_18",    "theta2_19",       "theta2_20",   "theta2_21",   "theta2_22",  "theta2_23",
-    "theta2_24",    "theta2_25",       "F_model_f_N", "F_model_r_N", "F_lead_f_N", "F_lead_r_N",
-    "z_filtered_m", "psi_filtered_rad"};
+    "p1",
+    "mu_dev1",
+    "phi_hat1",
+    "theta1_01",
+    "theta1_02",
+    "theta1_03",
+    "theta1_04",
+    "theta1_05",
+    "theta1_06",
+    "theta1_07",
+    "theta1_08",
+    "theta1_09",
+    "theta1_10",
+    "theta1_11",
+    "theta1_12",
+    "theta1_13",
+    "theta1_14",
+    "theta1_15",
+    "theta1_16",
+    "theta1_17",
+    "theta1_18",
+    "theta1_19",
+    "theta1_20",
+    "theta1_21",
+    "theta1_22",
+    "theta1_23",
+    "theta1_24",
+    "theta1_25",
+    "p2",
+    "mu_dev2",
+    "phi_hat2",
+    "theta2_01",
+    "theta2_02",
+    "theta2_03",
+    "theta2_04",
+    "theta2_05",
+    "theta2_06",
+    "theta2_07",
+    "theta2_08",
+    "theta2_09",
+    "theta2_10",
+    "theta2_11",
+    "theta2_12",
+    "theta2_13",
+    "theta2_14",
+    "theta2_15",
+    "theta2_16",
+    "theta2_17",
+    "theta2_18",
+    "theta2_19",
+    "theta2_20",
+    "theta2_21",
+    "theta2_22",
+    "theta2_23",
+    "theta2_24",
+    "theta2_25",
+    "F_model_f_N",
+    "F_model_r_N",
+    "F_lead_f_N",
+    "F_lead_r_N",
+    "z_filtered_m",
+    "psi_filtered_rad",
+    "lambda1_heave_m",
+    "lambda2_heave_m_per_s",
+    "lambda1_pitch_rad",
+    "lambda2_pitch_rad_per_s"};
 
 using detail::FtcChannelConstants;
 
@@ -238,6 +293,7 @@ void Validate(const AfppfFtcGains& gains) {
   RequireNonNegative(gains.actuator_max_force_N, "actuator_max_force_N");
   RequireNonNegative(gains.command_lead_s, "command_lead_s");
   RequireNonNegative(gains.position_filter_per_s, "position_filter_per_s");
+  RequireNonNegative(gains.auxiliary_gain, "auxiliary_gain");
   if (gains.command_lead_s > 0.1) {
     throw ValidationError("command_lead_s", detail::ValueText(gains.command_lead_s),
                           "must be <= 0.1 s (a lead of the order of the actuator's lag)");
@@ -314,8 +370,10 @@ ControlOutput AfppfFtc::ComputeDeployed(const Measurement& y, const State& s,
   const bool filtered = gains_.position_filter_per_s > 0.0;
   const double heave_position = filtered ? s[kPosition] : y.x[kZs];
   const double pitch_position = filtered ? s[kPosition + 1] : y.x[kPitch];
-  const TransformedErrorPair te = TransformErrors(gains_.heave, gains_.pitch, y.t_s, heave_position,
-                                                  y.x[kZsDot], pitch_position, y.x[kPitchDot]);
+  const TransformedErrorPair te =
+      TransformErrors(gains_.heave, gains_.pitch, y.t_s, heave_position - s[kAuxiliary],
+                      y.x[kZsDot] - s[kAuxiliary + 1], pitch_position - s[kAuxiliary + 2],
+                      y.x[kPitchDot] - s[kAuxiliary + 3]);
   const BodyLoads loads = detail::SuspensionBodyLoadsOf(nominal_, y.x);
   const double c = nominal_.cg_to_front_axle_m;
   const double d = nominal_.cg_to_rear_axle_m;
@@ -355,6 +413,17 @@ ControlOutput AfppfFtc::ComputeDeployed(const Measurement& y, const State& s,
   const double w_a = 2.0 * std::numbers::pi * gains_.actuator_bandwidth_Hz;
   s_dot[kActuatorModel] = w_a * (saturate(command.front_N) - modelled.front_N);
   s_dot[kActuatorModel + 1] = w_a * (saturate(command.rear_N) - modelled.rear_N);
+  // the auxiliary system: lambda1' = -k1 lambda1 + lambda2, lambda2' = -k2 lambda2 + Delta/J,
+  // Delta the part of the wanted force the limit takes away
+  const VirtualForces lost = CombineForces(
+      {saturate(want.front_N) - want.front_N, saturate(want.rear_N) - want.rear_N}, c, d);
+  s_dot[kAuxiliary] = -heave_.k1 * s[kAuxiliary] + s[kAuxiliary + 1];
+  const double g_aux = gains_.auxiliary_gain;
+  s_dot[kAuxiliary + 1] =
+      -heave_.k2 * s[kAuxiliary + 1] + g_aux * lost.heave_N * heave_.inv_inertia;
+  s_dot[kAuxiliary + 2] = -pitch_.k1 * s[kAuxiliary + 2] + s[kAuxiliary + 3];
+  s_dot[kAuxiliary + 3] =
+      -pitch_.k2 * s[kAuxiliary + 3] + g_aux * lost.pitch_Nm * pitch_.inv_inertia;
 
   ControlOutput out;
   out.command = CombineForces(command, c, d);

@@ -78,6 +78,10 @@ struct AfppfFtcGains {
   /// below w_c, the integrated velocity above it), instead of the measured position itself,
   /// which output feedback knows only at low frequency; 0: the measured position.
   double position_filter_per_s{0.0};
+  /// Weight of the auxiliary system of saturation (section 7): 0 = off; 1 = the part of the
+  /// wanted wheel forces beyond actuator_max_force_N drives lambda1' = -k1 lambda1 + lambda2,
+  /// lambda2' = -k2 lambda2 + g Delta/J, and the law regulates e - lambda1 instead of e.
+  double auxiliary_gain{0.0};
   PerformanceEnvelope heave{{0.058, 0.006, 1.2}, 0.98, 0.98, 0.999};  ///< metres
   PerformanceEnvelope pitch{
       {0.1 * 3.141592653589793, 0.01 * 3.141592653589793, 1.2}, 0.98, 0.98, 0.999};  ///< radians
@@ -130,7 +134,9 @@ class AfppfFtc {
   static constexpr int kActuatorModel = 2 * kChannelStates;
   static constexpr int kLeadFilter = kActuatorModel + 2;
   static constexpr int kPosition = kLeadFilter + 2;  ///< filtered heave (m), pitch (rad)
-  using State = std::array<double, std::size_t{2} * kChannelStates + 6>;
+  /// The auxiliary system of saturation: lambda1, lambda2 of heave (m, m/s), then of pitch.
+  static constexpr int kAuxiliary = kPosition + 2;
+  using State = std::array<double, std::size_t{2} * kChannelStates + 10>;
   using Measurement = suspsim::Measurement;
 
   AfppfFtc(const AfppfFtcGains& gains, const HalfCarParams& nominal);
