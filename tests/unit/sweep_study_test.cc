@@ -49,6 +49,15 @@ TEST(SweepStudy, ShippedStudiesLoad) {
   EXPECT_EQ(quick.NumRuns(), 8);
   EXPECT_DOUBLE_EQ(quick.base.simulation.duration_s, 2.0);  // [set]
   EXPECT_EQ(quick.base.metric_windows[0].name, "0-2s");
+
+  // the deployment chain's study: its scenario file, relative to the study, is the chain
+  const Study deployed = LoadStudyFile(kSourceDir / "studies" / "deployment-robustness.toml");
+  EXPECT_EQ(deployed.NumRuns(), 1000);
+  EXPECT_EQ(deployed.cases.size(), 4u);  // 4 controllers, fault on
+  EXPECT_EQ(deployed.base.simulation.control_period_s, 1e-3);
+  EXPECT_EQ(deployed.base.sensors.feedback, Feedback::kEstimated);
+  EXPECT_GT(deployed.base.controller.afppf_ftc.actuator_bandwidth_Hz, 0.0);
+  EXPECT_EQ(deployed.VariedKeys().size(), 20u);
 }
 
 TEST(SweepStudy, DefaultsAndRanges) {
