@@ -38,7 +38,12 @@ TEST(AfppfFtcDeployed, ForActuatorsDerivesEveryGainFromTheChain) {
   // the lag's time constant 5.305 ms, one period of delay and half a period of hold
   EXPECT_NEAR(g.command_lead_s, 5.305e-3 + 1.5e-3, 1e-6);
   EXPECT_EQ(g.actuator_max_force_N, 6000.0);
-  EXPECT_EQ(g.heave, AfppfFtcGains{}.heave);  // the envelopes are kept
+  EXPECT_EQ(g.heave.eta_knee_fraction, 0.9);  // the smooth saturation of eta
+  EXPECT_EQ(g.pitch.eta_knee_fraction, 0.9);
+  PerformanceEnvelope kept = g.heave;
+  kept.eta_knee_fraction = 0.0;
+  EXPECT_EQ(kept, AfppfFtcGains{}.heave);  // the envelopes are kept otherwise
+  EXPECT_EQ(g.auxiliary_gain, 0.0);
   EXPECT_THROW(ForActuators(AfppfFtcGains{}, FtcChain{.actuator_bandwidth_Hz = 0.0}),
                std::invalid_argument);
   AfppfFtcGains bad = g;

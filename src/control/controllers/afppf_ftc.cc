@@ -317,6 +317,10 @@ AfppfFtcGains ForActuators(AfppfFtcGains gains, const FtcChain& chain) {
       1.0 / w_a + (chain.computation_delay_periods + 0.5) * chain.control_period_s;
   gains.lead_filter_per_s = 300.0;
   gains.position_filter_per_s = 0.5;
+  // the smooth saturation of eta, so that an error driven to the envelope by an actuator at its
+  // limit does not meet the clamp's discontinuity
+  gains.heave.eta_knee_fraction = 0.9;
+  gains.pitch.eta_knee_fraction = 0.9;
   return gains;
 }
 

@@ -102,9 +102,10 @@ struct FtcChain {
 /// `gains` with the design for `chain` (docs/ftc-design.md, section 7), w_a = 2 pi f_a:
 /// observer w_o = w_a/4, k2 = w_a/6, k1 = w_a/9, barrier w_b = w_a/18 on both channels, the
 /// lead 1/w_a + (n + 1/2) T (the lag, the delay and the hold's half period), its derivative
-/// filter at 300 rad/s, and the positions from the complementary filter at 0.5 rad/s (below
-/// it the measured position, above it the integrated velocity). The envelopes and the fuzzy and
-/// adaptation gains are kept.
+/// filter at 300 rad/s, the positions from the complementary filter at 0.5 rad/s (below it the
+/// measured position, above it the integrated velocity), and the smooth saturation of eta from
+/// 0.9 of the clamp's bound (eta_knee_fraction). The envelopes' other values and the fuzzy and
+/// adaptation gains are kept; the auxiliary system stays off.
 AfppfFtcGains ForActuators(AfppfFtcGains gains, const FtcChain& chain);
 
 namespace detail {
