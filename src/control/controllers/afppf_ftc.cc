@@ -148,18 +148,28 @@ void FtcFuzzyTerm(const std::optional<FiveRuleDiagonal>& axis, const FuzzyRuleBa
   }
 }
 
-/// One channel. `load` is SF (heave) or -M_s (pitch), `v` the measured (unclamped) error
-/// rate. x points at the channel's kChannelStates values.
-ChannelLaw FtcChannel(const TransformedError& te, const FuzzyRuleBase& rules,
-                      const std::optional<FiveRuleDiagonal>& axis, const FtcChannelConstants& g,
-                      double v, double load, const double* x, double* x_dot) noexcept {
-  // 1. PPF backstepping core (Back-PPF, errata C; 1/zeta and delta_dot/delta come with te)
+/// The PPF backstepping core of one channel (Back-PPF, errata C; 1/zeta and delta_dot/delta
+/// come with te): s = e_dot - alpha and the acceleration a_ppf it asks for.
+struct PpfCoreOutput {
+  double s;
+  double a_ppf;
+};
+PpfCoreOutput PpfCore(const TransformedError& te, const FtcChannelConstants& g) noexcept {
   const double z_over_zeta = te.z * te.zeta_inverse;
   const double alpha = te.e * te.rate - g.k1 * z_over_zeta;
   const double s = te.e_dot - alpha;
   const double alpha_dot = te.r - g.k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
   // V = z^2/2 + c_s s^2/2 with c_s = (zeta_inf/omega_b)^2: the cross term is zeta z/c_s
-  const double a_ppf = alpha_dot - g.barrier_weight * te.zeta * te.z - g.k2 * s;
+  return {.s = s, .a_ppf = alpha_dot - g.barrier_weight * te.zeta * te.z - g.k2 * s};
+}
+
+/// One channel. `load` is SF (heave) or -M_s (pitch), `v` the measured (unclamped) error
+/// rate. x points at the channel's kChannelStates values.
+ChannelLaw FtcChannel(const TransformedError& te, const FuzzyRuleBase& rules,
+                      const std::optional<FiveRuleDiagonal>& axis, const FtcChannelConstants& g,
+                      double v, double load, const double* x, double* x_dot) noexcept {
+  // 1. PPF backstepping core
+  const auto [s, a_ppf] = PpfCore(te, g);
 
   // 3. fuzzy term on inputs normalised by the envelope: eta/beta and eta_dot/omega_x
   const double* theta = x + AfppfFtc::kTheta;
@@ -218,11 +228,7 @@ struct DeployedChannel {
 DeployedChannel DeployedChannelLaw(const TransformedError& te, const FtcChannelConstants& g,
                                    double v, double load, double delivered, double p,
                                    double& p_dot) noexcept {
-  const double z_over_zeta = te.z * te.zeta_inverse;
-  const double alpha = te.e * te.rate - g.k1 * z_over_zeta;
-  const double s = te.e_dot - alpha;
-  const double alpha_dot = te.r - g.k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
-  const double a_ppf = alpha_dot - g.barrier_weight * te.zeta * te.z - g.k2 * s;
+  const auto [s, a_ppf] = PpfCore(te, g);
   const bool observer = g.omega_o > 0.0;
   const double d_hat = observer ? p + g.omega_o * v : 0.0;
   // d_hat = p + w_o v, p_dot = -w_o (d_hat + a_model): d_hat_dot = w_o (v_dot - a_model - d_hat)
