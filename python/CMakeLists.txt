@@ -33,8 +33,8 @@ endforeach()
 
 set(SUSPSIM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/suspsim)
 pybind11_add_module(suspsim_python MODULE
-  src/module.cc src/paper_bindings.cc src/result_dict.cc src/scenario_bindings.cc
-  src/simulate_bindings.cc src/sweep_bindings.cc)
+  src/module.cc src/paper_bindings.cc src/python_controller.cc src/result_dict.cc
+  src/scenario_bindings.cc src/simulate_bindings.cc src/sweep_bindings.cc)
 target_link_libraries(suspsim_python PRIVATE suspsim suspsim_warnings fmt::fmt)
 set_target_properties(suspsim_python PROPERTIES
   OUTPUT_NAME _suspsim

@@ -34,14 +34,17 @@ suspsim_layer(suspsim_core
     model/road.cc model/road_segments.cc model/vehicle_sensors.cc
     estimation/kalman_design.cc estimation/kalman_filter.cc estimation/riccati.cc
     control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc
+    control/lqr_design.cc
     control/controllers/adaptive_fuzzy_ppf.cc control/controllers/afppf_ftc.cc
     control/controllers/backstepping.cc control/controllers/backstepping_ppf.cc
+    control/controllers/external_controller.cc control/controllers/hook_damping.cc
+    control/controllers/lqr.cc control/controllers/plugin_law.cc
     simulation/closed_loop_messages.cc simulation/comfort.cc simulation/csv_writer.cc
     simulation/half_car_blocks.cc simulation/metrics.cc simulation/scenario.cc
     simulation/simulation_validate.cc simulation/simulator.cc
     c_api/c_api_convert.cc c_api/c_api_error.cc c_api/controller_c.cc
   PUBLIC Boost::headers Eigen3::Eigen
-  PRIVATE fmt::fmt ${SUSPSIM_SLICOT_LIBRARY})
+  PRIVATE fmt::fmt ${SUSPSIM_SLICOT_LIBRARY} ${CMAKE_DL_LIBS})
 
 suspsim_layer(suspsim_io
   SOURCES

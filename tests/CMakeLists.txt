@@ -15,6 +15,22 @@ target_compile_definitions(suspsim_tests PRIVATE
   SUSPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(suspsim_tests DISCOVERY_TIMEOUT 60)
 
+# The linear-quadratic design against scipy's solve_continuous_are: the gtest LqrDesignJson
+# writes the design's matrices (fixture setup), tests/python/lqr_scipy_check.py compares X and K
+# to 1e-9 relative and fails on a mismatch or a missing file.
+add_test(NAME independent.lqr_design_json
+         COMMAND suspsim_tests --gtest_filter=LqrDesignJson.*)
+set_tests_properties(independent.lqr_design_json PROPERTIES
+  TIMEOUT 60 LABELS independent FIXTURES_SETUP lqr_design_json
+  ENVIRONMENT "SUSPSIM_LQR_JSON=${CMAKE_CURRENT_BINARY_DIR}/lqr_design.json")
+add_test(NAME independent.lqr_scipy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/lqr_scipy_check.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/lqr_design.json)
+set_tests_properties(independent.lqr_scipy PROPERTIES
+  TIMEOUT 120 LABELS independent FIXTURES_REQUIRED lqr_design_json
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+add_subdirectory(plugin)
 add_subdirectory(cli)
 add_subdirectory(c_api)
 add_subdirectory(python)

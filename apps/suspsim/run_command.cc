@@ -25,9 +25,11 @@ void AddRunOptions(CLI::App& cmd, RunOptions& o) {
                  "Built-in scenario name (see `suspsim list scenarios`) or .toml file")
       ->capture_default_str()
       ->excludes(file);
-  cmd.add_option("--controller", o.controller,
-                 "passive | backstepping | back-ppf | afppf-printed | afppf | afppf-ftc "
-                 "(default: the scenario's; `suspsim list controllers`)");
+  cmd.add_option(
+      "--controller", o.controller,
+      "passive | backstepping | back-ppf | afppf-printed | afppf | afppf-ftc | "
+      "skyhook | groundhook | hybrid | lqr | plugin (default: the scenario's; `suspsim list "
+      "controllers`)");
   cmd.add_option("--fault", o.fault,
                  "on: the scenario's fault schedule; off: no fault; scenario: as the scenario says")
       ->check(CLI::IsMember({"on", "off", "scenario"}))

@@ -4,6 +4,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "bindings.h"
+#include "python_controller.h"
 #include "result_dict.h"
 #include "suspsim/io/output.h"
 #include "suspsim/io/run_case.h"
@@ -37,14 +39,43 @@ Scenario RunScenario(const Scenario& base, const std::optional<std::string>& con
   return s;
 }
 
-py::dict SimulateScenario(const Scenario& base, const std::optional<std::string>& controller,
+/// The `controller` argument: None, a controller name, or a Python law (python_controller.h).
+struct ControllerChoice {
+  std::optional<std::string> name;
+  std::shared_ptr<PythonLaw> law;
+};
+
+ControllerChoice ChooseController(const py::object& controller) {
+  ControllerChoice choice;
+  if (controller.is_none()) return choice;
+  if (py::isinstance<py::str>(controller)) {
+    choice.name = controller.cast<std::string>();
+  } else if (IsPythonLaw(controller)) {
+    choice.law = std::make_shared<PythonLaw>(controller);
+  } else {
+    throw py::type_error(fmt::format(
+        "controller must be a name (suspsim.controller_names()), a function f(t, y) -> [front, "
+        "rear] or an object with step(t, y); got {}",
+        py::type::handle_of(controller).attr("__name__").cast<std::string>()));
+  }
+  return choice;
+}
+
+py::dict SimulateScenario(const Scenario& base, const py::object& controller_arg,
                           std::optional<bool> fault,
                           const std::optional<std::filesystem::path>& out_dir) {
-  const Scenario scenario = RunScenario(base, controller, fault);
+  const ControllerChoice controller = ChooseController(controller_arg);
+  const Scenario scenario = RunScenario(base, controller.name, fault);
   Validate(scenario);
   CaseOptions options;
   options.keep_trajectory = true;
   options.embed_scenario_toml = true;
+  if (controller.law) {
+    // with the GIL, before the run: an exception of reset() is the caller's, as it is raised
+    controller.law->Reset();
+    options.external_law = [law = controller.law] { return law; };
+    options.external_law_name = "python";
+  }
   CaseRun run;
   {
     py::gil_scoped_release release;
@@ -58,6 +89,7 @@ py::dict SimulateScenario(const Scenario& base, const std::optional<std::string>
       WriteFileAtomically(*out_dir / "scenario.toml", run.report.scenario_toml);
     }
   }
+  if (controller.law) controller.law->RaisePendingInterrupt();
   const SimulationResult result{std::move(run.trajectory), run.status};
   const RunReport& report = run.report;
   return ResultDict(result, report, scenario);

@@ -111,7 +111,13 @@ def simulate(scenario="paper", controller=None, fault=None, out_dir=None):
     [--out DIR]`: controller replaces the scenario's, fault=False removes its faults, fault=True
     requires some, None keeps the scenario's. With out_dir, writes trajectory.csv, summary.json and
     scenario.toml there. A run that stops early (NaN, step-size collapse, time budget) is not an
-    exception: see result.status. Returns a Result."""
+    exception: see result.status. Returns a Result.
+
+    controller may also be your own law in Python: a function f(t, y) -> [front, rear] or an
+    object with step(t, y) (and optionally reset(), called before each run); t in s, y the 8
+    measured states (numpy array), the two actuator forces in N. A law that raises or returns
+    something else than 2 finite numbers stops the run with status "controller_error"
+    (docs/python.md, "Your controller in Python")."""
     if isinstance(scenario, str):
         scenario = _suspsim.resolve_scenario(scenario)
     if fault is not None and not isinstance(fault, bool):

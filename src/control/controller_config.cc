@@ -11,7 +11,7 @@
 namespace suspsim {
 namespace {
 
-constexpr std::array<ControllerInfo, 6> kCatalogue{{
+constexpr std::array<ControllerInfo, 11> kCatalogue{{
     {ControllerKind::kPassive, "passive", "no actuator: F_v* = F_psi* = 0, faults do not apply",
      false, ""},
     {ControllerKind::kBackstepping, "backstepping",
@@ -26,6 +26,20 @@ constexpr std::array<ControllerInfo, 6> kCatalogue{{
     {ControllerKind::kAfppfFtc, "afppf-ftc",
      "fault-tolerant PPF backstepping with an observer of the lumped unknown force", true,
      "afppf_ftc"},
+    {ControllerKind::kSkyhook, "skyhook",
+     "skyhook damping per axle, F = -c_sky v_body (Karnopp et al. 1974)", true, "skyhook", false},
+    {ControllerKind::kGroundhook, "groundhook",
+     "groundhook damping per axle, F = c_ground v_wheel (Valasek et al. 1997)", true, "groundhook",
+     false},
+    {ControllerKind::kHybrid, "hybrid",
+     "hybrid sky/groundhook per axle, F = -G (alpha v_body - (1 - alpha) v_wheel)", true, "hybrid",
+     false},
+    {ControllerKind::kLqr, "lqr",
+     "linear-quadratic optimal state feedback on the nominal model (SLICOT SB02OD)", true, "lqr",
+     false},
+    {ControllerKind::kPlugin, "plugin",
+     "your own law from a shared library (suspsim/plugin.h), [controller.plugin]", true, "plugin",
+     false},
 }};
 
 }  // namespace
@@ -40,6 +54,14 @@ AnyController MakeController(const ControllerConfig& config, const HalfCarParams
     case ControllerKind::kAfppf:
       return AdaptiveFuzzyPpf(AfppfLaw::kConsistent, config.afppf, nominal);
     case ControllerKind::kAfppfFtc: return AfppfFtc(config.afppf_ftc, nominal);
+    case ControllerKind::kSkyhook: return HookDamping(CoefficientsOf(config.skyhook), nominal);
+    case ControllerKind::kGroundhook:
+      return HookDamping(CoefficientsOf(config.groundhook), nominal);
+    case ControllerKind::kHybrid: return HookDamping(CoefficientsOf(config.hybrid), nominal);
+    case ControllerKind::kLqr: return Lqr(config.lqr, nominal);
+    case ControllerKind::kPlugin:
+      ValidateIn("controller.plugin", [&] { Validate(config.plugin); });
+      return ExternalController(LoadPluginLaw(config.plugin, nominal), nominal);
   }
   throw std::invalid_argument(
       fmt::format("controller kind = {}: not a ControllerKind", static_cast<int>(config.kind)));
@@ -51,6 +73,13 @@ void Validate(const ControllerConfig& config) {
   ValidateIn("back_ppf", [&] { Validate(config.backstepping_ppf); });
   ValidateIn("afppf", [&] { Validate(config.afppf); });
   ValidateIn("afppf_ftc", [&] { Validate(config.afppf_ftc); });
+  ValidateIn("skyhook", [&] { Validate(config.skyhook); });
+  ValidateIn("groundhook", [&] { Validate(config.groundhook); });
+  ValidateIn("hybrid", [&] { Validate(config.hybrid); });
+  ValidateIn("lqr", [&] { Validate(config.lqr); });
+  if (config.kind == ControllerKind::kPlugin) {
+    ValidateIn("plugin", [&] { Validate(config.plugin); });
+  }
 }
 
 std::span<const ControllerInfo> ControllerCatalogue() noexcept { return kCatalogue; }

@@ -16,14 +16,22 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   // inputs first (errors of the scenario), then the outputs (errors of the file system)
   Validate(scenario);
   if (options.keep_trajectory) ValidateKeptTrajectory(scenario.simulation);
-  const AnyController controller = MakeController(scenario.controller, scenario.nominal);
+  const bool external = static_cast<bool>(options.external_law);
+  const AnyController controller =
+      external ? AnyController(ExternalController(options.external_law(), scenario.nominal))
+               : MakeController(scenario.controller, scenario.nominal);
+  const std::string controller_name =
+      external ? options.external_law_name : std::string(ControllerName(scenario.controller.kind));
   const Plant plant = BuildPlant(scenario);
 
   WindowMetricsSink metrics(scenario.metric_windows);
   EnvelopeExitSink exits(scenario.heave_envelope, scenario.pitch_envelope);
   PlantEventSink plant_events;
   EstimationErrorSink estimation;
-  const ExtraColumns extra = ExtraColumnsOf(scenario);
+  ExtraColumns extra = ExtraColumnsOf(scenario);
+  // the scenario's kind may be passive, but an outside law is actuated: with output feedback
+  // the simulation runs the estimator for it, whose columns the files must then have
+  if (external) extra.estimate = scenario.sensors.feedback == Feedback::kEstimated;
   std::vector<SampleSink*> sinks{&metrics, &exits};
   if (extra.physics) sinks.push_back(&plant_events);
   if (extra.estimate) sinks.push_back(&estimation);
@@ -34,9 +42,13 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   }
   std::optional<Hdf5TrajectoryWriter> hdf5;
   if (!options.trajectory_hdf5.empty()) {
+    Hdf5Attributes attributes = CaseAttributes(scenario);
+    for (Hdf5Attribute& a : attributes) {
+      if (a.name == "controller") a.value = controller_name;
+    }
     hdf5.emplace(options.trajectory_hdf5,
                  HalfCarColumns(scenario.heave_envelope, scenario.pitch_envelope, extra),
-                 CaseAttributes(scenario));
+                 attributes);
     sinks.push_back(&*hdf5);
   }
   CaseRun result;
@@ -53,7 +65,7 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   r.windows = metrics.Finish();
   r.envelope_exits = exits.Finish();
   r.scenario = scenario.name;
-  r.controller = std::string(ControllerName(scenario.controller.kind));
+  r.controller = controller_name;
   r.fault_enabled = !scenario.faults.empty();
   r.provenance = scenario.provenance;
   if (extra.physics) r.plant_events = plant_events.events();

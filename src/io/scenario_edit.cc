@@ -136,6 +136,12 @@ class Editor {
     }
   }
 
+  /// The parameters the scenario has (a new name cannot be set: the table's keys are free).
+  void NumberMap(std::string_view key, std::vector<PluginParam>& values) {
+    Editor sub(job_, Dotted(path_, key));
+    for (PluginParam& p : values) sub.Number(p.key, p.value);
+  }
+
   template <std::size_t N>
   void NamedArray(std::string_view key, std::array<double, N>& values,
                   std::span<const std::string_view> names) {

@@ -9,6 +9,7 @@
 #include "io/toml_type_name.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -282,6 +283,30 @@ class Loader {
     }
   }
 
+  /// Every key of the table as a number, in the file's order.
+  void NumberMap(std::string_view key, std::vector<PluginParam>& out) {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return;
+    const std::string dotted = Dotted(path_, key);
+    const long line = LineOf(node->source(), line_);
+    const toml::table* table = node->as_table();
+    if (table == nullptr) {
+      Fail(context_, line, dotted,
+           fmt::format("expected a table, found {}; allowed: a table of numbers ([{}])",
+                       TypeName(*node), dotted));
+    }
+    std::vector<std::pair<long, std::string>> keys;  // toml++ keeps them sorted, not in order
+    for (auto&& [k, v] : *table) keys.emplace_back(LineOf(k.source(), line), std::string(k.str()));
+    std::stable_sort(keys.begin(), keys.end());
+    out.clear();
+    Loader sub(context_, *table, dotted, line);
+    for (const auto& [key_line, name] : keys) {
+      PluginParam p{name, 0.0};
+      sub.Number(name, p.value, FieldNeed::kRequired);
+      out.push_back(std::move(p));
+    }
+  }
+
   template <std::size_t N>
   void NamedArray(std::string_view key, std::array<double, N>& out,
                   std::span<const std::string_view> names) {
@@ -500,6 +525,14 @@ struct OutTable {
   std::vector<Child> children;
 };
 
+/// A TOML key as written: bare when it can be (letters, digits, '_' and '-'), else quoted.
+std::string BareOrQuoted(const std::string& key) {
+  const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '-';
+  });
+  return bare ? key : Quoted(key);
+}
+
 class Saver {
  public:
   static constexpr bool kLoading = false;
@@ -518,7 +551,9 @@ class Saver {
     Put(key, Quoted(value));
   }
   void Path(std::string_view key, std::filesystem::path& value, FieldNeed = FieldNeed::kOptional) {
-    Put(key, Quoted(value.generic_string()));
+    // an empty path is one not set (a file cannot say ""), as controller.plugin.path without
+    // a plugin
+    if (!value.empty()) Put(key, Quoted(value.generic_string()));
   }
   template <class T>
   void Choice(std::string_view key, T& value, std::span<const NamedValue<T>> names,
@@ -554,6 +589,11 @@ class Saver {
       Saver sub(provenance_, child.tables[i], fmt::format("{}[{}]", Dotted(path_, key), i));
       VisitFields(values[i], sub);
     }
+  }
+  void NumberMap(std::string_view key, std::vector<PluginParam>& values) {
+    Table(key, [&](Saver& sub) {
+      for (PluginParam& p : values) sub.Number(BareOrQuoted(p.key), p.value);
+    });
   }
   template <std::size_t N>
   void NamedArray(std::string_view key, std::array<double, N>& values,

@@ -41,10 +41,17 @@ std::string PaperCaseStem(const PaperCase& c) {
 
 std::vector<PaperCase> RunPaperCases(const Scenario& scenario, const PaperProgress& progress) {
   std::vector<PaperCase> cases;
-  const auto catalogue = ControllerCatalogue();
-  const int total = static_cast<int>(2 * catalogue.size());
+  // the paper's six, and the scenario's own plugin as a seventh contender
+  std::vector<ControllerInfo> contenders;
+  for (const ControllerInfo& info : ControllerCatalogue()) {
+    if (info.in_paper || (info.kind == ControllerKind::kPlugin &&
+                          scenario.controller.kind == ControllerKind::kPlugin)) {
+      contenders.push_back(info);
+    }
+  }
+  const int total = static_cast<int>(2 * contenders.size());
   for (bool fault : {false, true}) {
-    for (const ControllerInfo& info : catalogue) {
+    for (const ControllerInfo& info : contenders) {
       Scenario s = scenario;
       s.controller.kind = info.kind;
       if (!fault) s.faults = FaultSchedule{};

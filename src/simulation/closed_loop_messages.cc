@@ -44,6 +44,7 @@ std::string_view TerminationName(Termination t) noexcept {
     case Termination::kStepSizeCollapse: return "step_size_collapse";
     case Termination::kWallTimeBudget: return "wall_time_budget";
     case Termination::kPhysicallyInvalid: return "physically_invalid";
+    case Termination::kControllerError: return "controller_error";
   }
   return "unknown";
 }

@@ -258,7 +258,10 @@ class StudyLoader {
     std::vector<ControllerKind> controllers;
     const toml::node* node = root.get("controllers");
     if (node == nullptr || (node->is_string() && node->as_string()->get() == "all")) {
-      for (const ControllerInfo& info : ControllerCatalogue()) controllers.push_back(info.kind);
+      // every built-in law; a plugin only when named (it needs the scenario's [controller.plugin])
+      for (const ControllerInfo& info : ControllerCatalogue()) {
+        if (info.kind != ControllerKind::kPlugin) controllers.push_back(info.kind);
+      }
     } else {
       const toml::array* array = node->as_array();
       if (array == nullptr || array->empty()) {

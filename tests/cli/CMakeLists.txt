@@ -220,3 +220,19 @@ find_program(SUSPSIM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME cli.layers_include_only_downwards
          COMMAND ${SUSPSIM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.layers_include_only_downwards PROPERTIES TIMEOUT 30 LABELS cli)
+
+# ---- a controller from a shared library (suspsim/plugin.h) --------------------------------------
+suspsim_cli_test(plugin_missing_library 2 "controller.plugin.path: plugin '/nonexistent/libnone.so': no such file"
+                 -- ${SUSPSIM_CLI} run paper --set controller.kind=plugin
+                    --set controller.plugin.path=/nonexistent/libnone.so)
+suspsim_cli_test(plugin_step_error 3 "controller_error at t = 0.500 s"
+                 "simulation stopped early: plugin '[^']*libfaulty_plugin_4.so' failed at t = 0.5 s: its step returned 7: the law diverged"
+                 -- ${SUSPSIM_CLI} run paper --duration 1 --set simulation.control_period_s=0.001
+                    --set controller.kind=plugin
+                    --set controller.plugin.path=$<TARGET_FILE:suspsim_faulty_plugin_4>)
+suspsim_cli_test(plugin_skyhook_runs 0 "paper / plugin / fault on: reached_end"
+                 -- ${SUSPSIM_CLI} run paper --duration 1 --set controller.kind=plugin
+                    --set controller.plugin.path=$<TARGET_FILE:suspsim_skyhook_plugin>)
+suspsim_cli_test(list_controllers_baselines 0 "(^|\n)skyhook " "(^|\n)groundhook " "(^|\n)hybrid "
+                 "(^|\n)lqr " "(^|\n)plugin "
+                 -- ${SUSPSIM_CLI} list controllers)

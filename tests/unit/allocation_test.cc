@@ -93,6 +93,7 @@ TEST(AllocationTest, ControllerComputeDoesNotAllocate) {
   for (const ControllerKind kind : kinds) {
     ControllerConfig config = paper.controller;
     config.kind = kind;
+    if (config.kind == ControllerKind::kPlugin) config.plugin.path = SUSPSIM_SKYHOOK_PLUGIN;
     const AnyController any = MakeController(config, paper.nominal);
     std::visit(
         [&](const auto& controller) {
@@ -168,6 +169,7 @@ TEST(AllocationTest, ClosedLoopStepDoesNotAllocate) {
   for (const ControllerKind kind : AllKinds()) {
     ControllerConfig config = paper.controller;
     config.kind = kind;
+    if (config.kind == ControllerKind::kPlugin) config.plugin.path = SUSPSIM_SKYHOOK_PLUGIN;
     const AnyController any = MakeController(config, paper.nominal);
     std::visit(
         [&](const auto& controller) {

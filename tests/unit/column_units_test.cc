@@ -29,6 +29,7 @@ std::set<std::string> EveryColumnName() {
   for (const ControllerInfo& info : ControllerCatalogue()) {
     ControllerConfig config = paper.controller;
     config.kind = info.kind;
+    if (config.kind == ControllerKind::kPlugin) config.plugin.path = SUSPSIM_SKYHOOK_PLUGIN;
     const AnyController controller = MakeController(config, paper.nominal);
     std::vector<std::string> signals;
     for (std::string_view name :

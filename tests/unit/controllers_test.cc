@@ -119,6 +119,7 @@ TEST(ControllersTest, ZeroErrorAtRestGivesZeroForceForEveryController) {
   for (const ControllerInfo& info : ControllerCatalogue()) {
     ControllerConfig config;
     config.kind = info.kind;
+    if (config.kind == ControllerKind::kPlugin) config.plugin.path = SUSPSIM_SKYHOOK_PLUGIN;
     const AnyController any = MakeController(config, kNominal);
     std::visit(
         [&](const auto& c) {
@@ -602,6 +603,7 @@ TEST(ControllersTest, PpfLawsClampOutsideTheEnvelopeAndStayFinite) {
   for (const ControllerKind kind :
        {ControllerKind::kBacksteppingPpf, ControllerKind::kAfppfPrinted, ControllerKind::kAfppf}) {
     config.kind = kind;
+    if (config.kind == ControllerKind::kPlugin) config.plugin.path = SUSPSIM_SKYHOOK_PLUGIN;
     const AnyController any = MakeController(config, kNominal);
     std::visit(
         [&](const auto& c) {
@@ -691,11 +693,11 @@ TEST(ControllersTest, CatalogueNamesAndParsing) {
     EXPECT_EQ(ControllerName(info.kind), info.name);
   }
   EXPECT_THAT(names, ElementsAre("passive", "backstepping", "back-ppf", "afppf-printed", "afppf",
-                                 "afppf-ftc"));
-  const std::string message = ThrowMessage([] { ParseControllerKind("lqr"); });
-  EXPECT_THAT(message, HasSubstr("'lqr'"));
-  EXPECT_THAT(message,
-              HasSubstr("passive, backstepping, back-ppf, afppf-printed, afppf, afppf-ftc"));
+                                 "afppf-ftc", "skyhook", "groundhook", "hybrid", "lqr", "plugin"));
+  const std::string message = ThrowMessage([] { ParseControllerKind("h-infinity"); });
+  EXPECT_THAT(message, HasSubstr("'h-infinity'"));
+  EXPECT_THAT(message, HasSubstr("passive, backstepping, back-ppf, afppf-printed, afppf, "
+                                 "afppf-ftc, skyhook, groundhook, hybrid, lqr, plugin"));
 
   ControllerConfig config;
   config.kind = ControllerKind::kAfppfPrinted;

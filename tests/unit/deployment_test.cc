@@ -62,6 +62,8 @@ TEST(DeploymentScenarios, EveryControllerEndsOrStopsByNameAndNoForceBeyondTheLim
     for (const auto& kind : kControllerKindNames) {
       Scenario s = base;
       s.controller.kind = kind.value;
+      // the example plugin: the skyhook law from a shared library
+      if (kind.value == ControllerKind::kPlugin) s.controller.plugin.path = SUSPSIM_SKYHOOK_PLUGIN;
       CaseOptions options;
       options.keep_trajectory = true;
       const CaseRun run = RunCase(s, options);
@@ -87,7 +89,7 @@ TEST(DeploymentScenarios, EveryControllerEndsOrStopsByNameAndNoForceBeyondTheLim
       EXPECT_LE(peak, limit * (1.0 + 1e-12));
     }
   }
-  EXPECT_EQ(runs, 18);
+  EXPECT_EQ(runs, static_cast<int>(3 * kControllerKindNames.size()));
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ TEST(SweepStudy, ShippedStudiesLoad) {
   EXPECT_EQ(study.name, "paper-robustness");
   EXPECT_EQ(study.draws, 1000);
   EXPECT_EQ(study.NumRuns(), 1000);
-  EXPECT_EQ(study.cases.size(), ControllerCatalogue().size());
+  EXPECT_EQ(study.cases.size(), 6u);  // the paper's six, named
   for (const StudyCase& c : study.cases) EXPECT_TRUE(c.fault);
   EXPECT_EQ(study.VariedKeys().size(), 8u);
   EXPECT_EQ(study.VariedKeys().front(), "plant.truth.sprung_mass_kg");
@@ -69,8 +69,9 @@ key = "road.amplitude_m"
 range = { start = 0.1, stop = 0.3, step = 0.05 }
 )",
                                   "d.toml");
-  EXPECT_EQ(s.cases.size(), ControllerCatalogue().size());  // controllers = "all"
-  EXPECT_TRUE(s.cases.front().fault);                       // the paper has a fault schedule
+  // controllers = "all": every built-in law, not the plugin (it needs [controller.plugin])
+  EXPECT_EQ(s.cases.size(), ControllerCatalogue().size() - 1);
+  EXPECT_TRUE(s.cases.front().fault);  // the paper has a fault schedule
   EXPECT_EQ(s.draws, 1);
   EXPECT_EQ(s.seed, 0u);
   ASSERT_EQ(s.variables.size(), 1u);

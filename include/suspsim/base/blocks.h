@@ -39,11 +39,18 @@ struct IsBlockState<std::array<double, N>> : std::true_type {};
 template <class T>
 concept BlockState = detail::IsBlockState<T>::value;
 
-/// What a controller is given: time and a plant state (the exact one, or the estimate).
-template <BlockState X>
+/// No road input in a measurement.
+struct NoRoadInput {};
+
+/// What a controller is given: time, a plant state (the exact one, or the estimate) and, when
+/// the measurement has a Road type, the road input under the wheels at that instant (what a
+/// tire-deflection or wheel-load sensor gives; only a law that feeds back tire deflection reads
+/// it). The loop fills `road` from the plant's RoadAt at the same instant.
+template <BlockState X, class Road = NoRoadInput>
 struct StateMeasurement {
   double t_s{};
   X x{};
+  Road road{};
 };
 
 // clang-format 14 would spell the noexcept requirements below "noexcept->".

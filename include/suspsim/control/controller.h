@@ -14,8 +14,9 @@
 
 namespace suspsim {
 
-/// What a controller sees: time and the measured (or estimated) plant state.
-using Measurement = StateMeasurement<HalfCarState>;
+/// What a controller sees: time, the measured (or estimated) plant state and the road under
+/// the wheels (only the linear-quadratic law reads it, for the tire deflections).
+using Measurement = StateMeasurement<HalfCarState, RoadInput>;
 
 /// Internal signals a controller exposes for logging (z1, z2, h1, ...); names via SignalNames().
 inline constexpr int kMaxControllerSignals = 10;

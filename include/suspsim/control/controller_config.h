@@ -11,7 +11,11 @@
 #include "suspsim/control/controllers/afppf_ftc.h"
 #include "suspsim/control/controllers/backstepping.h"
 #include "suspsim/control/controllers/backstepping_ppf.h"
+#include "suspsim/control/controllers/external_controller.h"
+#include "suspsim/control/controllers/hook_damping.h"
+#include "suspsim/control/controllers/lqr.h"
 #include "suspsim/control/controllers/passive.h"
+#include "suspsim/control/controllers/plugin_law.h"
 
 namespace suspsim {
 
@@ -21,7 +25,12 @@ enum class ControllerKind {
   kBacksteppingPpf,
   kAfppfPrinted,
   kAfppf,
-  kAfppfFtc
+  kAfppfFtc,
+  kSkyhook,
+  kGroundhook,
+  kHybrid,
+  kLqr,
+  kPlugin,
 };
 
 /// Every controller's gains; only those of `kind` are used.
@@ -31,11 +40,16 @@ struct ControllerConfig {
   BacksteppingPpfGains backstepping_ppf;
   AdaptiveFuzzyPpfGains afppf;
   AfppfFtcGains afppf_ftc;
+  SkyhookGains skyhook;
+  GroundhookGains groundhook;
+  HybridHookGains hybrid;
+  LqrWeights lqr;
+  PluginConfig plugin;  ///< validated only with kind = kPlugin
   bool operator==(const ControllerConfig&) const = default;
 };
 
-using AnyController =
-    std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf, AfppfFtc>;
+using AnyController = std::variant<Passive, Backstepping, BacksteppingPpf, AdaptiveFuzzyPpf,
+                                   AfppfFtc, HookDamping, Lqr, ExternalController>;
 
 /// Whether a built-in controller drives the actuators. The passive suspension has none: the
 /// simulation composes it with no actuation, so no fault acts on it.
@@ -49,7 +63,8 @@ inline constexpr bool kDrivesActuators<Passive> = false;
 /// ("afppf_ftc.k1_per_s", "back_ppf.heave.beta_lower").
 void Validate(const ControllerConfig& config);
 
-/// Builds the controller from NOMINAL parameters; throws std::invalid_argument on bad gains.
+/// Builds the controller from NOMINAL parameters; throws std::invalid_argument on bad gains (and
+/// for a plugin, on a library that cannot be loaded or refuses its parameters).
 AnyController MakeController(const ControllerConfig& config, const HalfCarParams& nominal);
 
 struct ControllerInfo {
@@ -58,9 +73,13 @@ struct ControllerInfo {
   std::string_view description;  ///< one line
   bool drives_actuators{true};   ///< false for the passive suspension: no fault acts on it
   std::string_view gains_table;  ///< its gains' table under [controller] ("" for passive)
+  /// One of the paper's six, which `suspsim paper` compares (the baselines and a plugin are not,
+  /// unless the scenario's controller is a plugin: then it joins as a seventh).
+  bool in_paper{true};
 };
-/// The six controllers in CLI order: passive, backstepping, back-ppf, afppf-printed, afppf,
-/// afppf-ftc.
+/// The controllers in CLI order: the paper's six (passive, backstepping, back-ppf,
+/// afppf-printed, afppf, afppf-ftc), then the baselines skyhook, groundhook, hybrid, lqr, and
+/// plugin.
 std::span<const ControllerInfo> ControllerCatalogue() noexcept;
 /// Throws std::invalid_argument listing the allowed names.
 ControllerKind ParseControllerKind(std::string_view name);

@@ -6,7 +6,11 @@
 /// and HDF5 files if asked for, the stored trajectory if asked for), and report.
 
 #include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
 
+#include "suspsim/control/controllers/external_controller.h"
 #include "suspsim/io/output.h"
 #include "suspsim/simulation/scenario.h"
 #include "suspsim/simulation/simulator.h"
@@ -23,6 +27,13 @@ struct CaseOptions {
   std::filesystem::path trajectory_hdf5;
   bool keep_trajectory{false};      ///< keep every sample in memory (figures, Python)
   bool embed_scenario_toml{false};  ///< the resolved scenario in the report (summary.json)
+  /// When set, the case runs the law this returns (called once per case) as an
+  /// ExternalController on the scenario's nominal parameters instead of the scenario's
+  /// controller: it drives the actuators, so the faults and the estimator act as for any
+  /// actuated controller. Empty: the scenario's controller.
+  std::function<std::shared_ptr<ExternalLaw>()> external_law;
+  /// The controller's name in the report and the HDF5 attributes when external_law is set.
+  std::string external_law_name{"external"};
 };
 
 struct CaseRun {

@@ -188,6 +188,18 @@ typename A::Command > class LoopSystem {
     return allocation_.Allocate(output);
   }
 
+  /// Whether the controller's measurement carries the road input (StateMeasurement's Road).
+  static constexpr bool kMeasuresRoad = requires(Measurement m, const Road& r) { m.road = r; };
+  /// The measurement of state x at t, with the road input there if the measurement carries it
+  /// (the road is evaluated only then).
+  Measurement MeasurementAt(double t, const X& x) const noexcept {
+    if constexpr (kMeasuresRoad) {
+      return Measurement{t, x, RoadAt(t)};
+    } else {
+      return Measurement{t, x};
+    }
+  }
+
   /// The controller on a measurement (at a sampled-data instant).
   Held ComputeHeld(const Measurement& y, const State& xs) const noexcept {
     Held h;
@@ -255,9 +267,9 @@ typename A::Command > class LoopSystem {
     const X x = PlantState(xs);
     const Road road = RoadAt(t);
     typename C::State cs_dot{};
-    const Output control =
-        held != nullptr ? held->output
-                        : controller_.Compute(Measurement{t, x}, ControllerState(xs), cs_dot);
+    const Output control = held != nullptr ? held->output
+                                           : controller_.Compute(MeasurementWithRoad(t, x, road),
+                                                                 ControllerState(xs), cs_dot);
     // Zero-order hold of a controller with a state: the state's own ODE, driven by the held
     // measurement, is integrated with everything else (exactly, to the integrator's
     // tolerance), not by one forward-Euler step of the instant's derivative.
@@ -312,6 +324,13 @@ typename A::Command > class LoopSystem {
     std::copy_n(xs.begin() + offset, std::tuple_size_v<T>, out.begin());
     return out;
   }
+  static Measurement MeasurementWithRoad(double t, const X& x, const Road& road) noexcept {
+    if constexpr (kMeasuresRoad) {
+      return Measurement{t, x, road};
+    } else {
+      return Measurement{t, x};
+    }
+  }
   static typename C::State ControllerState(const State& xs) noexcept {
     return Slice<typename C::State>(xs, kControllerOffset);
   }
@@ -352,6 +371,11 @@ class LoopRun {
   using X = typename System::X;
   using Held = typename System::Held;
   using Evaluation = typename System::Evaluation;
+  /// A controller that can fail (an outside law) says so through Failure(): the loop stops
+  /// with kControllerError and the failure's time and message.
+  static constexpr bool kControllerMayFail = requires(const System& s) {
+    s.controller().Failure();
+  };
 
   LoopRun(const System& system, Sensors& sensors, Estimator& estimator,
           const SimulationConfig& config, Consumer& consumer)
@@ -477,7 +501,7 @@ class LoopRun {
     const auto reading = Read(xs, t);
     ++num_control_samples_;
     given_ = estimator_.Estimate(t, reading);
-    held_ = system_.ComputeHeld(typename System::Measurement{t, given_}, xs);
+    held_ = system_.ComputeHeld(system_.MeasurementAt(t, given_), xs);
     held_.output = command_delay_.Push(held_.output);
     if constexpr (requires { estimator_.Command(system_.Allocate(held_.output)); }) {
       estimator_.Command(system_.Allocate(held_.output));
@@ -741,6 +765,12 @@ class LoopRun {
   bool CheckStep(const State& xs, double t, double dt) {
     ++status_.steps;
     t_ = t;
+    if constexpr (kControllerMayFail) {
+      if (system_.controller().Failure() != nullptr) {
+        Fail(Termination::kControllerError, t, {});
+        return false;
+      }
+    }
     if (!AllFinite(xs)) {
       Fail(Termination::kNonFinite, t, NonFiniteStateMessage(t));
       return false;
@@ -762,6 +792,14 @@ class LoopRun {
 
   void Fail(Termination reason, double t, std::string message) {
     if (status_.reason != Termination::kReachedEnd) return;  // keep the first cause
+    // an outside law's failure is the cause of what follows from its NaN command
+    if constexpr (kControllerMayFail) {
+      if (const auto* failure = system_.controller().Failure()) {
+        reason = Termination::kControllerError;
+        t = failure->t_s;
+        message = failure->message;
+      }
+    }
     status_.reason = reason;
     status_.t_s = t;
     status_.message = std::move(message);

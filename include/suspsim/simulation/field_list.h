@@ -16,6 +16,7 @@
 ///   v.Table(k, obj)  or  v.Table(k, callable(sub_visitor&))  a sub-table
 ///   v.TableArray(k, std::vector<T>&)           an array of tables
 ///   v.NamedArray(k, std::array<double, N>&, names)   a table of N numbers (or an array)
+///   v.NumberMap(k, std::vector<PluginParam>&)  a table of numbers under any names
 ///   v.Variant(k, std::variant<...>&, names, need)    tag key k selects the alternative, whose
 ///                                                    fields follow in the same table
 /// and a `static constexpr bool kLoading` (true only for the loader, for the one default that
@@ -57,13 +58,18 @@ inline constexpr std::array<NamedValue<IntegratorKind>, 2> kIntegratorNames{{
 }};
 
 /// Must match ControllerCatalogue() (checked by a unit test).
-inline constexpr std::array<NamedValue<ControllerKind>, 6> kControllerKindNames{{
+inline constexpr std::array<NamedValue<ControllerKind>, 11> kControllerKindNames{{
     {ControllerKind::kPassive, "passive"},
     {ControllerKind::kBackstepping, "backstepping"},
     {ControllerKind::kBacksteppingPpf, "back-ppf"},
     {ControllerKind::kAfppfPrinted, "afppf-printed"},
     {ControllerKind::kAfppf, "afppf"},
     {ControllerKind::kAfppfFtc, "afppf-ftc"},
+    {ControllerKind::kSkyhook, "skyhook"},
+    {ControllerKind::kGroundhook, "groundhook"},
+    {ControllerKind::kHybrid, "hybrid"},
+    {ControllerKind::kLqr, "lqr"},
+    {ControllerKind::kPlugin, "plugin"},
 }};
 
 inline constexpr std::array<NamedValue<char>, 8> kIso8608ClassNames{{
@@ -303,6 +309,43 @@ void VisitFields(AfppfFtcGains& g, V& v) {
 }
 
 template <class V>
+void VisitFields(SkyhookGains& g, V& v) {
+  v.Number("front_Ns_per_m", g.front_Ns_per_m);
+  v.Number("rear_Ns_per_m", g.rear_Ns_per_m);
+}
+
+template <class V>
+void VisitFields(GroundhookGains& g, V& v) {
+  v.Number("front_Ns_per_m", g.front_Ns_per_m);
+  v.Number("rear_Ns_per_m", g.rear_Ns_per_m);
+}
+
+template <class V>
+void VisitFields(HybridHookGains& g, V& v) {
+  v.Number("front_Ns_per_m", g.front_Ns_per_m);
+  v.Number("rear_Ns_per_m", g.rear_Ns_per_m);
+  v.Number("alpha", g.alpha);
+}
+
+template <class V>
+void VisitFields(LqrWeights& w, V& v) {
+  v.Number("heave_accel_weight", w.heave_accel_weight);
+  v.Number("pitch_accel_weight_m2", w.pitch_accel_weight_m2);
+  v.Number("deflection_front_weight_per_s4", w.deflection_front_weight_per_s4);
+  v.Number("deflection_rear_weight_per_s4", w.deflection_rear_weight_per_s4);
+  v.Number("tire_deflection_front_weight_per_s4", w.tire_deflection_front_weight_per_s4);
+  v.Number("tire_deflection_rear_weight_per_s4", w.tire_deflection_rear_weight_per_s4);
+  v.Number("force_weight_per_kg2", w.force_weight_per_kg2);
+}
+
+/// The parameters are free names: NumberMap reads every key of the table as a number.
+template <class V>
+void VisitFields(PluginConfig& p, V& v) {
+  v.Path("path", p.path);
+  v.NumberMap("params", p.params);
+}
+
+template <class V>
 void VisitFields(ControllerConfig& c, V& v) {
   v.Choice("kind", c.kind, std::span<const NamedValue<ControllerKind>>(kControllerKindNames),
            FieldNeed::kRequired);
@@ -310,6 +353,11 @@ void VisitFields(ControllerConfig& c, V& v) {
   v.Table("back_ppf", c.backstepping_ppf);
   v.Table("afppf", c.afppf);
   v.Table("afppf_ftc", c.afppf_ftc);
+  v.Table("skyhook", c.skyhook);
+  v.Table("groundhook", c.groundhook);
+  v.Table("hybrid", c.hybrid);
+  v.Table("lqr", c.lqr);
+  v.Table("plugin", c.plugin);
 }
 
 // ---- simulation, metrics ----------------------------------------------------------------

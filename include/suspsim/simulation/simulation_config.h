@@ -43,6 +43,7 @@ enum class Termination {
   kStepSizeCollapse,   ///< the adaptive step fell below min_step_s or could not be adjusted
   kWallTimeBudget,     ///< the wall-clock budget ran out
   kPhysicallyInvalid,  ///< the plant left what it models (a deflection or force beyond a limit)
+  kControllerError,    ///< an outside law (plugin, Python) failed or returned a non-finite force
 };
 std::string_view TerminationName(Termination t) noexcept;
 
