@@ -41,7 +41,7 @@ add_subdirectory(src)
 # apps/suspsim/mpi_sweep.cc; mpi_sweep.h).
 add_library(suspsim_cli_commands OBJECT
   apps/suspsim/main.cc apps/suspsim/dump_command.cc apps/suspsim/paper_command.cc
-  apps/suspsim/run_command.cc apps/suspsim/sweep_command.cc)
+  apps/suspsim/run_command.cc apps/suspsim/sweep_command.cc apps/suspsim/compare_command.cc)
 target_link_libraries(suspsim_cli_commands PRIVATE suspsim suspsim_warnings fmt::fmt CLI11::CLI11
                                                    nlohmann_json::nlohmann_json)
 add_executable(suspsim_cli apps/suspsim/mpi_sweep.cc)

@@ -34,7 +34,7 @@ suspsim_layer(suspsim_core
     model/road.cc model/road_segments.cc model/vehicle_sensors.cc
     estimation/kalman_design.cc estimation/kalman_filter.cc estimation/riccati.cc
     control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc
-    control/lqr_design.cc
+    control/lq_frontier.cc control/lqr_design.cc
     control/controllers/adaptive_fuzzy_ppf.cc control/controllers/afppf_ftc.cc
     control/controllers/backstepping.cc control/controllers/backstepping_ppf.cc
     control/controllers/external_controller.cc control/controllers/hook_damping.cc
@@ -64,7 +64,7 @@ target_compile_definitions(suspsim_io PRIVATE ${HDF5_DEFINITIONS}
                            SUSPSIM_HDF5_LIBRARY="${SUSPSIM_HDF5_SHARED_LIBRARY}")
 
 suspsim_layer(suspsim_report
-  SOURCES report/figures.cc report/paper.cc report/paper_outputs.cc
+  SOURCES report/figures.cc report/frontier_tables.cc report/paper.cc report/paper_outputs.cc
   PUBLIC suspsim_io
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 
@@ -72,7 +72,7 @@ suspsim_layer(suspsim_sweep
   SOURCES
     sweep/draws.cc sweep/engine.cc sweep/progress.cc sweep/runs_csv.cc sweep/statistics.cc
     sweep/study.cc sweep/summary.cc sweep/sweep_figures.cc sweep/sweep_output.cc
-    sweep/sweep_trajectories.cc
+    sweep/sweep_trajectories.cc sweep/league.cc
   PUBLIC suspsim_report
   PRIVATE fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json TBB::tbb)
 

@@ -72,4 +72,18 @@ void AddSweepOptions(CLI::App& cmd, SweepOptions& options);
 /// `suspsim sweep` (apps/suspsim/sweep_command.cc; docs/sweeps.md).
 int Sweep(const SweepOptions& options);
 
+struct CompareOptions {
+  std::string out_dir{"compare-out"};
+  std::string scenarios_dir{"scenarios"};
+  std::vector<std::string> controllers;  // empty: every built-in law
+  std::string plugin;                    // a plugin library to add
+  std::vector<std::string> plugin_params;
+  int threads{0};
+  bool frontier{false};  // also the LQ trade-off curves
+  bool quiet{false};
+};
+void AddCompareOptions(CLI::App& cmd, CompareOptions& options);
+/// `suspsim compare` (apps/suspsim/compare_command.cc; docs/baselines.md).
+int Compare(const CompareOptions& options);
+
 }  // namespace suspsim::cli

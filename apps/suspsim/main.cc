@@ -62,6 +62,11 @@ int main(int argc, char** argv) {
       "sweep", "Run a study: Monte Carlo and grid sweeps over scenario values (docs/sweeps.md)");
   suspsim::cli::AddSweepOptions(*sweep_cmd, sweep);
 
+  suspsim::cli::CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "League table: every controller on the shipped scenarios, ranked on each metric");
+  suspsim::cli::AddCompareOptions(*compare_cmd, compare);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -74,5 +79,6 @@ int main(int argc, char** argv) {
   if (*dump_cmd) return suspsim::cli::Dump(dump);
   if (*paper_cmd) return suspsim::cli::Paper(paper);
   if (*sweep_cmd) return suspsim::cli::Sweep(sweep);
+  if (*compare_cmd) return suspsim::cli::Compare(compare);
   return suspsim::cli::kExitUsage;
 }

@@ -160,9 +160,11 @@ void PythonLaw::Reset() {
 
 void PythonLaw::RaisePendingInterrupt() {
   if (!interrupt_) return;
+  // a KeyboardInterrupt or SystemExit caught in Step goes on to the caller; the kept object is
+  // the exception (error_already_set holds the Python error), rethrown as it was raised
   py::error_already_set e = std::move(*interrupt_);
   interrupt_.reset();
-  throw e;
+  throw e;  // NOLINT(misc-throw-by-value-catch-by-reference): a value, moved out
 }
 
 }  // namespace suspsim::python

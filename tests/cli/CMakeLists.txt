@@ -236,3 +236,16 @@ suspsim_cli_test(plugin_skyhook_runs 0 "paper / plugin / fault on: reached_end"
 suspsim_cli_test(list_controllers_baselines 0 "(^|\n)skyhook " "(^|\n)groundhook " "(^|\n)hybrid "
                  "(^|\n)lqr " "(^|\n)plugin "
                  -- ${SUSPSIM_CLI} list controllers)
+
+# ---- suspsim compare ---------------------------------------------------------------------------
+suspsim_cli_test(compare_two_laws 0 "\\| lqr \\| 1\\.[0-9][0-9] \\|" "30 runs in"
+                 -- ${SUSPSIM_CLI} compare --scenarios ${PROJECT_SOURCE_DIR}/scenarios
+                    --controllers passive,lqr --out ${CLI_WORK_DIR}/compare)
+suspsim_cli_test(compare_unknown_controller 2 "controller = 'pid': unknown; allowed: passive, "
+                 -- ${SUSPSIM_CLI} compare --controllers passive,pid --out ${CLI_WORK_DIR}/compare_bad)
+suspsim_cli_test(compare_plugin_needs_its_path 2 "--controllers has plugin: --plugin PATH is required"
+                 -- ${SUSPSIM_CLI} compare --controllers plugin --out ${CLI_WORK_DIR}/compare_bad)
+suspsim_cli_test(compare_frontier 0 "# The LQ frontier" "\\| skyhook \\| 0\\.3468 \\| 12\\.25 \\| 2\\.4 \\| 0\\.541 \\|"
+                 "\\| backstepping \\| [0-9.e-]+ \\| 36\\.5[0-9] \\| nan \\| nan \\| [0-9.]+ \\| nan \\| nan \\| simulated \\|"
+                 -- ${SUSPSIM_CLI} compare --scenarios ${PROJECT_SOURCE_DIR}/scenarios
+                    --controllers skyhook,backstepping --frontier --out ${CLI_WORK_DIR}/compare_frontier)
