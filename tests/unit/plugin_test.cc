@@ -9,6 +9,7 @@
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
+#include "suspsim/report/paper.h"
 
 namespace suspsim {
 namespace {
@@ -87,6 +88,17 @@ TEST_P(SkyhookPluginTest, EqualsTheBuiltInLawToTheLastBit) {
   const CaseRun c = RunCase(passive, keep);
   EXPECT_GT(std::abs(c.trajectory.samples.back().x[kZsDot] - a.trajectory.samples.back().x[kZsDot]),
             1e-6);
+}
+
+TEST_P(SkyhookPluginTest, WithItsDefaultsEqualsTheBuiltInSkyhook) {
+  Scenario builtin = ShortPaper(GetParam());
+  builtin.controller.kind = ControllerKind::kSkyhook;  // 4000 N s/m per axle, as the plugin
+  CaseOptions keep;
+  keep.keep_trajectory = true;
+  const CaseRun a = RunCase(builtin, keep);
+  const CaseRun b = RunCase(WithPlugin(ShortPaper(GetParam()), SUSPSIM_SKYHOOK_PLUGIN), keep);
+  ASSERT_TRUE(a.status.ok() && b.status.ok()) << a.status.message << b.status.message;
+  ExpectSameTrajectory(a.trajectory, b.trajectory);
 }
 
 // continuous-time control (the law at every stage) and 1 kHz sampled-data control
@@ -176,6 +188,32 @@ TEST(Plugin, SampledDataCallsItOncePerControlInstantOnAFreshInstance) {
       EXPECT_EQ(smp.signals[0], -calls) << "t = " << smp.t_s;
     }
   }
+}
+
+}  // namespace
+}  // namespace suspsim
+
+namespace suspsim {
+namespace {
+
+TEST(Plugin, JoinsThePaperAsASeventhContender) {
+  // the paper's scenario with the example plugin as its controller, shortened
+  Scenario s = WithPlugin(BuiltinScenario("paper"), SUSPSIM_SKYHOOK_PLUGIN);
+  s.simulation.duration_s = 1.0;
+  const std::vector<PaperCase> cases = RunPaperCases(s, {});
+  ASSERT_EQ(cases.size(), 14u);  // the paper's six and the plugin, fault off and on
+  int plugins = 0;
+  for (const PaperCase& c : cases) {
+    if (c.controller != ControllerKind::kPlugin) continue;
+    ++plugins;
+    EXPECT_TRUE(c.result.status.ok()) << c.result.status.message;
+    EXPECT_EQ(c.report.controller, "plugin");
+  }
+  EXPECT_EQ(plugins, 2);
+  // without a plugin in the scenario, the paper's six alone
+  Scenario paper = BuiltinScenario("paper");
+  paper.simulation.duration_s = 0.2;
+  EXPECT_EQ(RunPaperCases(paper, {}).size(), 12u);
 }
 
 }  // namespace
