@@ -120,6 +120,9 @@ int Compare(const CompareOptions& o) {
     WriteFileAtomically(out / "league.csv", sweep::LeagueCsv(league));
     WriteFileAtomically(out / "league.md", sweep::LeagueMarkdown(league));
     WriteFileAtomically(out / "league.json", sweep::LeagueJson(league));
+    WriteFileAtomically(out / "league_ranks.csv", sweep::LeagueRankMatrixCsv(league, 1));
+    WriteFileAtomically(out / "league_mean_ranks.csv", sweep::LeagueMeanRanksCsv(league));
+    WriteFileAtomically(out / "league.gp", sweep::LeagueGnuplotScript(league));
     if (o.frontier) {
       // the nominal car and the laws' gains of the ISO scenario of the set
       const Scenario& iso = scenarios.at(3).scenario;  // iso8608_b_72kmh: the paper's car

@@ -280,4 +280,62 @@ std::string LeagueJson(const LeagueResult& league) {
   return j.dump(2) + "\n";
 }
 
+std::string LeagueRankMatrixCsv(const LeagueResult& league, std::size_t metric) {
+  std::string out = "controller";
+  for (const std::string& s : league.scenarios) out += fmt::format(",{}", s);
+  out += "\n";
+  const std::size_t nc = league.controllers.size();
+  for (std::size_t c = 0; c < nc; ++c) {
+    out += league.controllers[c];
+    for (std::size_t s = 0; s < league.scenarios.size(); ++s) {
+      out += fmt::format(",{}", league.entries[s * nc + c].ranks.at(metric));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string LeagueMeanRanksCsv(const LeagueResult& league) {
+  std::string out = "controller,overall";
+  for (const LeagueMetric& m : kMetrics) out += fmt::format(",{}", m.key);
+  out += "\n";
+  for (std::size_t c = 0; c < league.controllers.size(); ++c) {
+    out += fmt::format("{},{}", league.controllers[c], league.overall_mean_rank[c]);
+    for (double r : league.mean_ranks[c]) out += fmt::format(",{}", r);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string LeagueGnuplotScript(const LeagueResult& league) {
+  const std::size_t nc = league.controllers.size();
+  const std::size_t ns = league.scenarios.size();
+  return fmt::format(
+      R"(# Written by suspsim compare. Run it in this folder: gnuplot league.gp
+set datafile separator ','
+set terminal pngcairo size 1600,{0} font ',10' noenhanced
+set output 'league.png'
+set multiplot layout 1,2 title 'League: {1} controllers x {2} scenarios (rank 1 = best)'
+set title 'rank on W_k-weighted RMS heave acceleration'
+set xtics rotate by 40 right
+set cbrange [1:{1}]
+set palette defined (0 '#1a9850', 0.5 '#ffffbf', 1 '#d73027')
+set yrange [] reverse
+plot 'league_ranks.csv' matrix rowheaders columnheaders using 1:2:3 with image notitle,      '' matrix rowheaders columnheaders using 1:2:(sprintf('%d', $3)) with labels notitle
+unset xtics
+set xtics nomirror
+set title 'mean rank over the scenarios'
+set datafile columnheaders
+set style data histograms
+set style histogram clustered gap 1
+set style fill solid 0.8 border -1
+set yrange [0:{1}] noreverse
+set xtics rotate by 40 right
+set key top left
+plot 'league_mean_ranks.csv' using 2:xtic(1) title 'overall', '' using 3 title 'RMS heave',      '' using 4 title 'W_k heave', '' using 7 title 'peak RTF', '' using 8 title 'force'
+unset multiplot
+)",
+      std::max<std::size_t>(620, 60 + 40 * nc), nc, ns);
+}
+
 }  // namespace suspsim::sweep

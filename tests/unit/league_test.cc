@@ -52,6 +52,13 @@ TEST(League, RanksEachMetricAndPutsAStoppedRunLast) {
   const auto json = nlohmann::json::parse(LeagueJson(league));
   EXPECT_EQ(json["runs"].size(), 6u);
   EXPECT_EQ(json["mean_ranks"]["backstepping"]["rms_zs_ddot_m_per_s2"], 1.0);
+  // the rank matrix for the figure: controllers as rows, scenarios as columns
+  const std::string matrix = LeagueRankMatrixCsv(league, rms);
+  EXPECT_EQ(matrix, "controller,paper,stiff\npassive,3,3\nbackstepping,1,1\nskyhook,2,2\n");
+  const std::string means = LeagueMeanRanksCsv(league);
+  EXPECT_EQ(means.rfind("controller,overall,rms_zs_ddot_m_per_s2,", 0), 0u);
+  EXPECT_NE(LeagueGnuplotScript(league).find("'league_ranks.csv' matrix rowheaders columnheaders"),
+            std::string::npos);
   const std::string md = LeagueMarkdown(league);
   EXPECT_NE(md.find("| backstepping |"), std::string::npos);
   EXPECT_NE(md.find("## stiff (window 2-6s)"), std::string::npos);

@@ -79,5 +79,15 @@ std::string LeagueCsv(const LeagueResult& league);
 std::string LeagueMarkdown(const LeagueResult& league);
 /// league.json: the same as the CSV, nested.
 std::string LeagueJson(const LeagueResult& league);
+/// league_ranks.csv: the rank matrix of metric `metric` (LeagueMetrics() index), controllers as
+/// rows and scenarios as columns, with both headers (gnuplot's `matrix rowheaders
+/// columnheaders`, or a spreadsheet).
+std::string LeagueRankMatrixCsv(const LeagueResult& league, std::size_t metric);
+/// league.gp: draws league.png from league_ranks.csv and league_mean_ranks.csv next to it (run
+/// it in that folder: gnuplot league.gp): the rank of every controller on every scenario on the
+/// W_k-weighted heave acceleration, and each controller's mean rank per metric.
+std::string LeagueGnuplotScript(const LeagueResult& league);
+/// league_mean_ranks.csv: controller, overall, then the mean rank per metric.
+std::string LeagueMeanRanksCsv(const LeagueResult& league);
 
 }  // namespace suspsim::sweep
