@@ -4,13 +4,13 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
 #include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/io/scenario_overrides.h"
 #include "suspsim/report/frontier_tables.h"
 #include "suspsim/simulation/csv_writer.h"
 #include "suspsim/sweep/league.h"
@@ -62,25 +62,7 @@ PluginConfig Plugin(const CompareOptions& o) {
   PluginConfig p;
   if (o.plugin.empty()) return p;
   p.path = std::filesystem::absolute(o.plugin).lexically_normal();
-  for (const std::string& kv : o.plugin_params) {
-    const auto eq = kv.find('=');
-    double value = 0.0;
-    std::size_t used = 0;
-    bool ok = eq != std::string::npos && eq > 0;
-    if (ok) {
-      try {
-        value = std::stod(kv.substr(eq + 1), &used);
-      } catch (const std::exception&) {
-        ok = false;
-      }
-      ok = ok && used == kv.size() - eq - 1;
-    }
-    if (!ok) {
-      throw std::invalid_argument(
-          fmt::format("--plugin-param '{}': expected KEY=NUMBER, e.g. gain_Ns_per_m=4000", kv));
-    }
-    p.params.push_back({kv.substr(0, eq), value});
-  }
+  for (const std::string& kv : o.plugin_params) ApplyPluginParam(p, kv);
   return p;
 }
 

@@ -115,18 +115,18 @@ double Residual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen:
   return (x - rhs).norm() / x.norm();
 }
 
-/// One Newton step (Hewer 1971) from x: with L = (R + B' x B)^-1 B' x A and A_L = A - B L, the
-/// next iterate solves the Stein equation X = A_L' X A_L + Q + L' R L (SB03MD). Newton's step
-/// converges quadratically near the solution, so one step takes the Schur method's
-/// solution to the accuracy the equation's conditioning allows.
-Eigen::MatrixXd NewtonStep(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
-                           const Eigen::MatrixXd& x) {
+/// The solution of SB03MD (JOB = 'X', FACT = 'N') for C: with DICO = 'C' of op(A)' X + X op(A)
+/// = C, with DICO = 'D' of op(A)' X op(A) - X = C, and the info it returned (0 on success;
+/// n + 1: the equation is singular or nearly so, e.g. A and -A' have close eigenvalues).
+struct LyapunovResult {
+  Eigen::MatrixXd x;
+  int info;
+};
+LyapunovResult CallLyapunov(const char* dico, const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
+                            const char* trana) {
   const int n = static_cast<int>(a.rows());
-  const Eigen::MatrixXd l = (r + b.transpose() * x * b).ldlt().solve(b.transpose() * x * a);
-  Eigen::MatrixXd a_l = a - b * l;
-  Eigen::MatrixXd c = -(q + l.transpose() * r * l);
-  c = 0.5 * (c + c.transpose());
+  Eigen::MatrixXd a_in = a;
+  Eigen::MatrixXd x = 0.5 * (c + c.transpose());  // SB03MD reads one triangle only
   Eigen::MatrixXd u(n, n);
   std::vector<double> wr(static_cast<std::size_t>(n));
   std::vector<double> wi(static_cast<std::size_t>(n));
@@ -137,11 +137,28 @@ Eigen::MatrixXd NewtonStep(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   double sep = 0.0;
   double ferr = 0.0;
   int info = 0;
-  sb03md_("D", "X", "N", "N", &n, a_l.data(), &n, u.data(), &n, c.data(), &n, &scale, &sep, &ferr,
-          wr.data(), wi.data(), iwork.data(), dwork.data(), &ldwork, &info, 1, 1, 1, 1);
-  if (info != 0 || !(scale > 0.0)) return x;  // keep the Schur solution
-  const Eigen::MatrixXd next = c / scale;
-  return 0.5 * (next + next.transpose());
+  sb03md_(dico, "X", "N", trana, &n, a_in.data(), &n, u.data(), &n, x.data(), &n, &scale, &sep,
+          &ferr, wr.data(), wi.data(), iwork.data(), dwork.data(), &ldwork, &info, 1, 1, 1, 1);
+  if (info < 0) {
+    throw std::invalid_argument(fmt::format("SB03MD: argument {} is invalid", -info));
+  }
+  if (info == 0 && !(scale > 0.0)) info = n + 1;
+  if (info == 0) x = x / scale;  // SB03MD scales the solution down to avoid overflow
+  return {0.5 * (x + x.transpose()), info};
+}
+
+/// One Newton step (Hewer 1971) from x: with L = (R + B' x B)^-1 B' x A and A_L = A - B L, the
+/// next iterate solves the Stein equation X = A_L' X A_L + Q + L' R L (SB03MD). Newton's step
+/// converges quadratically near the solution, so one step takes the Schur method's
+/// solution to the accuracy the equation's conditioning allows.
+Eigen::MatrixXd NewtonStep(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                           const Eigen::MatrixXd& q, const Eigen::MatrixXd& r,
+                           const Eigen::MatrixXd& x) {
+  const Eigen::MatrixXd l = (r + b.transpose() * x * b).ldlt().solve(b.transpose() * x * a);
+  const Eigen::MatrixXd a_l = a - b * l;
+  // TRANA = 'N': A_L' X A_L - X = -(Q + L' R L)
+  const LyapunovResult next = CallLyapunov("D", a_l, -(q + l.transpose() * r * l), "N");
+  return next.info == 0 ? next.x : x;  // else keep the Schur solution
 }
 
 std::string ContinuousDiagnosis(int info) {
@@ -187,37 +204,6 @@ double LyapunovResidual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
   return scale > 0.0 ? residual / scale : residual;
 }
 
-/// The solution of op(A)' X + X op(A) = C by SB03MD (DICO = 'C', JOB = 'X', FACT = 'N'), or
-/// the info SB03MD returned (0 on success; n + 1: A and -A' have common or close eigenvalues).
-struct LyapunovResult {
-  Eigen::MatrixXd x;
-  int info;
-};
-LyapunovResult CallContinuousLyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c,
-                                      const char* trana) {
-  const int n = static_cast<int>(a.rows());
-  Eigen::MatrixXd a_in = a;
-  Eigen::MatrixXd x = 0.5 * (c + c.transpose());  // SB03MD reads one triangle only
-  Eigen::MatrixXd u(n, n);
-  std::vector<double> wr(static_cast<std::size_t>(n));
-  std::vector<double> wi(static_cast<std::size_t>(n));
-  std::vector<int> iwork(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
-  const int ldwork = 4 * n * n + 10 * n;
-  std::vector<double> dwork(static_cast<std::size_t>(ldwork));
-  double scale = 1.0;
-  double sep = 0.0;
-  double ferr = 0.0;
-  int info = 0;
-  sb03md_("C", "X", "N", trana, &n, a_in.data(), &n, u.data(), &n, x.data(), &n, &scale, &sep,
-          &ferr, wr.data(), wi.data(), iwork.data(), dwork.data(), &ldwork, &info, 1, 1, 1, 1);
-  if (info < 0) {
-    throw std::invalid_argument(fmt::format("SB03MD: argument {} is invalid", -info));
-  }
-  if (info == 0 && !(scale > 0.0)) info = n + 1;
-  if (info == 0) x = x / scale;  // SB03MD scales the solution down to avoid overflow
-  return {0.5 * (x + x.transpose()), info};
-}
-
 /// One Newton step (Kleinman 1968) from x: with K = R^-1 (B' x + S') and A_K = A - B K, the
 /// next iterate solves A_K' X + X A_K + Q - S K - K' S' + K' R K = 0, the cost of the gain K.
 /// Converges quadratically near the solution; returns x itself if the Lyapunov solve fails.
@@ -229,7 +215,7 @@ Eigen::MatrixXd KleinmanStep(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
   const Eigen::MatrixXd sk = s * k;
   const Eigen::MatrixXd q_k = q - sk - sk.transpose() + k.transpose() * r * k;
   // TRANA = 'N': A_K' X + X A_K = -Q_K.
-  const LyapunovResult next = CallContinuousLyapunov(a_k, -q_k, "N");
+  const LyapunovResult next = CallLyapunov("C", a_k, -q_k, "N");
   return next.info == 0 ? next.x : x;
 }
 
@@ -335,7 +321,7 @@ Eigen::MatrixXd SolveLyapunov(const Eigen::MatrixXd& a, const Eigen::MatrixXd& c
   }
   const Eigen::MatrixXd c_sym = 0.5 * (c + c.transpose());
   // TRANA = 'T': op(A) = A', so SB03MD's op(A)' X + X op(A) = scale C reads A X + X A' = -C.
-  const LyapunovResult result = CallContinuousLyapunov(a, -c_sym, "T");
+  const LyapunovResult result = CallLyapunov("C", a, -c_sym, "T");
   if (result.info != 0) {
     throw std::runtime_error(
         result.info == a.rows() + 1

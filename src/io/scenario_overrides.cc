@@ -38,6 +38,16 @@ bool ParseNumber(const std::string& text, double* value) {
   return used == text.size() && std::isfinite(*value);
 }
 
+/// The value of an assignment as a finite number; throws naming the option otherwise.
+double FiniteValue(std::string_view option, std::string_view assignment, const Assignment& a) {
+  double value = 0.0;
+  if (!ParseNumber(a.text, &value)) {
+    throw std::invalid_argument(
+        fmt::format("{} '{}': '{}' is not a finite number", option, assignment, a.text));
+  }
+  return value;
+}
+
 std::string TablePrefix(const Scenario& scenario) {
   for (const ControllerInfo& info : ControllerCatalogue()) {
     if (info.kind == scenario.controller.kind && !info.gains_table.empty()) {
@@ -61,11 +71,7 @@ std::vector<std::string> GainKeys(const Scenario& scenario) {
 
 void ApplyGainOverride(Scenario& scenario, std::string_view assignment) {
   const Assignment a = SplitAssignment("--gain", assignment, "k1_per_s=40");
-  double value = 0.0;
-  if (!ParseNumber(a.text, &value)) {
-    throw std::invalid_argument(
-        fmt::format("--gain '{}': '{}' is not a finite number", assignment, a.text));
-  }
+  const double value = FiniteValue("--gain", assignment, a);
   const std::vector<std::string> keys = GainKeys(scenario);
   std::vector<std::string> matches;
   for (const std::string& key : keys) {
@@ -104,6 +110,22 @@ void ApplySetOverride(Scenario& scenario, std::string_view assignment) {
   } else {
     SetScenarioValue(scenario, a.key, a.text, "--set");
   }
+}
+
+}  // namespace suspsim
+
+namespace suspsim {
+
+void ApplyPluginParam(PluginConfig& plugin, std::string_view assignment) {
+  const Assignment a = SplitAssignment("--plugin-param", assignment, "gain_Ns_per_m=4000");
+  const double value = FiniteValue("--plugin-param", assignment, a);
+  for (PluginParam& p : plugin.params) {
+    if (p.key == a.key) {
+      p.value = value;
+      return;
+    }
+  }
+  plugin.params.push_back({a.key, value});
 }
 
 }  // namespace suspsim

@@ -12,6 +12,7 @@
 
 #include "suspsim/base/validation_error.h"
 #include "suspsim/control/controller_config.h"
+#include "suspsim/control/lq_frontier.h"
 #include "suspsim/control/lqr_design.h"
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
@@ -130,15 +131,7 @@ struct ModeDamping {
 ModeDamping DampingWith(const HookCoefficients& k) {
   const HalfCarParams p;
   const LinearHalfCar m = LinearHalfCarModel(p);
-  LqrGain gain = LqrGain::Zero();
-  // F_f = -sky_f (z_s_dot - c psi_dot) + ground_f z_uf_dot, and the rear alike
-  gain(0, kLqrHeaveRate) = k.sky_front_Ns_per_m;
-  gain(0, kLqrPitchRate) = -k.sky_front_Ns_per_m * p.cg_to_front_axle_m;
-  gain(0, kLqrWheelFrontRate) = -k.ground_front_Ns_per_m;
-  gain(1, kLqrHeaveRate) = k.sky_rear_Ns_per_m;
-  gain(1, kLqrPitchRate) = k.sky_rear_Ns_per_m * p.cg_to_rear_axle_m;
-  gain(1, kLqrWheelRearRate) = -k.ground_rear_Ns_per_m;
-  const LqrStateMatrix a = m.a - m.b * gain;
+  const LqrStateMatrix a = m.a - m.b * HookGain(k, p);
   Eigen::EigenSolver<LqrStateMatrix> eig(a);
   std::vector<std::complex<double>> lambda;
   for (int i = 0; i < kLqrNumStates; ++i) lambda.push_back(eig.eigenvalues()[i]);

@@ -9,6 +9,7 @@
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
+#include "suspsim/io/scenario_overrides.h"
 #include "suspsim/report/paper.h"
 
 namespace suspsim {
@@ -214,6 +215,29 @@ TEST(Plugin, JoinsThePaperAsASeventhContender) {
   Scenario paper = BuiltinScenario("paper");
   paper.simulation.duration_s = 0.2;
   EXPECT_EQ(RunPaperCases(paper, {}).size(), 12u);
+}
+
+}  // namespace
+}  // namespace suspsim
+
+namespace suspsim {
+namespace {
+
+TEST(Plugin, ParamOverridesAddOrReplaceAndRejectNonNumbers) {
+  PluginConfig p;
+  ApplyPluginParam(p, "gain_Ns_per_m=4000");
+  ApplyPluginParam(p, "alpha=0.5");
+  ApplyPluginParam(p, "gain_Ns_per_m=3000");
+  ASSERT_EQ(p.params.size(), 2u);
+  EXPECT_EQ(p.params[0], (PluginParam{"gain_Ns_per_m", 3000.0}));
+  EXPECT_EQ(p.params[1], (PluginParam{"alpha", 0.5}));
+  try {
+    ApplyPluginParam(p, "alpha=soft");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "--plugin-param 'alpha=soft': 'soft' is not a finite number");
+  }
+  EXPECT_THROW(ApplyPluginParam(p, "=1"), std::invalid_argument);
 }
 
 }  // namespace

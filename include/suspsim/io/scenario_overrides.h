@@ -26,4 +26,9 @@ void ApplyGainOverride(Scenario& scenario, std::string_view assignment);
 /// "--set", the key; the allowed keys or values) like a file with that value would.
 void ApplySetOverride(Scenario& scenario, std::string_view assignment);
 
+/// `--plugin-param KEY=NUMBER`: sets the plugin parameter KEY (adds it, or replaces one of that
+/// name). Throws std::invalid_argument for a malformed pair or a value that is not a finite
+/// number.
+void ApplyPluginParam(PluginConfig& plugin, std::string_view assignment);
+
 }  // namespace suspsim
