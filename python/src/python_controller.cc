@@ -104,7 +104,8 @@ bool IsPythonLaw(const py::handle& obj) {
   return py::hasattr(obj, "step") || PyCallable_Check(obj.ptr()) != 0;
 }
 
-PythonLaw::PythonLaw(const py::object& obj) {
+PythonLaw::PythonLaw(const py::object& obj, std::atomic<bool>* interrupted)
+    : interrupted_(interrupted) {
   if (PyType_Check(obj.ptr())) {
     throw py::type_error(
         fmt::format("controller={}: a class; pass an instance (controller={}()) or a function",
@@ -115,6 +116,11 @@ PythonLaw::PythonLaw(const py::object& obj) {
   if (PyCallable_Check(step_.ptr()) == 0) {
     throw py::type_error(fmt::format("controller: {}.step is not callable", TypeName(obj)));
   }
+  // pybind11's numpy glue initialises function-local statics on first use, importing numpy
+  // under their guard; the first Step of a sweep's thread would then wait on that guard while
+  // holding the GIL the importing thread needs. Made here, in the caller's thread, they are
+  // ready before any sweep thread steps.
+  static_cast<void>(py::array_t<double>(static_cast<py::ssize_t>(HalfCarState{}.size())));
   reset_ = py::getattr(obj, "reset", py::none());
   if (!reset_.is_none() && PyCallable_Check(reset_.ptr()) == 0) reset_ = py::none();
   name_ = LawName(obj, uses_step);
@@ -138,7 +144,10 @@ bool PythonLaw::Step(double t_s, const HalfCarState& x, const RoadInput&, WheelF
       return ToForces(result, forces, error);
     } catch (py::error_already_set& e) {
       error = Describe(e);
-      if (IsBaseExceptionOnly(e) && !interrupt_) interrupt_.emplace(std::move(e));
+      if (IsBaseExceptionOnly(e) && !interrupt_) {
+        interrupt_.emplace(std::move(e));
+        if (interrupted_ != nullptr) interrupted_->store(true);
+      }
       return false;
     }
   } catch (const std::exception& e) {  // out of memory, a failed conversion in the message

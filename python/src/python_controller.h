@@ -5,8 +5,10 @@
 
 #include <pybind11/pybind11.h>
 
+#include <atomic>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "suspsim/control/controllers/external_controller.h"
 
@@ -16,7 +18,9 @@ class PythonLaw final : public ExternalLaw {
  public:
   /// Takes obj.step when obj has one, else obj itself when it is callable; throws
   /// py::type_error otherwise (and for a class instead of an instance). Needs the GIL.
-  explicit PythonLaw(const pybind11::object& obj);
+  /// `interrupted`, when given, is set when the law raises KeyboardInterrupt or SystemExit
+  /// (a sweep's many instances share one flag, read without the GIL).
+  explicit PythonLaw(const pybind11::object& obj, std::atomic<bool>* interrupted = nullptr);
   /// Takes the GIL to drop the references: the last owner may be a thread without it.
   ~PythonLaw() override;
   PythonLaw(const PythonLaw&) = delete;
@@ -36,12 +40,17 @@ class PythonLaw final : public ExternalLaw {
   /// and the caller re-raises this after the run so that Ctrl-C still interrupts the script.
   /// Needs the GIL.
   void RaisePendingInterrupt();
+  /// The kept interrupt, handed over (none when the law raised none). Needs the GIL.
+  std::optional<pybind11::error_already_set> TakeInterrupt() {
+    return std::exchange(interrupt_, {});
+  }
 
  private:
   pybind11::object step_;
   pybind11::object reset_;  // None when the law has no reset()
   std::string name_;
   std::optional<pybind11::error_already_set> interrupt_;
+  std::atomic<bool>* interrupted_{nullptr};
 };
 
 /// Whether `obj` is meant as a Python controller (not a name): callable or with a step().

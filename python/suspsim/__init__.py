@@ -153,11 +153,18 @@ class SweepResult:
         return f"<suspsim.SweepResult '{self.name}': {len(self.runs)} runs>"
 
 
-def sweep(study, threads=0, draws=None):
+def sweep(study, threads=0, draws=None, controller=None, name="python"):
     """Every run of a study (docs/sweeps.md): a study file path, or the TOML text itself, on
     `threads` threads (0: all cores); draws replaces the study's number of draws (`--draws`).
+
+    controller: a Python law (as for simulate()) that joins the study's controllers as
+    `name`, with one case per fault setting of the study. Every case of every run gets its
+    own instance: a class is called with no arguments, anything else is copied with
+    copy.deepcopy, and reset() is called before the run. The Python calls hold the GIL, so a
+    Python law's runs do not run in parallel with each other.
+
     Raises ScenarioError for a bad study. Returns a SweepResult (no files are written; use
     `suspsim sweep` for the output folder, resuming and figures)."""
     if not hasattr(_suspsim, "sweep"):
         raise NotImplementedError("suspsim.sweep: this build has no sweep engine (suspsim/sweep/)")
-    return SweepResult(_suspsim.sweep(str(study), threads, draws))
+    return SweepResult(_suspsim.sweep(str(study), threads, draws, controller, name))

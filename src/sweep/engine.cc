@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <atomic>
 #include <mutex>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/info.h>
@@ -18,6 +21,24 @@
 #include "suspsim/simulation/scenario.h"
 
 namespace suspsim::sweep {
+namespace {
+
+/// The options that run case `c`: with its outside law when it has one (a fresh instance).
+CaseOptions OptionsOfCase(const Study& study, const StudyCase& c) {
+  CaseOptions options;
+  if (c.external.empty()) return options;
+  const auto contender =
+      std::find_if(study.external_laws.begin(), study.external_laws.end(),
+                   [&](const ExternalContender& e) { return e.name == c.external; });
+  if (contender == study.external_laws.end()) {
+    throw std::invalid_argument(fmt::format("case {}: no outside law of that name", CaseName(c)));
+  }
+  options.external_law = contender->make;
+  options.external_law_name = contender->name;
+  return options;
+}
+
+}  // namespace
 
 RunResult ExecuteRun(const Study& study, long run, Trajectories trajectories) {
   RunResult result;
@@ -41,7 +62,7 @@ RunResult ExecuteRun(const Study& study, long run, Trajectories trajectories) {
     try {
       const Scenario s = CaseScenario(scenario, c);
       // metrics streamed; the trajectory is stored only when it is to be kept
-      CaseOptions options;
+      CaseOptions options = OptionsOfCase(study, c);
       options.keep_trajectory = trajectories == Trajectories::kKeep;
       suspsim::CaseRun simulated = RunCase(s, options);
       if (options.keep_trajectory) {
@@ -51,7 +72,7 @@ RunResult ExecuteRun(const Study& study, long run, Trajectories trajectories) {
       const SimulationStatus& status = simulated.status;
       r.report = std::move(simulated.report);
       r.report.provenance.clear();
-      r.report.controller = std::string(ControllerName(c.controller));
+      r.report.controller = CaseControllerName(c);
       r.report.fault_enabled = c.fault;
       r.has_report = true;
       r.t_end_s = status.t_s;
@@ -80,7 +101,11 @@ SimulationResult SimulateCase(const Study& study, long run, const StudyCase& c,
                               Scenario* scenario_out) {
   const Scenario s = CaseScenario(BuildRunScenario(study, DrawRun(study, run)), c);
   if (scenario_out != nullptr) *scenario_out = s;
-  return Simulate(s);
+  if (c.external.empty()) return Simulate(s);
+  CaseOptions options = OptionsOfCase(study, c);
+  options.keep_trajectory = true;
+  CaseRun simulated = RunCase(s, options);
+  return SimulationResult{std::move(simulated.trajectory), simulated.status};
 }
 
 int EffectiveThreads(int threads) {

@@ -73,9 +73,9 @@ std::string RunsCsvRows(const Study& study, const RunResult& result) {
   const std::size_t num_metrics = MetricFields(WindowMetrics{}).size();
   std::string out;
   for (const CaseResult& c : result.cases) {
-    out += fmt::format("{},{},{},{},{},", result.point.run, result.point.draw,
-                       ControllerName(c.study_case.controller), c.study_case.fault ? "on" : "off",
-                       c.status);
+    out +=
+        fmt::format("{},{},{},{},{},", result.point.run, result.point.draw,
+                    CaseControllerName(c.study_case), c.study_case.fault ? "on" : "off", c.status);
     out += c.has_report ? Number(c.t_end_s) : std::string();
     out += ',';
     out += CsvField(c.cause);

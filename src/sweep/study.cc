@@ -322,7 +322,7 @@ class StudyLoader {
       }
     }
     for (ControllerKind kind : controllers) {
-      for (bool fault : faults) study.cases.push_back({kind, fault});
+      for (bool fault : faults) study.cases.push_back({kind, fault, {}});
     }
   }
 
@@ -721,8 +721,12 @@ class StudyLoader {
 
 }  // namespace
 
+std::string CaseControllerName(const StudyCase& c) {
+  return c.external.empty() ? std::string(ControllerName(c.controller)) : c.external;
+}
+
 std::string CaseName(const StudyCase& c) {
-  return fmt::format("{}/fault-{}", ControllerName(c.controller), c.fault ? "on" : "off");
+  return fmt::format("{}/fault-{}", CaseControllerName(c), c.fault ? "on" : "off");
 }
 
 long Study::GridSize() const {
@@ -765,6 +769,33 @@ Study LoadStudyFile(const fs::path& path) {
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError(file, 0, "", "read error; allowed: a readable study TOML file");
   return LoadStudyString(text.str(), file);
+}
+
+void AddExternalContender(Study& study, ExternalContender contender) {
+  if (contender.name.empty()) throw std::invalid_argument("an outside law needs a name");
+  if (!contender.make) {
+    throw std::invalid_argument(fmt::format("outside law '{}': no factory", contender.name));
+  }
+  for (const ControllerInfo& info : ControllerCatalogue()) {
+    if (contender.name == info.name) {
+      throw std::invalid_argument(fmt::format(
+          "outside law '{}': the name of a built-in controller; choose another", contender.name));
+    }
+  }
+  for (const ExternalContender& other : study.external_laws) {
+    if (contender.name == other.name) {
+      throw std::invalid_argument(
+          fmt::format("outside law '{}': added twice; give each its own name", contender.name));
+    }
+  }
+  std::vector<bool> faults;  // the study's fault settings in the order of its cases
+  for (const StudyCase& c : study.cases) {
+    if (std::find(faults.begin(), faults.end(), c.fault) == faults.end()) faults.push_back(c.fault);
+  }
+  for (const bool fault : faults) {
+    study.cases.push_back(StudyCase{ControllerKind{}, fault, contender.name});
+  }
+  study.external_laws.push_back(std::move(contender));
 }
 
 void SetDraws(Study& study, long n) {

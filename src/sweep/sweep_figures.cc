@@ -261,8 +261,7 @@ fs::path WorstRuns(const fs::path& dir, const Study& study, const RunsTable& tab
     const long run = std::atol((*worst)[run_col].c_str());
     const StudyCase* study_case = nullptr;
     for (const StudyCase& sc : study.cases) {
-      if (fmt::format("{}/{}", ControllerName(sc.controller), sc.fault ? "on" : "off") ==
-          cases[c].name) {
+      if (fmt::format("{}/{}", CaseControllerName(sc), sc.fault ? "on" : "off") == cases[c].name) {
         study_case = &sc;
       }
     }

@@ -14,7 +14,7 @@ namespace suspsim::sweep {
 std::string RunGroupName(long run) { return fmt::format("run_{:06d}", run); }
 
 std::string CaseGroupName(const StudyCase& c) {
-  return fmt::format("{}_fault-{}", ControllerName(c.controller), c.fault ? "on" : "off");
+  return fmt::format("{}_fault-{}", CaseControllerName(c), c.fault ? "on" : "off");
 }
 
 SweepTrajectories::SweepTrajectories(const std::filesystem::path& dir, const Study& study)
@@ -30,7 +30,7 @@ void SweepTrajectories::Append(const RunResult& result) {
   const std::string run_group = RunGroupName(point.run);
   archive_.AddGroup(run_group, run_attributes);
   for (const CaseResult& c : result.cases) {
-    Hdf5Attributes attributes{{"controller", std::string(ControllerName(c.study_case.controller))},
+    Hdf5Attributes attributes{{"controller", CaseControllerName(c.study_case)},
                               {"fault", std::string(c.study_case.fault ? "on" : "off")},
                               {"status", c.status},
                               {"t_end_s", c.t_end_s}};

@@ -45,3 +45,142 @@ def test_sweep_values_equal_cli_runs_csv(cli, tmp_path):
     assert my_lines[0] == cli_lines[0]
     assert len(cli_lines) == 1 + 2 * 2 * 6  # header + (2 amplitudes x 2 draws) x 6 cases
     assert sorted(my_lines[1:]) == sorted(cli_lines[1:])
+
+
+# ---- a Python controller in a sweep ---------------------------------------------------------
+
+C_M, D_M = 1.2, 1.5       # the paper's nominal axle distances (m)
+C_SKY_NS_PER_M = 4000.0   # the built-in skyhook's default gain, both axles
+
+SKYHOOK_STUDY = """
+name = "python-vs-skyhook"
+scenario = "paper"
+controllers = ["skyhook", "passive"]
+faults = ["on", "off"]
+draws = 3
+seed = 11
+[set]
+"simulation.duration_s" = 1.0
+"simulation.control_period_s" = 0.001
+"faults.heave[0].start_s" = 0.2
+"faults.heave[0].end_s" = 0.8
+"faults.pitch[0].start_s" = 0.2
+"faults.pitch[0].end_s" = 0.8
+"metrics.windows[0].name" = "0-1s"
+"metrics.windows[0].end_s" = 1.0
+"metrics.windows[1].name" = "0.2-0.8s"
+"metrics.windows[1].start_s" = 0.2
+"metrics.windows[1].end_s" = 0.8
+[[vary]]
+key = "plant.truth.sprung_mass_kg"
+apply = "add"
+uniform = { min = -100.0, max = 200.0 }
+"""
+
+
+def skyhook(t, y):
+    return [-C_SKY_NS_PER_M * (y[1] - C_M * y[3]), -C_SKY_NS_PER_M * (y[1] + D_M * y[3])]
+
+
+def test_a_python_skyhook_in_a_sweep_equals_the_builtin_in_every_run():
+    r = suspsim.sweep(SKYHOOK_STUDY, threads=2, controller=skyhook)
+    assert len(r) == 3
+    rows = list(csv.DictReader(io.StringIO(r.runs_csv)))
+    assert len(rows) == 3 * 6  # (skyhook, passive, python) x (fault on, off) per run
+    assert sum(row["controller"] == "python" for row in rows) == 6
+    for run in r.runs:
+        for fault in ("on", "off"):
+            mine = run["cases"][f"python/fault-{fault}"]
+            builtin = run["cases"][f"skyhook/fault-{fault}"]
+            assert mine["status"] == builtin["status"] == "reached_end", mine["cause"]
+            for window, metrics in builtin["metrics"].items():
+                for name, value in metrics.items():
+                    assert mine["metrics"][window][name] == pytest.approx(value, rel=1e-12,
+                                                                          abs=1e-300), name
+    # the drawn masses differ, so the runs are not copies of one another
+    masses = {run["values"]["plant.truth.sprung_mass_kg"] for run in r.runs}
+    assert len(masses) == 3
+
+
+class InstanceCounter:
+    """A skyhook that records which instance served which simulation: a law shared by two
+    simulations would see its step count go back in time."""
+    instances = []
+
+    def __init__(self):
+        self.last_t = -1.0
+        self.resets = 0
+        InstanceCounter.instances.append(self)
+
+    def reset(self):
+        self.resets += 1
+        self.last_t = -1.0
+
+    def step(self, t, y):
+        if t <= self.last_t:
+            raise RuntimeError(f"time went back from {self.last_t} to {t}: a shared instance")
+        self.last_t = t
+        return skyhook(t, y)
+
+
+@pytest.mark.parametrize("as_class", [True, False])
+def test_every_case_of_every_run_gets_its_own_instance(as_class):
+    InstanceCounter.instances = []
+    prototype = InstanceCounter if as_class else InstanceCounter()
+    r = suspsim.sweep(SKYHOOK_STUDY, threads=2, controller=prototype, name="counter")
+    # a shared instance would raise "time went back" in its second simulation
+    for run in r.runs:
+        for fault in ("on", "off"):
+            case = run["cases"][f"counter/fault-{fault}"]
+            assert case["status"] == "reached_end", case["cause"]
+    if as_class:
+        # one made before the sweep to check the class, then one per case, each reset once
+        assert len(InstanceCounter.instances) == 1 + 6
+        assert all(law.resets == 1 for law in InstanceCounter.instances)
+    else:
+        # deep copies (no __init__); the prototype itself never runs
+        assert InstanceCounter.instances == [prototype]
+        assert prototype.resets == 0 and prototype.last_t == -1.0
+
+
+def test_a_law_that_raises_fails_its_cases_and_no_other():
+    def broken(t, y):
+        if t > 0.5:
+            raise ValueError("boom")
+        return skyhook(t, y)
+
+    r = suspsim.sweep(SKYHOOK_STUDY, threads=2, controller=broken)
+    for run in r.runs:
+        for fault in ("on", "off"):
+            case = run["cases"][f"python/fault-{fault}"]
+            assert case["status"] == "controller_error"
+            assert "ValueError: boom" in case["cause"]
+            assert case["t_end_s"] == pytest.approx(0.5, abs=2e-3)
+            assert run["cases"][f"skyhook/fault-{fault}"]["status"] == "reached_end"
+
+
+def test_bad_controllers_and_names_are_refused_before_any_run():
+    with pytest.raises(TypeError, match="controller must be"):
+        suspsim.sweep(SKYHOOK_STUDY, controller=42)
+    with pytest.raises(ValueError, match="built-in controller"):
+        suspsim.sweep(SKYHOOK_STUDY, controller=skyhook, name="skyhook")
+
+    class CannotBeMade:
+        def __init__(self):
+            raise RuntimeError("no car today")
+
+        def step(self, t, y):
+            return [0.0, 0.0]
+
+    with pytest.raises(RuntimeError, match="no car today"):
+        suspsim.sweep(SKYHOOK_STUDY, controller=CannotBeMade)
+
+
+def test_keyboard_interrupt_in_a_swept_law_interrupts_the_script():
+    def interrupted(t, y):
+        if t > 0.1:
+            raise KeyboardInterrupt
+        return [0.0, 0.0]
+
+    with pytest.raises(KeyboardInterrupt):
+        suspsim.sweep(SKYHOOK_STUDY, threads=2, controller=interrupted)

@@ -55,8 +55,8 @@ uniform = { min = 1200.0, max = 1600.0 }
 TEST(SweepTrajectoriesTest, GroupNamesFollowTheRunAndTheCase) {
   EXPECT_EQ(RunGroupName(42), "run_000042");
   EXPECT_EQ(RunGroupName(1234567), "run_1234567");
-  EXPECT_EQ(CaseGroupName({ControllerKind::kBacksteppingPpf, true}), "back-ppf_fault-on");
-  EXPECT_EQ(CaseGroupName({ControllerKind::kAfppfFtc, false}), "afppf-ftc_fault-off");
+  EXPECT_EQ(CaseGroupName({ControllerKind::kBacksteppingPpf, true, {}}), "back-ppf_fault-on");
+  EXPECT_EQ(CaseGroupName({ControllerKind::kAfppfFtc, false, {}}), "afppf-ftc_fault-off");
 }
 
 TEST(SweepTrajectoriesTest, EveryRunAndCaseIsAGroupWithItsTrajectory) {
@@ -107,7 +107,7 @@ TEST(SweepTrajectoriesTest, EveryRunAndCaseIsAGroupWithItsTrajectory) {
   EXPECT_EQ(case_groups, 6U * 4U);
 
   // run 3, back-ppf with the fault: the datasets are that case simulated alone, exactly
-  const StudyCase back_ppf{ControllerKind::kBacksteppingPpf, true};
+  const StudyCase back_ppf{ControllerKind::kBacksteppingPpf, true, {}};
   const std::string group = fmt::format("/{}/{}", RunGroupName(3), CaseGroupName(back_ppf));
   EXPECT_EQ(h5.TextAttribute(group, "controller"), "back-ppf");
   EXPECT_EQ(h5.TextAttribute(group, "fault"), "on");

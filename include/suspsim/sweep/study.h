@@ -9,6 +9,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -17,6 +19,10 @@
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/scenario_edit.h"
 #include "suspsim/simulation/scenario.h"
+
+namespace suspsim {
+class ExternalLaw;  // control/controllers/external_controller.h
+}  // namespace suspsim
 
 namespace suspsim::sweep {
 
@@ -55,11 +61,25 @@ struct Variable {
 struct StudyCase {
   ControllerKind controller{};
   bool fault{true};
+  /// The name of one of Study::external_laws, which then runs instead of `controller`; empty
+  /// for a built-in law.
+  std::string external;
   bool operator==(const StudyCase&) const = default;
 };
 
+/// The controller of a case as runs.csv names it: the outside law's name or the built-in's.
+std::string CaseControllerName(const StudyCase& c);
+
 /// "afppf/fault-on".
 std::string CaseName(const StudyCase& c);
+
+/// A law from outside the library (a Python controller) that joins a study as one more
+/// contender. `make` gives a fresh instance for every case of every run; the sweep's threads
+/// call it concurrently, so it must be thread-safe.
+struct ExternalContender {
+  std::string name;  ///< in runs.csv and the case names, e.g. "python"
+  std::function<std::shared_ptr<ExternalLaw>()> make;
+};
 
 struct Study {
   std::string name;
@@ -69,7 +89,8 @@ struct Study {
   std::string scenario_ref;    ///< `scenario` as written
   Scenario base;               ///< resolved base scenario with the `[set]` changes applied
   std::vector<std::pair<std::string, ScenarioValue>> fixed;  ///< `[set]`, in file order
-  std::vector<StudyCase> cases;  ///< controllers x faults, controller-major
+  std::vector<StudyCase> cases;                  ///< controllers x faults, controller-major
+  std::vector<ExternalContender> external_laws;  ///< see AddExternalContender
   std::vector<Variable> variables;
   long draws{1};  ///< random draws per grid point (1 when nothing is random)
   std::uint64_t seed{0};
@@ -91,6 +112,11 @@ Study LoadStudyFile(const std::filesystem::path& path);
 /// The same for TOML text; `source_name` names it in messages and its folder (if any, else the
 /// working directory) anchors the base scenario's path.
 Study LoadStudyString(std::string_view toml, std::string_view source_name);
+
+/// Adds an outside law with one case per fault setting of the study's cases (in their order),
+/// after the study's cases. Throws std::invalid_argument for an empty name, a name of a
+/// built-in law or of a contender already added, or a contender without `make`.
+void AddExternalContender(Study& study, ExternalContender contender);
 
 /// Replaces the number of draws (`--draws N`). Throws std::invalid_argument when n < 1, or
 /// when n > 1 and the study has no random variable (the runs would be identical).
