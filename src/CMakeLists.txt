@@ -64,7 +64,8 @@ target_compile_definitions(suspsim_io PRIVATE ${HDF5_DEFINITIONS}
                            SUSPSIM_HDF5_LIBRARY="${SUSPSIM_HDF5_SHARED_LIBRARY}")
 
 suspsim_layer(suspsim_report
-  SOURCES report/figures.cc report/frontier_tables.cc report/paper.cc report/paper_outputs.cc
+  SOURCES report/figures.cc report/frontier_tables.cc report/gnuplot_process.cc report/paper.cc
+    report/paper_outputs.cc
   PUBLIC suspsim_io
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 

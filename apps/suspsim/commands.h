@@ -80,6 +80,7 @@ struct CompareOptions {
   std::vector<std::string> plugin_params;
   int threads{0};
   bool frontier{false};  // also the LQ trade-off curves
+  bool no_figures{false};
   bool quiet{false};
 };
 void AddCompareOptions(CLI::App& cmd, CompareOptions& options);

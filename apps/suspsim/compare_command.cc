@@ -1,5 +1,5 @@
-// `suspsim compare`: controllers x scenarios -> league.csv, league.md, league.json
-// (sweep/league.h; docs/baselines.md).
+// `suspsim compare`: controllers x scenarios -> league.csv, league.md, league.json and the
+// league's figure, with --frontier the LQ trade-off curves (sweep/league.h; docs/baselines.md).
 #include <unistd.h>
 
 #include <cstdio>
@@ -11,14 +11,18 @@
 #include "commands.h"
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/scenario_overrides.h"
+#include "suspsim/report/figures.h"
 #include "suspsim/report/frontier_tables.h"
+#include "suspsim/report/gnuplot_process.h"
 #include "suspsim/simulation/csv_writer.h"
 #include "suspsim/sweep/league.h"
 
 namespace suspsim::cli {
 
 void AddCompareOptions(CLI::App& cmd, CompareOptions& o) {
-  cmd.add_option("--out", o.out_dir, "Output folder for league.csv, league.md and league.json")
+  cmd.add_option("--out", o.out_dir,
+                 "Output folder: league.csv, league.md, league.json; the figure league.png "
+                 "with its data and script (league_ranks.csv, league_mean_ranks.csv, league.gp)")
       ->capture_default_str();
   cmd.add_option("--scenarios", o.scenarios_dir,
                  "The shipped scenarios folder (the paper case, the bump, ISO 8608 B/C/D at "
@@ -34,7 +38,10 @@ void AddCompareOptions(CLI::App& cmd, CompareOptions& o) {
                  "A parameter of the plugin, KEY=VALUE (repeatable)");
   cmd.add_flag("--frontier", o.frontier,
                "Also the LQ trade-off curves on ISO 8608 class C at 20 m/s with the linear laws "
-               "placed on them: frontier.csv, frontier_points.csv, frontier.md");
+               "placed on them: frontier.csv, frontier_points.csv, frontier.md and the figure "
+               "frontier.png (frontier.gp)");
+  cmd.add_flag("--no-figures", o.no_figures,
+               "Write the figures' data and gnuplot scripts but do not run gnuplot");
   cmd.add_option("--threads", o.threads, "Runs at once (0: all cores)")->capture_default_str();
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
 }
@@ -56,6 +63,15 @@ std::vector<ControllerKind> Controllers(const CompareOptions& o) {
     throw std::invalid_argument("--controllers has plugin: --plugin PATH is required");
   }
   return kinds;
+}
+
+/// Draws OUT/NAME.png from OUT/NAME.gp; a failure is a notice, as for the sweep's figures.
+void DrawFigure(const std::filesystem::path& out, const std::string& name) {
+  try {
+    RunGnuplotScript(out / (name + ".gp"), out, {out / (name + ".png")});
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "suspsim compare: figure {}.png failed: {}\n", name, e.what());
+  }
 }
 
 PluginConfig Plugin(const CompareOptions& o) {
@@ -127,6 +143,17 @@ int Compare(const CompareOptions& o) {
   } catch (const std::exception& e) {
     fmt::print(stderr, "suspsim compare: {}\n", e.what());
     return kExitCannotWrite;
+  }
+  if (!o.no_figures) {
+    if (!GnuplotAvailable()) {
+      fmt::print(stderr,
+                 "suspsim compare: figures skipped: no gnuplot with the pngcairo and svg "
+                 "terminals on PATH (the .gp scripts are written; run gnuplot on them)\n");
+    } else {
+      const std::filesystem::path out(o.out_dir);
+      DrawFigure(out, "league");
+      if (o.frontier) DrawFigure(out, "frontier");
+    }
   }
   if (!o.quiet) {
     // the mean-rank table: the markdown up to the first scenario

@@ -4,28 +4,19 @@
 
 #include "suspsim/sweep/sweep_figures.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "suspsim/report/gnuplot_process.h"
 #include "suspsim/sweep/engine.h"
 #include "suspsim/sweep/summary.h"
-
-extern char** environ;  // NOLINT: POSIX, for posix_spawnp
 
 namespace suspsim::sweep {
 namespace {
@@ -56,43 +47,6 @@ void WriteText(const fs::path& path, const std::string& text) {
   file << text;
   file.close();
   if (!file) throw std::runtime_error(fmt::format("sweep figures: cannot write {}", path.string()));
-}
-
-/// Runs `gnuplot script`, its output to script.log; throws with the log when it fails.
-void RunGnuplot(const fs::path& script) {
-  const fs::path log = fs::path(script).replace_extension(".log");
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  const std::string script_text = script.string();
-  char gnuplot[] = "gnuplot";
-  std::vector<char> arg(script_text.begin(), script_text.end());
-  arg.push_back('\0');
-  char* argv[] = {gnuplot, arg.data(), nullptr};
-  pid_t pid = -1;
-  const int error = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) {
-    throw std::runtime_error(
-        fmt::format("sweep figures: cannot start gnuplot: {}", std::strerror(error)));
-  }
-  int status = 0;
-  pid_t done = 0;
-  do {
-    done = waitpid(pid, &status, 0);
-  } while (done < 0 && errno == EINTR);
-  if (done < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::ifstream in(log);
-    std::ostringstream text;
-    text << in.rdbuf();
-    throw std::runtime_error(
-        fmt::format("gnuplot failed on {}: {}", script.string(), text.str().substr(0, 4000)));
-  }
-  std::error_code ignored;
-  fs::remove(log, ignored);
 }
 
 /// A script drawing `body` into NAME.png and NAME.svg (in the script's folder).
@@ -186,7 +140,7 @@ fs::path Boxplots(const fs::path& dir, const RunsTable& table, const std::vector
   body += "unset multiplot\n";
   fs::path script = dir / "boxplots.gp";
   WriteText(script, Script(dir, "boxplots", 1600, 1100, body));
-  RunGnuplot(script);
+  RunGnuplotScript(script);
   return script;
 }
 
@@ -242,7 +196,7 @@ fs::path Histograms(const fs::path& dir, const RunsTable& table, const std::vect
   WriteText(dir / "histograms.dat", data);
   fs::path script = dir / "histograms.gp";
   WriteText(script, Script(dir, "histograms", 1600, 360 * rows + 100, body));
-  RunGnuplot(script);
+  RunGnuplotScript(script);
   return script;
 }
 
@@ -307,7 +261,7 @@ fs::path WorstRuns(const fs::path& dir, const Study& study, const RunsTable& tab
   body += "unset multiplot\n";
   fs::path script = dir / "worst_runs.gp";
   WriteText(script, Script(dir, "worst_runs", 1600, 1400, body));
-  RunGnuplot(script);
+  RunGnuplotScript(script);
   return script;
 }
 

@@ -245,6 +245,30 @@ suspsim_cli_test(compare_unknown_controller 2 "controller = 'pid': unknown; allo
                  -- ${SUSPSIM_CLI} compare --controllers passive,pid --out ${CLI_WORK_DIR}/compare_bad)
 suspsim_cli_test(compare_plugin_needs_its_path 2 "--controllers has plugin: --plugin PATH is required"
                  -- ${SUSPSIM_CLI} compare --controllers plugin --out ${CLI_WORK_DIR}/compare_bad)
+# compare draws league.png (and frontier.png with --frontier) with gnuplot; --no-figures and a
+# PATH without gnuplot leave only the data and scripts, the latter with a notice.
+add_test(NAME cli.compare_figures
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; scenarios="$2"; dir="$3/compare_figures"
+    rm -rf "$dir"
+    png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+    "$cli" compare --scenarios "$scenarios" --controllers passive,skyhook --frontier \
+        --out "$dir/drawn" -q || { echo "compare exited $?"; exit 1; }
+    png "$dir/drawn/league.png" || { echo "no league.png"; exit 1; }
+    png "$dir/drawn/frontier.png" || { echo "no frontier.png"; exit 1; }
+    ls "$dir/drawn" | grep -q '\.log$' && { echo "gnuplot log left"; exit 1; }
+    "$cli" compare --scenarios "$scenarios" --controllers passive,skyhook --no-figures \
+        --out "$dir/scripts" -q || { echo "compare --no-figures exited $?"; exit 1; }
+    test -s "$dir/scripts/league.gp" || { echo "no league.gp"; exit 1; }
+    ls "$dir/scripts" | grep -q '\.png$' && { echo "png with --no-figures"; exit 1; }
+    err=$(PATH=/nonexistent "$cli" compare --scenarios "$scenarios" --controllers passive \
+        --out "$dir/no_gnuplot" -q 2>&1) || { echo "compare without gnuplot exited $?"; exit 1; }
+    echo "$err" | grep -q "figures skipped: no gnuplot" || { echo "no notice: $err"; exit 1; }
+    ls "$dir/no_gnuplot" | grep -q '\.png$' && { echo "png without gnuplot"; exit 1; }
+    echo ok
+  ]=] _ ${SUSPSIM_CLI} ${PROJECT_SOURCE_DIR}/scenarios ${CLI_WORK_DIR})
+set_tests_properties(cli.compare_figures PROPERTIES TIMEOUT 120 LABELS cli)
 suspsim_cli_test(compare_frontier 0 "# The LQ frontier" "\\| skyhook \\| 0\\.3468 \\| 12\\.25 \\| 2\\.4 \\| 0\\.541 \\|"
                  "\\| backstepping \\| [0-9.e-]+ \\| 36\\.5[0-9] \\| nan \\| nan \\| [0-9.]+ \\| nan \\| nan \\| simulated \\|"
                  -- ${SUSPSIM_CLI} compare --scenarios ${PROJECT_SOURCE_DIR}/scenarios
