@@ -180,6 +180,17 @@ suspsim_status suspsim_controller_create_from_scenario(const char* name_or_file,
 suspsim_status suspsim_controller_step(suspsim_controller* controller, double t_s,
                                        const double state[SUSPSIM_NUM_STATES],
                                        double forces_out[2]);
+/* As suspsim_controller_step, with the road under the wheels: road[4] = z_front (m),
+ * z_rear (m), zdot_front (m/s), zdot_rear (m/s), the heights the tires stand on (positive up,
+ * from the road's zero). The laws that read it (suspsim_controller_reads_road: lqr, for the
+ * tire deflection, and a plugin) must be stepped with this function; the others ignore it. */
+suspsim_status suspsim_controller_step_with_road(suspsim_controller* controller, double t_s,
+                                                 const double state[SUSPSIM_NUM_STATES],
+                                                 const double road[4], double forces_out[2]);
+/* 1 when the controller reads the road input, 0 when it does not, -1 for NULL. For a
+ * controller that reads it, suspsim_controller_step fails (SUSPSIM_ERROR_INVALID_ARGUMENT)
+ * instead of computing with a road of zeros. */
+int suspsim_controller_reads_road(const suspsim_controller* controller);
 /* The virtual command of the last step, F_v* (N) and F_psi* (N m) (zeros before the first). */
 suspsim_status suspsim_controller_last_command(const suspsim_controller* controller,
                                                double virtual_out[2]);

@@ -90,23 +90,34 @@ class PythonLawFactory {
   PythonLawFactory& operator=(const PythonLawFactory&) = delete;
 
   /// A fresh, reset instance that holds the lane until the case drops it. Called without the
-  /// GIL. A Python exception becomes std::runtime_error with its text (the case is then
-  /// reported invalid with that cause).
+  /// GIL; the instance must be released on the same thread, without the GIL (the engine does:
+  /// RunCase owns it). A Python exception becomes std::runtime_error with its text (the case
+  /// is then reported invalid with that cause).
   std::shared_ptr<ExternalLaw> Make() {
     std::unique_lock lane(lane_);  // before the GIL: the lane's holder needs the GIL to finish
     auto thread_state = std::make_unique<ThreadStateForTheCase>();
-    const py::gil_scoped_acquire gil;
-    try {
-      std::unique_ptr<PythonLaw> law = MakeWithGil();
-      return {law.release(), [this, held = std::move(lane),
-                              state = std::move(thread_state)](ExternalLaw* done) mutable {
-                Drop(static_cast<PythonLaw*>(done));
-                state.reset();
-                held.unlock();
-              }};
-    } catch (py::error_already_set& e) {
-      throw std::runtime_error(fmt::format("Python controller: {}", e.what()));
+    std::unique_ptr<PythonLaw> law;
+    {
+      const py::gil_scoped_acquire gil;
+      try {
+        law = MakeWithGil();
+      } catch (py::error_already_set& e) {
+        // Ctrl-C or sys.exit() in __init__, the copy or reset(): the sweep stops and raises it
+        const std::string what = e.what();
+        if (!e.matches(PyExc_Exception)) {
+          if (!interrupt_) interrupt_.emplace(std::move(e));
+          interrupted_.store(true);
+        }
+        throw std::runtime_error(fmt::format("Python controller: {}", what));
+      }
     }
+    // built without the GIL: the deleter, which also runs when this allocation fails, takes it
+    return {law.release(), [this, held = std::move(lane),
+                            state = std::move(thread_state)](ExternalLaw* done) mutable {
+              Drop(static_cast<PythonLaw*>(done));
+              state.reset();
+              held.unlock();
+            }};
   }
 
   /// Makes one instance in the caller's thread, with the GIL: a law that cannot be made

@@ -7,6 +7,7 @@
 #include "suspsim/controller_c.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <new>
 #include <type_traits>
@@ -131,13 +132,34 @@ suspsim_status suspsim_controller_create(const suspsim_controller_config* config
 suspsim_status suspsim_controller_step(suspsim_controller* controller, double t_s,
                                        const double state[SUSPSIM_NUM_STATES],
                                        double forces_out[2]) {
+  if (controller != nullptr && suspsim::ReadsRoadInput(controller->kind)) {
+    // a fixed text: step never allocates, not even to fail
+    return Fail(SUSPSIM_ERROR_INVALID_ARGUMENT,
+                "step: this controller (lqr or a plugin) reads the road under the wheels; step "
+                "it with suspsim_controller_step_with_road");
+  }
+  constexpr std::array<double, 4> kNoRoad{};
+  return suspsim_controller_step_with_road(controller, t_s, state, kNoRoad.data(), forces_out);
+}
+
+int suspsim_controller_reads_road(const suspsim_controller* controller) {
+  if (controller == nullptr) return -1;
+  return suspsim::ReadsRoadInput(controller->kind) ? 1 : 0;
+}
+
+suspsim_status suspsim_controller_step_with_road(suspsim_controller* controller, double t_s,
+                                                 const double state[SUSPSIM_NUM_STATES],
+                                                 const double road[4], double forces_out[2]) {
   if (controller == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "controller: NULL");
   if (state == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "state: NULL");
+  if (road == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "road: NULL");
   if (forces_out == nullptr) return Fail(SUSPSIM_ERROR_NULL_ARGUMENT, "forces_out: NULL");
   suspsim::Measurement y{t_s, {}};
   std::copy_n(state, SUSPSIM_NUM_STATES, y.x.begin());
-  if (!std::isfinite(t_s) || !suspsim::c_api::AllFinite(y.x)) {
-    return Fail(SUSPSIM_ERROR_NON_FINITE, "step: time or state is NaN or infinite");
+  y.road = suspsim::RoadInput{road[0], road[1], road[2], road[3]};
+  if (!std::isfinite(t_s) || !suspsim::c_api::AllFinite(y.x) ||
+      !suspsim::c_api::AllFinite(std::array<double, 4>{road[0], road[1], road[2], road[3]})) {
+    return Fail(SUSPSIM_ERROR_NON_FINITE, "step: time, state or road is NaN or infinite");
   }
   return std::visit(
       [&](auto& core) -> suspsim_status {

@@ -36,10 +36,10 @@ constexpr std::array<ControllerInfo, 11> kCatalogue{{
      false},
     {ControllerKind::kLqr, "lqr",
      "linear-quadratic optimal state feedback on the nominal model (SLICOT SB02OD)", true, "lqr",
-     false},
+     false, true},
     {ControllerKind::kPlugin, "plugin",
      "your own law from a shared library (suspsim/plugin.h), [controller.plugin]", true, "plugin",
-     false},
+     false, true},
 }};
 
 }  // namespace
@@ -98,6 +98,13 @@ ControllerKind ParseControllerKind(std::string_view name) {
 bool DrivesActuators(ControllerKind kind) noexcept {
   for (const ControllerInfo& info : kCatalogue) {
     if (info.kind == kind) return info.drives_actuators;
+  }
+  return false;
+}
+
+bool ReadsRoadInput(ControllerKind kind) noexcept {
+  for (const ControllerInfo& info : kCatalogue) {
+    if (info.kind == kind) return info.reads_road;
   }
   return false;
 }

@@ -26,26 +26,45 @@ namespace fs = std::filesystem;
 
 void RunGnuplotScript(const fs::path& script, const fs::path& working_dir,
                       const std::vector<fs::path>& outputs) {
-  const fs::path log = fs::path(script).replace_extension(".log");
-  const fs::path script_arg = working_dir.empty() ? script : fs::absolute(script);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, fs::absolute(log).c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  if (!working_dir.empty()) posix_spawn_file_actions_addchdir_np(&actions, working_dir.c_str());
-  const std::string script_text = script_arg.string();
-  char gnuplot[] = "gnuplot";
+  if (!working_dir.empty() && !fs::is_directory(working_dir)) {
+    throw std::runtime_error(
+        fmt::format("gnuplot: the folder {} does not exist", working_dir.string()));
+  }
+  const fs::path log = fs::absolute(fs::path(script).replace_extension(".log"));
+  const std::string script_text = (working_dir.empty() ? script : fs::absolute(script)).string();
   std::vector<char> arg(script_text.begin(), script_text.end());
   arg.push_back('\0');
+  char gnuplot[] = "gnuplot";
   char* argv[] = {gnuplot, arg.data(), nullptr};
+
+  // the actions, destroyed on every path; each one's setup checked
+  struct Actions {
+    posix_spawn_file_actions_t a{};
+    Actions() { posix_spawn_file_actions_init(&a); }
+    ~Actions() { posix_spawn_file_actions_destroy(&a); }
+    Actions(const Actions&) = delete;
+    Actions& operator=(const Actions&) = delete;
+  } actions;
+  int setup = posix_spawn_file_actions_addopen(&actions.a, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  if (setup == 0) {
+    setup = posix_spawn_file_actions_addopen(&actions.a, STDOUT_FILENO, log.c_str(),
+                                             O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  }
+  if (setup == 0)
+    setup = posix_spawn_file_actions_adddup2(&actions.a, STDOUT_FILENO, STDERR_FILENO);
+  if (setup == 0 && !working_dir.empty()) {
+    setup = posix_spawn_file_actions_addchdir_np(&actions.a, working_dir.c_str());
+  }
+  if (setup != 0) {
+    throw std::runtime_error(
+        fmt::format("gnuplot: cannot set up the process: {}", std::strerror(setup)));
+  }
   pid_t pid = -1;
-  const int error = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const int error = posix_spawnp(&pid, "gnuplot", &actions.a, nullptr, argv, environ);
   if (error != 0) {
+    // the folders exist, so ENOENT is gnuplot itself (or the log's folder, which is the script's)
     throw std::runtime_error(fmt::format("cannot start gnuplot{}: {}",
-                                         error == ENOENT ? " (not on PATH)" : "",
+                                         error == ENOENT ? " (not on PATH?)" : "",
                                          std::strerror(error)));
   }
   int status = 0;

@@ -318,7 +318,7 @@ set output 'league.png'
 set multiplot layout 1,2 title 'League: {1} controllers x {2} scenarios (rank 1 = best)'
 set title 'rank on W_k-weighted RMS heave acceleration'
 set xtics rotate by 40 right
-set cbrange [1:{1}]
+set cbrange [0.5:{1}.5]
 set palette defined (0 '#1a9850', 0.5 '#ffffbf', 1 '#d73027')
 set yrange [] reverse
 plot 'league_ranks.csv' matrix rowheaders columnheaders using 1:2:3 with image notitle,      '' matrix rowheaders columnheaders using 1:2:(sprintf('%d', $3)) with labels notitle

@@ -7,6 +7,7 @@
 #include "io/toml_type_name.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -773,6 +774,15 @@ Study LoadStudyFile(const fs::path& path) {
 
 void AddExternalContender(Study& study, ExternalContender contender) {
   if (contender.name.empty()) throw std::invalid_argument("an outside law needs a name");
+  // it becomes a CSV field, a case name "NAME/fault-on" and an HDF5 group name
+  const auto allowed = [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_' || ch == '.' ||
+           ch == '+' || ch == '-';
+  };
+  if (!std::all_of(contender.name.begin(), contender.name.end(), allowed)) {
+    throw std::invalid_argument(fmt::format(
+        "outside law '{}': allowed: letters, digits and _ . + - in its name", contender.name));
+  }
   if (!contender.make) {
     throw std::invalid_argument(fmt::format("outside law '{}': no factory", contender.name));
   }

@@ -140,7 +140,7 @@ fs::path Boxplots(const fs::path& dir, const RunsTable& table, const std::vector
   body += "unset multiplot\n";
   fs::path script = dir / "boxplots.gp";
   WriteText(script, Script(dir, "boxplots", 1600, 1100, body));
-  RunGnuplotScript(script);
+  RunGnuplotScript(script, {}, {dir / "boxplots.png", dir / "boxplots.svg"});
   return script;
 }
 
@@ -196,7 +196,7 @@ fs::path Histograms(const fs::path& dir, const RunsTable& table, const std::vect
   WriteText(dir / "histograms.dat", data);
   fs::path script = dir / "histograms.gp";
   WriteText(script, Script(dir, "histograms", 1600, 360 * rows + 100, body));
-  RunGnuplotScript(script);
+  RunGnuplotScript(script, {}, {dir / "histograms.png", dir / "histograms.svg"});
   return script;
 }
 
@@ -261,7 +261,7 @@ fs::path WorstRuns(const fs::path& dir, const Study& study, const RunsTable& tab
   body += "unset multiplot\n";
   fs::path script = dir / "worst_runs.gp";
   WriteText(script, Script(dir, "worst_runs", 1600, 1400, body));
-  RunGnuplotScript(script);
+  RunGnuplotScript(script, {}, {dir / "worst_runs.png", dir / "worst_runs.svg"});
   return script;
 }
 

@@ -9,12 +9,12 @@
 #include "suspsim/plant_c.h"
 
 static int g_failures = 0;
-#define CHECK(cond)                                                   \
-  do {                                                                \
-    if (!(cond)) {                                                    \
+#define CHECK(cond)                                                            \
+  do {                                                                         \
+    if (!(cond)) {                                                             \
       fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++g_failures;                                                   \
-    }                                                                 \
+      ++g_failures;                                                            \
+    }                                                                          \
   } while (0)
 
 static void TestErrors(const char* source_dir) {
@@ -106,11 +106,59 @@ static void TestPlant(void) {
   suspsim_plant_destroy(p);
 }
 
+/* The laws that read the road (lqr): suspsim_controller_step refuses them, and
+ * suspsim_controller_step_with_road gives the road-relative law. The LQ law acts on
+ * deflections: lifting the body, both wheels and the road by the same height changes no
+ * deflection, so the force stays that of the equilibrium (zero); with a road of zeros instead,
+ * the tires would seem compressed by that height and the force would not be zero. */
+static void TestRoad(void) {
+  const char* path = "c_api_test_lqr.toml";
+  FILE* file = fopen(path, "w");
+  CHECK(file != NULL);
+  if (file == NULL) return;
+  fputs("name = \"lqr\"\n[road]\ntype = \"flat\"\n[controller]\nkind = \"lqr\"\n", file);
+  fclose(file);
+  suspsim_controller* lqr = NULL;
+  CHECK(suspsim_controller_create_from_scenario(path, &lqr) == SUSPSIM_OK);
+  remove(path);
+  if (lqr == NULL) return;
+  CHECK(strcmp(suspsim_controller_name(lqr), "lqr") == 0);
+  CHECK(suspsim_controller_reads_road(lqr) == 1);
+  CHECK(suspsim_controller_reads_road(NULL) == -1);
+  const double h = 0.05; /* m */
+  double x[SUSPSIM_NUM_STATES] = {h, 0.0, 0.0, 0.0, h, 0.0, h, 0.0};
+  double f[2] = {-1.0, -1.0};
+  CHECK(suspsim_controller_step(lqr, 0.0, x, f) == SUSPSIM_ERROR_INVALID_ARGUMENT);
+  CHECK(strstr(suspsim_last_error(), "suspsim_controller_step_with_road") != NULL);
+  CHECK(f[0] == -1.0 && f[1] == -1.0); /* untouched */
+  const double lifted[4] = {h, h, 0.0, 0.0};
+  CHECK(suspsim_controller_step_with_road(lqr, 0.0, x, lifted, f) == SUSPSIM_OK);
+  CHECK(fabs(f[0]) < 1e-9 && fabs(f[1]) < 1e-9);
+  const double flat[4] = {0.0, 0.0, 0.0, 0.0};
+  CHECK(suspsim_controller_step_with_road(lqr, 0.001, x, flat, f) == SUSPSIM_OK);
+  CHECK(fabs(f[0]) > 1.0 && fabs(f[1]) > 1.0);
+  const double bad[4] = {0.0, NAN, 0.0, 0.0};
+  CHECK(suspsim_controller_step_with_road(lqr, 0.002, x, bad, f) == SUSPSIM_ERROR_NON_FINITE);
+  CHECK(suspsim_controller_step_with_road(lqr, 0.002, x, NULL, f) == SUSPSIM_ERROR_NULL_ARGUMENT);
+  suspsim_controller_destroy(lqr);
+
+  suspsim_controller* paper = NULL; /* afppf: the state alone; the road is ignored */
+  CHECK(suspsim_controller_create_from_scenario("paper", &paper) == SUSPSIM_OK);
+  CHECK(suspsim_controller_reads_road(paper) == 0);
+  double g[2] = {0.0, 0.0};
+  CHECK(suspsim_controller_step(paper, 0.0, x, f) == SUSPSIM_OK);
+  CHECK(suspsim_controller_reset(paper) == SUSPSIM_OK);
+  CHECK(suspsim_controller_step_with_road(paper, 0.0, x, lifted, g) == SUSPSIM_OK);
+  CHECK(f[0] == g[0] && f[1] == g[1]);
+  suspsim_controller_destroy(paper);
+}
+
 int main(int argc, char** argv) {
   TestErrors(argc > 1 ? argv[1] : ".");
   TestBadGains();
   TestStepResetAndGains();
   TestPlant();
+  TestRoad();
   if (g_failures == 0) printf("c_api_test: all checks passed\n");
   return g_failures == 0 ? 0 : 1;
 }

@@ -262,6 +262,9 @@ add_test(NAME cli.compare_figures
         --out "$dir/scripts" -q || { echo "compare --no-figures exited $?"; exit 1; }
     test -s "$dir/scripts/league.gp" || { echo "no league.gp"; exit 1; }
     ls "$dir/scripts" | grep -q '\.png$' && { echo "png with --no-figures"; exit 1; }
+    "$cli" compare --scenarios "$scenarios" --controllers passive --out "$dir/one" -q \
+        || { echo "compare of one law exited $?"; exit 1; }
+    png "$dir/one/league.png" || { echo "no league.png for one controller"; exit 1; }
     err=$(PATH=/nonexistent "$cli" compare --scenarios "$scenarios" --controllers passive \
         --out "$dir/no_gnuplot" -q 2>&1) || { echo "compare without gnuplot exited $?"; exit 1; }
     echo "$err" | grep -q "figures skipped: no gnuplot" || { echo "no notice: $err"; exit 1; }

@@ -106,6 +106,7 @@ class InstanceCounter:
     """A skyhook that records which instance served which simulation: a law shared by two
     simulations would see its step count go back in time."""
     instances = []
+    stepped = []  # every instance that stepped, kept alive so that no id is reused
 
     def __init__(self):
         self.last_t = -1.0
@@ -120,12 +121,15 @@ class InstanceCounter:
         if t <= self.last_t:
             raise RuntimeError(f"time went back from {self.last_t} to {t}: a shared instance")
         self.last_t = t
+        if not any(law is self for law in InstanceCounter.stepped):
+            InstanceCounter.stepped.append(self)
         return skyhook(t, y)
 
 
 @pytest.mark.parametrize("as_class", [True, False])
 def test_every_case_of_every_run_gets_its_own_instance(as_class):
     InstanceCounter.instances = []
+    InstanceCounter.stepped = []
     prototype = InstanceCounter if as_class else InstanceCounter()
     r = suspsim.sweep(SKYHOOK_STUDY, threads=2, controller=prototype, name="counter")
     # a shared instance would raise "time went back" in its second simulation
@@ -133,6 +137,7 @@ def test_every_case_of_every_run_gets_its_own_instance(as_class):
         for fault in ("on", "off"):
             case = run["cases"][f"counter/fault-{fault}"]
             assert case["status"] == "reached_end", case["cause"]
+    assert len(InstanceCounter.stepped) == 6  # one instance per case, none stepped twice
     if as_class:
         # one made before the sweep to check the class, then one per case, each reset once
         assert len(InstanceCounter.instances) == 1 + 6
@@ -174,6 +179,27 @@ def test_bad_controllers_and_names_are_refused_before_any_run():
 
     with pytest.raises(RuntimeError, match="no car today"):
         suspsim.sweep(SKYHOOK_STUDY, controller=CannotBeMade)
+
+
+def test_an_interrupt_while_making_a_law_in_a_sweep_thread_is_raised():
+    class InterruptedOnTheThirdReset:
+        resets = 0
+
+        def reset(self):
+            InterruptedOnTheThirdReset.resets += 1
+            if InterruptedOnTheThirdReset.resets == 3:  # the second case, in the sweep
+                raise KeyboardInterrupt
+
+        def step(self, t, y):
+            return [0.0, 0.0]
+
+    with pytest.raises(KeyboardInterrupt):
+        suspsim.sweep(SKYHOOK_STUDY, threads=2, controller=InterruptedOnTheThirdReset)
+
+
+def test_a_name_that_would_break_the_csv_is_refused():
+    with pytest.raises(ValueError, match="allowed: letters, digits"):
+        suspsim.sweep(SKYHOOK_STUDY, controller=skyhook, name="a,b")
 
 
 def test_keyboard_interrupt_in_a_swept_law_interrupts_the_script():

@@ -76,6 +76,9 @@ struct ControllerInfo {
   /// One of the paper's six, which `suspsim paper` compares (the baselines and a plugin are not,
   /// unless the scenario's controller is a plugin: then it joins as a seventh).
   bool in_paper{true};
+  /// Whether the law reads the road input of its measurement (lqr: the tire deflection; a
+  /// plugin may), not only the state.
+  bool reads_road{false};
 };
 /// The controllers in CLI order: the paper's six (passive, backstepping, back-ppf,
 /// afppf-printed, afppf, afppf-ftc), then the baselines skyhook, groundhook, hybrid, lqr, and
@@ -85,6 +88,8 @@ std::span<const ControllerInfo> ControllerCatalogue() noexcept;
 ControllerKind ParseControllerKind(std::string_view name);
 /// ControllerInfo::drives_actuators of the kind (false for a value outside the enum).
 bool DrivesActuators(ControllerKind kind) noexcept;
+/// ControllerInfo::reads_road of the kind (false for a value outside the enum).
+bool ReadsRoadInput(ControllerKind kind) noexcept;
 /// The CLI name; "unknown" for a value outside the enum.
 std::string_view ControllerName(ControllerKind kind) noexcept;
 

@@ -75,7 +75,8 @@ std::string CaseName(const StudyCase& c);
 
 /// A law from outside the library (a Python controller) that joins a study as one more
 /// contender. `make` gives a fresh instance for every case of every run; the sweep's threads
-/// call it concurrently, so it must be thread-safe.
+/// call it concurrently, so it must be thread-safe. The engine releases each instance when its
+/// case ends, on the thread that made it.
 struct ExternalContender {
   std::string name;  ///< in runs.csv and the case names, e.g. "python"
   std::function<std::shared_ptr<ExternalLaw>()> make;
@@ -114,8 +115,9 @@ Study LoadStudyFile(const std::filesystem::path& path);
 Study LoadStudyString(std::string_view toml, std::string_view source_name);
 
 /// Adds an outside law with one case per fault setting of the study's cases (in their order),
-/// after the study's cases. Throws std::invalid_argument for an empty name, a name of a
-/// built-in law or of a contender already added, or a contender without `make`.
+/// after the study's cases. Throws std::invalid_argument for an empty name, one with other
+/// characters than letters, digits and _ . + -, a name of a built-in law or of a contender
+/// already added, or a contender without `make`.
 void AddExternalContender(Study& study, ExternalContender contender);
 
 /// Replaces the number of draws (`--draws N`). Throws std::invalid_argument when n < 1, or
