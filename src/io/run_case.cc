@@ -1,9 +1,12 @@
 #include "suspsim/io/run_case.h"
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "suspsim/io/hdf5_trajectory.h"
 #include "suspsim/io/scenario_io.h"
@@ -17,8 +20,10 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   Validate(scenario);
   if (options.keep_trajectory) ValidateKeptTrajectory(scenario.simulation);
   const bool external = static_cast<bool>(options.external_law);
+  std::shared_ptr<ExternalLaw> law = external ? options.external_law() : nullptr;
+  const std::string law_name = law ? law->Name() : std::string();
   const AnyController controller =
-      external ? AnyController(ExternalController(options.external_law(), scenario.nominal))
+      external ? AnyController(ExternalController(std::move(law), scenario.nominal))
                : MakeController(scenario.controller, scenario.nominal);
   const std::string controller_name =
       external ? options.external_law_name : std::string(ControllerName(scenario.controller.kind));
@@ -70,7 +75,16 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   r.provenance = scenario.provenance;
   if (extra.physics) r.plant_events = plant_events.events();
   if (extra.estimate) r.estimation = estimation.Finish();
-  if (options.embed_scenario_toml) r.scenario_toml = SaveScenarioToString(scenario);
+  if (options.embed_scenario_toml) {
+    r.scenario_toml = SaveScenarioToString(scenario);
+    if (external) {
+      // the file stays loadable, and says that its [controller] is not what ran
+      r.scenario_toml = fmt::format(
+          "# This run's controller was {} (\"{}\"), not the [controller] below, which is the\n"
+          "# scenario's own.\n{}",
+          law_name, controller_name, r.scenario_toml);
+    }
+  }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

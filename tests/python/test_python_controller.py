@@ -151,3 +151,15 @@ def test_keyboard_interrupt_in_the_law_interrupts_the_script():
 
     with pytest.raises(KeyboardInterrupt):
         suspsim.simulate(short_paper(0.001, 0.1), controller=law)
+
+
+def test_the_embedded_scenario_says_which_law_ran_and_still_loads():
+    s = short_paper()
+    r = suspsim.simulate(s, controller=skyhook)
+    first = r.scenario_toml.splitlines()[0]
+    assert first.startswith("# This run's controller was Python controller '")
+    assert "skyhook" in first and '("python")' in first
+    again = suspsim.load_scenario_string(r.scenario_toml)
+    assert again["controller.kind"] == suspsim.scenario("paper")["controller.kind"]
+    builtin = suspsim.simulate(s, controller="skyhook")
+    assert "This run's controller was" not in builtin.scenario_toml

@@ -19,7 +19,7 @@ ExternalController::ExternalController(std::shared_ptr<ExternalLaw> law,
                                        const HalfCarParams& nominal)
     : law_(std::move(law)),
       nominal_(nominal),
-      failure_(std::make_shared<std::unique_ptr<ControllerFailure>>()) {
+      failure_(std::make_shared<std::optional<ControllerFailure>>()) {
   if (!law_) throw std::invalid_argument("external controller: no law");
   Validate(nominal_);
 }
@@ -28,7 +28,7 @@ ControlOutput ExternalController::Compute(const Measurement& y, const State&,
                                           State&) const noexcept {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   ControlOutput out;
-  if (*failure_) {
+  if (failure_->has_value()) {
     out.command = {kNaN, kNaN};
     return out;
   }
@@ -41,7 +41,7 @@ ControlOutput ExternalController::Compute(const Measurement& y, const State&,
   }
   if (!ok) {
     try {
-      *failure_ = std::make_unique<ControllerFailure>(
+      failure_->emplace(
           ControllerFailure{y.t_s, fmt::format("{} failed at t = {:.9g} s: {}", law_->Name(), y.t_s,
                                                error.empty() ? std::string("no message") : error)});
     } catch (...) {  // out of memory: the NaN command below still stops the run

@@ -10,6 +10,7 @@
 /// law without memory gives a meaningful result: see plugin.h).
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "suspsim/control/controller.h"
@@ -48,7 +49,9 @@ class ExternalController {
   const HalfCarParams& nominal() const noexcept { return nominal_; }
 
   /// The first failure, or nullptr.
-  const ControllerFailure* Failure() const noexcept { return failure_->get(); }
+  const ControllerFailure* Failure() const noexcept {
+    return failure_->has_value() ? &**failure_ : nullptr;
+  }
   /// Resets the law and forgets a failure.
   void Reset();
 
@@ -56,7 +59,7 @@ class ExternalController {
   std::shared_ptr<ExternalLaw> law_;
   HalfCarParams nominal_;
   /// Shared by copies, like the law: the loop asks the copy it holds.
-  std::shared_ptr<std::unique_ptr<ControllerFailure>> failure_;
+  std::shared_ptr<std::optional<ControllerFailure>> failure_;
 };
 
 }  // namespace suspsim
