@@ -2,6 +2,12 @@
 // window against tests/regression/golden/paper_metrics.csv, with Dormand-Prince (rtol 1e-9) and
 // with RK4 at 1e-4 s; and byte-identical CSVs from two runs.
 //
+// The paper's results are to stay exactly as they are while the library grows around them, so
+// the Dormand-Prince metrics are also pinned to the bit: paper_metrics_exact.csv holds them
+// with 17 significant digits (every double round-trips), compared with ==. Any change of the
+// arithmetic on the paper's path, even a reordered sum, fails it; the tolerance test above
+// then says whether the change is numerical noise or a change of the model.
+//
 // Tolerance: |value - golden| <= 1e-4 |golden| + 1e-9 (SI units); durations (time with a wheel
 // lifted off, time in saturation) within two 1 ms samples. The two integrators agree to
 // about 7e-6 relative on every metric (measured), so 1e-4 separates integrator error from a
@@ -11,6 +17,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <sstream>
 
@@ -24,17 +31,18 @@ namespace suspsim {
 namespace {
 
 const char* kGolden = SUSPSIM_SOURCE_DIR "/tests/regression/golden/paper_metrics.csv";
+const char* kGoldenExact = SUSPSIM_SOURCE_DIR "/tests/regression/golden/paper_metrics_exact.csv";
 
 std::string Key(const PaperCase& c, const WindowMetrics& m) {
   return std::string(ControllerName(c.controller)) + (c.fault ? ",on," : ",off,") + m.window.name;
 }
 
-std::string GoldenCsv(const std::vector<PaperCase>& cases) {
+std::string GoldenCsv(const std::vector<PaperCase>& cases, int digits) {
   std::ostringstream out;
   out << "controller,fault,window";
   for (const auto& [name, value] : MetricFields(WindowMetrics{})) out << ',' << name;
   out << '\n';
-  out.precision(12);
+  out.precision(digits);
   for (const PaperCase& c : cases) {
     for (const WindowMetrics& m : c.report.windows) {
       out << Key(c, m);
@@ -45,10 +53,10 @@ std::string GoldenCsv(const std::vector<PaperCase>& cases) {
   return out.str();
 }
 
-std::map<std::string, std::vector<double>> ReadGolden() {
+std::map<std::string, std::vector<double>> ReadGolden(const char* path = kGolden) {
   std::map<std::string, std::vector<double>> rows;
-  std::ifstream in(kGolden);
-  EXPECT_TRUE(in.good()) << "cannot read " << kGolden;
+  std::ifstream in(path);
+  EXPECT_TRUE(in.good()) << "cannot read " << path;
   std::string line;
   std::getline(in, line);  // header
   while (std::getline(in, line)) {
@@ -89,10 +97,33 @@ TEST(PaperRegression, DormandPrinceMatchesGoldenMetrics) {
   const Scenario s = BuiltinScenario("paper");
   const std::vector<PaperCase> cases = RunPaperCases(s);
   if (std::getenv("SUSPSIM_UPDATE_GOLDEN") != nullptr) {
-    std::ofstream(kGolden) << GoldenCsv(cases);
-    GTEST_SKIP() << "golden file rewritten";
+    std::ofstream(kGolden) << GoldenCsv(cases, 12);
+    std::ofstream(kGoldenExact) << GoldenCsv(cases, 17);
+    GTEST_SKIP() << "golden files rewritten";
   }
   ExpectMatchesGolden(cases, "dopri5 rtol 1e-9");
+
+  const auto exact = ReadGolden(kGoldenExact);
+  ASSERT_EQ(exact.size(), 48u) << "12 cases x 4 windows";
+  int differing = 0;
+  for (const PaperCase& c : cases) {
+    for (const WindowMetrics& m : c.report.windows) {
+      const auto it = exact.find(Key(c, m));
+      ASSERT_NE(it, exact.end()) << Key(c, m);
+      const auto fields = MetricFields(m);
+      ASSERT_EQ(fields.size(), it->second.size());
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (fields[i].second == it->second[i]) continue;
+        if (++differing <= 10) {  // the first few, with their relative change
+          ADD_FAILURE() << "not the same bits: " << Key(c, m) << " " << fields[i].first << " = "
+                        << std::setprecision(17) << fields[i].second << ", pinned " << it->second[i]
+                        << " (relative " << (fields[i].second - it->second[i]) / it->second[i]
+                        << ")";
+        }
+      }
+    }
+  }
+  EXPECT_EQ(differing, 0) << "metrics differ from paper_metrics_exact.csv in their last bits";
 }
 
 TEST(PaperRegression, RungeKutta4AgreesWithinTheSameTolerance) {
