@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 
 #include "suspsim/io/builtin_scenarios.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
 
 namespace {

@@ -6,7 +6,7 @@
 
 #include "suspsim/estimation/kalman_filter.h"
 #include "suspsim/io/builtin_scenarios.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
 
 namespace {

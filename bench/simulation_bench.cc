@@ -13,13 +13,13 @@
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/hdf5_trajectory.h"
 #include "suspsim/io/output.h"
-#include "suspsim/model/road.h"
-#include "suspsim/simulation/metrics.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/road/road.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
 
 namespace {

@@ -30,7 +30,7 @@
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
 
 extern char** environ;

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "suspsim/model/road.h"
+#include "suspsim/road/road.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

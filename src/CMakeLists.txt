@@ -1,9 +1,10 @@
 # The library in layers, each a target of its own, each linking only what it needs; a layer
 # includes only the layers below it (checked by tests/cli's layers test):
 #
-#   suspsim_core    base/ model/ control/ estimation/ simulation/ and the C controller
-#                   interface: the half car, roads, faults, actuation, sensors, controllers,
-#                   the Kalman filter, the loop that owns time, metrics; Boost.Odeint, Eigen
+#   suspsim_core    base/ vehicle/ road/ sensing/ actuation/ estimation/ control/
+#                   simulation/ analysis/ scenario/ and the C controller interface: the half
+#                   car, roads, sensors, actuation and faults, the Kalman filter, controllers,
+#                   the loop that owns time, metrics and comfort, the scenario; Boost.Odeint, Eigen
 #                   and fmt, and SLICOT (with LAPACK) for the Riccati equation of the filter's
 #                   design only (the filter's update is Eigen alone)
 #   suspsim_io      io/: scenario files (toml++), summaries (JSON), trajectories in HDF5
@@ -30,8 +31,8 @@ endfunction()
 suspsim_layer(suspsim_core
   SOURCES
     base/validation_error.cc
-    model/actuation.cc model/actuator_fault.cc model/half_car.cc model/plant_physics.cc
-    model/road.cc model/road_segments.cc model/vehicle_sensors.cc
+    actuation/actuation.cc actuation/actuator_fault.cc vehicle/half_car.cc vehicle/plant_physics.cc
+    road/road.cc road/road_segments.cc sensing/vehicle_sensors.cc
     estimation/kalman_design.cc estimation/kalman_filter.cc estimation/riccati.cc
     control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc
     control/lq_frontier.cc control/lqr_design.cc
@@ -39,8 +40,8 @@ suspsim_layer(suspsim_core
     control/controllers/backstepping.cc control/controllers/backstepping_ppf.cc
     control/controllers/external_controller.cc control/controllers/hook_damping.cc
     control/controllers/lqr.cc control/controllers/plugin_law.cc
-    simulation/closed_loop_messages.cc simulation/comfort.cc simulation/csv_writer.cc
-    simulation/half_car_blocks.cc simulation/metrics.cc simulation/scenario.cc
+    simulation/closed_loop_messages.cc analysis/comfort.cc simulation/csv_writer.cc
+    simulation/half_car_blocks.cc analysis/metrics.cc scenario/scenario.cc
     simulation/simulation_validate.cc simulation/simulator.cc
     c_api/c_api_convert.cc c_api/c_api_error.cc c_api/controller_c.cc
   PUBLIC Boost::headers Eigen3::Eigen

@@ -12,7 +12,7 @@
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
 #include "suspsim/io/scenario_overrides.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim::cli {
 

@@ -5,7 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include "suspsim/io/output.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim::python {
 

@@ -9,7 +9,7 @@
 #include "bindings.h"
 #include "suspsim/io/scenario_edit.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace py = pybind11;
 

@@ -17,7 +17,7 @@
 #include "suspsim/io/output.h"
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace py = pybind11;
 

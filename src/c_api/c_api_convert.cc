@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "suspsim/simulation/field_list.h"
+#include "suspsim/scenario/field_list.h"
 
 namespace suspsim::c_api {
 namespace {

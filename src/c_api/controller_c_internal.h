@@ -4,7 +4,7 @@
 
 #include "suspsim/control/controller_config.h"
 #include "suspsim/controller_c.h"
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim::c_api {
 

@@ -5,7 +5,7 @@
 #include "controller_c_internal.h"
 #include "suspsim/controller_c.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace {
 using suspsim::c_api::Fail;

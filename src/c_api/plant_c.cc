@@ -9,7 +9,7 @@
 
 #include "c_api_error.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 struct suspsim_plant {
   suspsim::Plant plant;

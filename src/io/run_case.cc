@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/io/hdf5_trajectory.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/metrics.h"
 
 namespace suspsim {
 

@@ -10,7 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/field_list.h"
+#include "suspsim/scenario/field_list.h"
 
 namespace suspsim {
 namespace {

@@ -25,7 +25,7 @@
 
 #include "suspsim/base/validation_error.h"
 #include "suspsim/io/scenario_edit.h"
-#include "suspsim/simulation/field_list.h"
+#include "suspsim/scenario/field_list.h"
 
 namespace suspsim {
 

@@ -18,7 +18,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "suspsim/io/run_case.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim::sweep {
 namespace {

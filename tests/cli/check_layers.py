@@ -1,12 +1,14 @@
-"""The library's layers include only downwards: base < model < estimation < control <
-simulation < io < report < sweep (folders of include/suspsim/ and src/, targets of src/CMakeLists.txt), so the core
-(base to simulation) builds without the scenario files' TOML reader, JSON or threads. Exits 1
+"""The library's layers include only downwards: base < vehicle < road < sensing < actuation <
+estimation < control < simulation < analysis < scenario < io < report < sweep (folders of
+include/suspsim/ and src/, targets of src/CMakeLists.txt), so the core (base to scenario)
+builds without the scenario files' TOML reader, JSON or threads. Exits 1
 naming every include that points upwards; fails if it found nothing to check."""
 import pathlib
 import re
 import sys
 
-LAYERS = ["base", "model", "estimation", "control", "simulation", "io", "report", "sweep"]
+LAYERS = ["base", "vehicle", "road", "sensing", "actuation", "estimation", "control", "simulation",
+          "analysis", "scenario", "io", "report", "sweep"]
 root = pathlib.Path(sys.argv[1])
 include_re = re.compile(r'#include\s+"(?:suspsim/)?([a-z_]+)/')
 checked, bad = 0, []

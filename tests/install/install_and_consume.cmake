@@ -14,7 +14,7 @@ endfunction()
 
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(f lib/cmake/suspsim/suspsimConfig.cmake lib/cmake/suspsim/suspsimConfigVersion.cmake
-          lib/cmake/suspsim/suspsimTargets.cmake include/suspsim/simulation/scenario.h
+          lib/cmake/suspsim/suspsimTargets.cmake include/suspsim/scenario/scenario.h
           include/suspsim/controller_c.h bin/suspsim)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "not installed: ${f}")

@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/builtin_scenarios.h"
-#include "suspsim/simulation/metrics.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
 
 namespace suspsim {

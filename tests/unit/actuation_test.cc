@@ -1,6 +1,6 @@
 // Realistic actuation and sensing: actuator lag, saturation, sensor noise and delay, and the
 // zero-order hold of sampled-data control.
-#include "suspsim/model/actuation.h"
+#include "suspsim/actuation/actuation.h"
 #include "suspsim/io/builtin_scenarios.h"
 
 #include <algorithm>
@@ -9,8 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/half_car_blocks.h"
-#include "suspsim/simulation/scenario.h"
 
 namespace suspsim {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of the actuator fault model of eq. (4): validation, window edges, breakpoints,
 // lock-in-place.
-#include "suspsim/model/actuator_fault.h"
+#include "suspsim/actuation/actuator_fault.h"
 
 #include <cmath>
 #include <limits>

@@ -16,7 +16,7 @@
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/model/detail/half_car_inline.h"
+#include "suspsim/vehicle/detail/half_car_inline.h"
 
 namespace suspsim {
 namespace {

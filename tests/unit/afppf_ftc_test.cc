@@ -12,13 +12,13 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/control/controllers/afppf_ftc.h"
 #include "suspsim/control/fuzzy_basis.h"
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/output.h"
-#include "suspsim/simulation/metrics.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 namespace {

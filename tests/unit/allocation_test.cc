@@ -15,12 +15,12 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "support/count_allocations.h"
+#include "suspsim/actuation/actuator_fault.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/builtin_scenarios.h"
-#include "suspsim/model/actuator_fault.h"
-#include "suspsim/model/half_car.h"
-#include "suspsim/model/road.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/road/road.h"
+#include "suspsim/scenario/scenario.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 namespace {

@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "suspsim/controller_c.h"
-#include "suspsim/simulation/field_list.h"
+#include "suspsim/scenario/field_list.h"
 
 namespace suspsim {
 namespace {

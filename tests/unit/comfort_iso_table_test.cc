@@ -32,7 +32,7 @@
 
 #include <gtest/gtest.h>
 
-#include "suspsim/simulation/comfort.h"
+#include "suspsim/analysis/comfort.h"
 
 namespace suspsim {
 namespace {

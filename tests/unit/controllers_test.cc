@@ -22,7 +22,7 @@
 #include "suspsim/control/controller_config.h"
 #include "suspsim/control/fuzzy_basis.h"
 #include "suspsim/control/prescribed_performance.h"
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 namespace {

@@ -24,11 +24,11 @@
 
 #include <unistd.h>
 
+#include "suspsim/analysis/window_stats.h"
 #include "suspsim/base/blocks.h"
 #include "suspsim/simulation/closed_loop.h"
 #include "suspsim/simulation/csv_writer.h"
 #include "suspsim/simulation/simulation_config.h"
-#include "suspsim/simulation/window_stats.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/field_list.h"
+#include "suspsim/scenario/field_list.h"
 
 namespace suspsim {
 namespace {

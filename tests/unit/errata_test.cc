@@ -23,16 +23,16 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "suspsim/actuation/actuator_fault.h"
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/control/fuzzy_basis.h"
 #include "suspsim/control/prescribed_performance.h"
 #include "suspsim/io/builtin_scenarios.h"
-#include "suspsim/model/actuator_fault.h"
-#include "suspsim/model/half_car.h"
-#include "suspsim/model/road.h"
-#include "suspsim/simulation/metrics.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/road/road.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of the speed work on the right-hand side: the fdlibm sin/cos kernels of the private
-// include/suspsim/model/detail/fast_sincos.h against libm, and the pitch geometry and sine road
+// include/suspsim/vehicle/detail/fast_sincos.h against libm, and the pitch geometry and sine road
 // that use them against the libm formulas they replaced.
-#include "suspsim/model/detail/fast_sincos.h"
+#include "suspsim/vehicle/detail/fast_sincos.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <numbers>
 #include <random>
 
-#include "suspsim/model/half_car.h"
-#include "suspsim/model/road.h"
+#include "suspsim/road/road.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 namespace {

@@ -19,8 +19,8 @@
 #include <fmt/format.h>
 
 #include "suspsim/io/output.h"
-#include "suspsim/model/half_car.h"
 #include "suspsim/simulation/trajectory.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 namespace {

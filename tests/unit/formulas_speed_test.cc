@@ -12,10 +12,10 @@
 #include <random>
 #include <vector>
 
+#include "suspsim/analysis/comfort.h"
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/control/fuzzy_basis.h"
 #include "suspsim/control/prescribed_performance.h"
-#include "suspsim/simulation/comfort.h"
-#include "suspsim/simulation/metrics.h"
 
 namespace suspsim {
 namespace {

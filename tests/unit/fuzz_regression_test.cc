@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/model/road.h"
+#include "suspsim/road/road.h"
 #include "suspsim/sweep/draws.h"
 #include "suspsim/sweep/study.h"
 

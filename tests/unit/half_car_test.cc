@@ -1,7 +1,7 @@
 // Tests of the half-car plant of eqs. (1)-(3) with the E1/E2 geometry: modal frequencies of the
 // linearised plant, free response, energy balance of both moment-arm models, equilibrium, a
 // hand-computed derivative, the force split of eq. (42), parameter validation, static loads.
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@
 #include <Eigen/Dense>
 
 #include "suspsim/control/controller_config.h"
-#include "suspsim/model/road.h"
+#include "suspsim/road/road.h"
 #include "suspsim/simulation/simulator.h"
 
 namespace suspsim {

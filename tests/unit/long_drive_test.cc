@@ -13,11 +13,11 @@
 #include <variant>
 #include <vector>
 
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
-#include "suspsim/model/road.h"
-#include "suspsim/simulation/metrics.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/road/road.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
 
 namespace suspsim {

@@ -28,7 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "suspsim/estimation/riccati.h"
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 namespace {

@@ -1,6 +1,6 @@
 // Tests of the window metrics and the envelope check on synthetic trajectories whose answers
 // are known in closed form.
-#include "suspsim/simulation/metrics.h"
+#include "suspsim/analysis/metrics.h"
 
 #include <cmath>
 #include <functional>

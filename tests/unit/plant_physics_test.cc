@@ -1,7 +1,7 @@
 // The physical plant (plant_physics.h): tires that push and never pull, progressive end stops
 // beyond the stroke, and the validity limits that stop a run the model no longer describes.
 // Each test states the physics it checks; the runs are short (a few seconds of simulated time).
-#include "suspsim/model/plant_physics.h"
+#include "suspsim/vehicle/plant_physics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +15,8 @@
 #include "suspsim/base/validation_error.h"
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
-#include "suspsim/model/detail/half_car_inline.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
+#include "suspsim/vehicle/detail/half_car_inline.h"
 
 namespace suspsim {
 namespace {

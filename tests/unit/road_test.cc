@@ -1,4 +1,4 @@
-#include "suspsim/model/road.h"
+#include "suspsim/road/road.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

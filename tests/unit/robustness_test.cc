@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "suspsim/io/builtin_scenarios.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
 
 namespace suspsim {

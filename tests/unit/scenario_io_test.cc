@@ -20,7 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "suspsim/control/controller_config.h"
-#include "suspsim/simulation/field_list.h"
+#include "suspsim/scenario/field_list.h"
 
 namespace suspsim {
 namespace {

@@ -1,6 +1,6 @@
 // BuildRoad (scenario.h): the road a scenario's plant drives on.
 
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 #include <cstddef>
 #include <variant>

@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 #include <boost/numeric/odeint.hpp>
 
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 namespace {

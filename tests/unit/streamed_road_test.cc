@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "suspsim/base/validation_error.h"
-#include "suspsim/model/detail/road_segments.h"
-#include "suspsim/model/road.h"
+#include "suspsim/road/detail/road_segments.h"
+#include "suspsim/road/road.h"
 
 namespace suspsim {
 namespace {

@@ -14,8 +14,8 @@
 
 #include <gtest/gtest.h>
 
-#include "suspsim/model/half_car.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 namespace {

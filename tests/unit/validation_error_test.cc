@@ -13,7 +13,7 @@
 
 #include "suspsim/io/scenario_edit.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 namespace {

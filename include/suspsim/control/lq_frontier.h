@@ -15,7 +15,7 @@
 
 #include "suspsim/control/controllers/hook_damping.h"
 #include "suspsim/control/lqr_design.h"
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 

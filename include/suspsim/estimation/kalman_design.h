@@ -28,8 +28,8 @@
 
 #include <Eigen/Core>
 
-#include "suspsim/model/half_car.h"
-#include "suspsim/model/vehicle_sensors.h"
+#include "suspsim/sensing/vehicle_sensors.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 

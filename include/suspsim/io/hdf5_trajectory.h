@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "suspsim/base/blocks.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/trajectory.h"
 #include "suspsim/simulation/trajectory_columns.h"
 

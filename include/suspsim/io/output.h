@@ -13,10 +13,10 @@
 #include <string_view>
 #include <vector>
 
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/control/prescribed_performance.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/csv_writer.h"
-#include "suspsim/simulation/metrics.h"
-#include "suspsim/simulation/scenario.h"
 #include "suspsim/simulation/simulator.h"
 #include "suspsim/simulation/trajectory.h"
 #include "suspsim/simulation/trajectory_columns.h"

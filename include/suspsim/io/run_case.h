@@ -12,7 +12,7 @@
 
 #include "suspsim/control/controllers/external_controller.h"
 #include "suspsim/io/output.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/simulator.h"
 
 namespace suspsim {

@@ -11,7 +11,7 @@
 #include <variant>
 #include <vector>
 
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 

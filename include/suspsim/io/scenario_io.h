@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "suspsim/io/builtin_scenarios.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 

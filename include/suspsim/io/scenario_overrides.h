@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 

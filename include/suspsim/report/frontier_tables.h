@@ -9,7 +9,7 @@
 
 #include "suspsim/control/controller_config.h"
 #include "suspsim/control/lq_frontier.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 

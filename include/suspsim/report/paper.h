@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "suspsim/io/output.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 

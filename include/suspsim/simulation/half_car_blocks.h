@@ -11,18 +11,18 @@
 #include <string>
 #include <vector>
 
+#include "suspsim/actuation/actuation.h"
+#include "suspsim/actuation/actuator_fault.h"
 #include "suspsim/base/blocks.h"
 #include "suspsim/control/controller.h"
 #include "suspsim/estimation/kalman_filter.h"
-#include "suspsim/model/actuation.h"
-#include "suspsim/model/actuator_fault.h"
-#include "suspsim/model/detail/half_car_inline.h"
-#include "suspsim/model/half_car.h"
-#include "suspsim/model/plant_physics.h"
-#include "suspsim/model/road.h"
-#include "suspsim/model/vehicle_sensors.h"
+#include "suspsim/road/road.h"
+#include "suspsim/sensing/vehicle_sensors.h"
 #include "suspsim/simulation/delay_line.h"
 #include "suspsim/simulation/trajectory.h"
+#include "suspsim/vehicle/detail/half_car_inline.h"
+#include "suspsim/vehicle/half_car.h"
+#include "suspsim/vehicle/plant_physics.h"
 
 namespace suspsim {
 

@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "suspsim/actuation/actuation.h"
+#include "suspsim/actuation/actuator_fault.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/estimation/kalman_design.h"
-#include "suspsim/model/actuation.h"
-#include "suspsim/model/actuator_fault.h"
-#include "suspsim/model/half_car.h"
-#include "suspsim/model/plant_physics.h"
-#include "suspsim/model/road.h"
+#include "suspsim/road/road.h"
 #include "suspsim/simulation/simulation_config.h"
 #include "suspsim/simulation/trajectory.h"
+#include "suspsim/vehicle/half_car.h"
+#include "suspsim/vehicle/plant_physics.h"
 
 namespace suspsim {
 

@@ -10,7 +10,7 @@
 
 #include "suspsim/base/blocks.h"
 #include "suspsim/control/controller.h"
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 

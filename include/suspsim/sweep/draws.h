@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "suspsim/io/scenario_edit.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "suspsim/sweep/study.h"
 
 namespace suspsim::sweep {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "suspsim/control/controller_config.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim::sweep {
 

@@ -18,7 +18,7 @@
 
 #include "suspsim/control/controller_config.h"
 #include "suspsim/io/scenario_edit.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 class ExternalLaw;  // control/controllers/external_controller.h

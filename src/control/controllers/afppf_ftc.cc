@@ -1,6 +1,6 @@
 #include "suspsim/control/controllers/afppf_ftc.h"
 #include "base/require.h"
-#include "suspsim/model/detail/half_car_inline.h"
+#include "suspsim/vehicle/detail/half_car_inline.h"
 
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 #include "suspsim/control/controllers/backstepping_ppf.h"
 #include "base/require.h"
 #include "control/error_transform_lanes.h"
-#include "suspsim/model/detail/half_car_inline.h"
+#include "suspsim/vehicle/detail/half_car_inline.h"
 
 #include <fmt/format.h>
 

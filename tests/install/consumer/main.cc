@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <exception>
 
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/io/scenario_io.h"
-#include "suspsim/simulation/metrics.h"
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 int main(int argc, char** argv) {
   try {

@@ -1,4 +1,4 @@
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 #include "base/quoted.h"
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "suspsim/base/validation_error.h"
-#include "suspsim/simulation/field_list.h"
+#include "suspsim/scenario/field_list.h"
 
 namespace suspsim {
 namespace {

@@ -1,5 +1,5 @@
-#include "suspsim/model/vehicle_sensors.h"
-#include "suspsim/model/detail/fast_sincos.h"
+#include "suspsim/sensing/vehicle_sensors.h"
+#include "suspsim/vehicle/detail/fast_sincos.h"
 
 #include <cmath>
 #include <cstddef>

@@ -2,7 +2,7 @@
 /// Road profiles: evaluation (pure, O(1), allocation-free), ISO 8608 synthesis, measured-road
 /// loading and the natural cubic spline shared by both.
 
-#include "suspsim/model/road.h"
+#include "suspsim/road/road.h"
 
 #include <algorithm>
 #include <charconv>
@@ -22,8 +22,8 @@
 
 #include "suspsim/base/units.h"
 #include "suspsim/base/validation_error.h"
-#include "suspsim/model/detail/fast_sincos.h"
-#include "suspsim/model/detail/road_segments.h"
+#include "suspsim/road/detail/road_segments.h"
+#include "suspsim/vehicle/detail/fast_sincos.h"
 
 namespace suspsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "suspsim/simulation/comfort.h"
+#include "suspsim/analysis/comfort.h"
 
 #include <cmath>
 #include <complex>

@@ -31,7 +31,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "suspsim/simulation/scenario.h"
+#include "suspsim/scenario/scenario.h"
 
 namespace suspsim {
 

@@ -2,7 +2,7 @@
 /// The sum of cosines and the natural spline of a synthesised road, over any range of samples,
 /// and the segments of a StreamedRoad.
 
-#include "suspsim/model/detail/road_segments.h"
+#include "suspsim/road/detail/road_segments.h"
 
 #include <algorithm>
 #include <cmath>

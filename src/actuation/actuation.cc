@@ -1,4 +1,4 @@
-#include "suspsim/model/actuation.h"
+#include "suspsim/actuation/actuation.h"
 
 #include <algorithm>
 #include <cmath>

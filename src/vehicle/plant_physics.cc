@@ -1,4 +1,4 @@
-#include "suspsim/model/plant_physics.h"
+#include "suspsim/vehicle/plant_physics.h"
 
 #include "base/require.h"
 

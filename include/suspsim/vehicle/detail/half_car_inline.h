@@ -6,9 +6,9 @@
 /// ones). CalcDerivatives, CalcSuspensionForces and CalcSuspensionBodyLoads of half_car.h are
 /// these, out of line.
 
-#include "suspsim/model/detail/fast_sincos.h"
-#include "suspsim/model/half_car.h"
-#include "suspsim/model/plant_physics.h"
+#include "suspsim/vehicle/detail/fast_sincos.h"
+#include "suspsim/vehicle/half_car.h"
+#include "suspsim/vehicle/plant_physics.h"
 
 namespace suspsim::detail {
 

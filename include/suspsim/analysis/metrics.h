@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "suspsim/analysis/comfort.h"
+#include "suspsim/analysis/window_stats.h"
 #include "suspsim/control/prescribed_performance.h"
-#include "suspsim/simulation/comfort.h"
 #include "suspsim/simulation/trajectory.h"
-#include "suspsim/simulation/window_stats.h"
 
 namespace suspsim {
 

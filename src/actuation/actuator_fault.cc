@@ -1,4 +1,4 @@
-#include "suspsim/model/actuator_fault.h"
+#include "suspsim/actuation/actuator_fault.h"
 
 #include <algorithm>
 #include <cmath>

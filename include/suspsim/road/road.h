@@ -12,7 +12,7 @@
 #include <variant>
 #include <vector>
 
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 

@@ -1,11 +1,11 @@
-#include "suspsim/simulation/metrics.h"
+#include "suspsim/analysis/metrics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
-#include "suspsim/simulation/comfort.h"
+#include "suspsim/analysis/comfort.h"
 
 namespace suspsim {
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
 

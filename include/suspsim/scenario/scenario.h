@@ -12,15 +12,15 @@
 #include <variant>
 #include <vector>
 
+#include "suspsim/actuation/actuator_fault.h"
+#include "suspsim/analysis/metrics.h"
 #include "suspsim/base/units.h"
 #include "suspsim/control/controller_config.h"
 #include "suspsim/control/prescribed_performance.h"
-#include "suspsim/model/actuator_fault.h"
-#include "suspsim/model/half_car.h"
-#include "suspsim/model/plant_physics.h"
-#include "suspsim/model/road.h"
-#include "suspsim/simulation/metrics.h"
+#include "suspsim/road/road.h"
 #include "suspsim/simulation/simulator.h"
+#include "suspsim/vehicle/half_car.h"
+#include "suspsim/vehicle/plant_physics.h"
 
 namespace suspsim {
 

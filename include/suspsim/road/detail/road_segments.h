@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "suspsim/model/road.h"
+#include "suspsim/road/road.h"
 
 namespace suspsim::detail {
 

@@ -1,7 +1,7 @@
-#include "suspsim/model/half_car.h"
+#include "suspsim/vehicle/half_car.h"
 #include "base/require.h"
-#include "suspsim/model/detail/fast_sincos.h"
-#include "suspsim/model/detail/half_car_inline.h"
+#include "suspsim/vehicle/detail/fast_sincos.h"
+#include "suspsim/vehicle/detail/half_car_inline.h"
 
 #include <cmath>
 #include <stdexcept>
