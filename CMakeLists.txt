@@ -33,6 +33,7 @@ find_package(TBB REQUIRED)        # oneTBB: the threads of `suspsim sweep` (libr
 find_package(MPI COMPONENTS CXX)  # optional: `mpirun suspsim sweep` (CLI only, docs/sweeps.md)
 
 # ---- the library, in layers (src/CMakeLists.txt) -------------------------------------------
+include(cmake/SuspsimHtmlAssets.cmake)  # report.html's browser code, from web/
 add_subdirectory(src)
 
 # ---- the command-line tool -----------------------------------------------------------------

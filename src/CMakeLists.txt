@@ -9,7 +9,7 @@
 #                   design only (the filter's update is Eigen alone)
 #   suspsim_io      io/: scenario files (toml++), summaries (JSON), trajectories in HDF5
 #                   (libhdf5, serial, C API), RunCase, the C interface's scenario functions
-#   suspsim_report  report/: the paper reproduction and its gnuplot figures
+#   suspsim_report  report/: the paper reproduction, its gnuplot figures, the HTML report
 #   suspsim_sweep   sweep/: studies on oneTBB
 #
 # suspsim (suspsim::suspsim) is all of them. The sources are listed, not globbed: a file added
@@ -66,9 +66,15 @@ target_compile_definitions(suspsim_io PRIVATE ${HDF5_DEFINITIONS}
 
 suspsim_layer(suspsim_report
   SOURCES report/figures.cc report/frontier_tables.cc report/gnuplot_process.cc report/paper.cc
-    report/paper_outputs.cc
+    report/paper_outputs.cc report/controller_style.cc report/html_report.cc
+    report/html_time_series.cc report/html_paper.cc report/html_run.cc
+    ${suspsim_html_assets_source}
   PUBLIC suspsim_io
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(suspsim_report PRIVATE SUSPSIM_VERSION="${PROJECT_VERSION}")
+# the assets are single string literals longer than ISO C's guaranteed minimum length
+set_source_files_properties(${suspsim_html_assets_source} PROPERTIES
+                            COMPILE_OPTIONS "-Wno-overlength-strings")
 
 suspsim_layer(suspsim_sweep
   SOURCES

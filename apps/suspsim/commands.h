@@ -31,6 +31,7 @@ struct RunOptions {
   std::vector<std::string> gains;  // KEY=VALUE, of the controller's table
   std::vector<std::string> sets;   // KEY=VALUE, any scenario key
   bool quiet{false};
+  bool html{false};  // OUT/report.html
 };
 void AddRunOptions(CLI::App& cmd, RunOptions& options);
 int Run(const RunOptions& options);
@@ -45,6 +46,7 @@ struct PaperOptions {
   std::vector<std::string> sets;  // KEY=VALUE, any key of the paper scenario
   bool quiet{false};
   std::string chain{"ideal"};  // ideal | deployed | both
+  bool html{false};            // OUT/report.html (html_report.h)
 };
 void AddPaperOptions(CLI::App& cmd, PaperOptions& options);
 int Paper(const PaperOptions& options);

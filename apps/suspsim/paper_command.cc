@@ -11,13 +11,18 @@
 #include "suspsim/io/scenario_io.h"
 #include "suspsim/io/scenario_overrides.h"
 #include "suspsim/report/figures.h"
+#include "suspsim/report/html_reports.h"
 #include "suspsim/report/paper.h"
+#include "suspsim/simulation/csv_writer.h"
 
 namespace suspsim::cli {
 
 void AddPaperOptions(CLI::App& cmd, PaperOptions& o) {
   cmd.add_option("--out", o.out_dir, "Output folder")->capture_default_str();
   cmd.add_flag("--no-figures", o.no_figures, "Skip the gnuplot figures");
+  cmd.add_flag("--html", o.html,
+               "Also write OUT/report.html: one self-contained interactive page (tables, "
+               "zoomable figures 3-11, the scenario), for a browser, offline");
   cmd.add_option("--format", o.format,
                  "The per-run trajectories: csv (runs/STEM.csv) | hdf5 (runs/STEM.h5; the CSVs "
                  "too unless --no-figures, for the figures' gnuplot scripts)")
@@ -62,7 +67,7 @@ namespace {
 /// One chain's comparison: its cases, tables and figures in `out`. A run that stops early is
 /// a result in the deployment chain (its status is in the tables): `stops_are_results`.
 int PaperChain(const PaperOptions& o, Scenario scenario, const std::filesystem::path& out,
-               bool stops_are_results) {
+               bool stops_are_results, const std::string& chain) {
   const auto t0 = std::chrono::steady_clock::now();
   if (o.integrator == "rk4") scenario.simulation.integrator = IntegratorKind::kRungeKutta4;
   try {
@@ -71,6 +76,10 @@ int PaperChain(const PaperOptions& o, Scenario scenario, const std::filesystem::
   } catch (const std::exception& e) {
     fmt::print(stderr, "suspsim paper: {}\n", e.what());
     return kExitBadInput;
+  }
+  if (o.html && !HtmlReportAvailable()) {
+    fmt::print(stderr, "suspsim paper: --html: {}\n", HtmlUnavailableMessage());
+    return kExitCannotWrite;
   }
   const bool tty = !o.quiet && ::isatty(STDERR_FILENO) != 0;
 
@@ -107,6 +116,21 @@ int PaperChain(const PaperOptions& o, Scenario scenario, const std::filesystem::
     fmt::print(stderr, "{}suspsim paper: {}\n", drawing ? "\n" : "", e.what());
     return kExitCannotWrite;
   }
+  if (o.html) {
+    try {
+      const auto h0 = std::chrono::steady_clock::now();
+      const std::string page = RenderHtmlReport(PaperHtmlReport(cases, scenario, chain));
+      WriteFileAtomically(out / "report.html", page);
+      if (!o.quiet) {
+        fmt::print(stderr, "suspsim paper: report.html ({:.1f} MB) in {:.2f} s\n",
+                   static_cast<double>(page.size()) / 1e6,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - h0).count());
+      }
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "suspsim paper: report.html: {}\n", e.what());
+      return kExitCannotWrite;
+    }
+  }
   if (gnuplot_missing) {
     fmt::print(stderr,
                "suspsim paper: gnuplot with the pngcairo and svg terminals is not on PATH; "
@@ -135,11 +159,11 @@ int PaperChain(const PaperOptions& o, Scenario scenario, const std::filesystem::
 int Paper(const PaperOptions& o) {
   const std::filesystem::path out(o.out_dir);
   int code = kExitOk;
-  if (o.chain != "deployed") code = PaperChain(o, BuiltinScenario("paper"), out, false);
+  if (o.chain != "deployed") code = PaperChain(o, BuiltinScenario("paper"), out, false, "ideal");
   // both chains run whatever the first gave; the worse exit code is returned
   if (o.chain != "ideal" && code != kExitBadInput) {
-    const int deployed =
-        PaperChain(o, DeployedVariant(BuiltinScenario("paper")), out / "deployed", true);
+    const int deployed = PaperChain(o, DeployedVariant(BuiltinScenario("paper")), out / "deployed",
+                                    true, "deployed");
     if (code == kExitOk) code = deployed;
   }
   return code;

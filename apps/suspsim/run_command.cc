@@ -12,6 +12,7 @@
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
 #include "suspsim/io/scenario_overrides.h"
+#include "suspsim/report/html_reports.h"
 #include "suspsim/scenario/scenario.h"
 
 namespace suspsim::cli {
@@ -43,6 +44,10 @@ void AddRunOptions(CLI::App& cmd, RunOptions& o) {
                  "dataset per column; docs/trajectory_files.md)")
       ->check(CLI::IsMember({"csv", "hdf5"}))
       ->capture_default_str()
+      ->needs(out);
+  cmd.add_flag("--html", o.html,
+               "Also write OUT/report.html: one self-contained interactive page (the run's "
+               "tables, zoomable figures, the scenario), for a browser, offline")
       ->needs(out);
   cmd.add_option("--integrator", o.integrator, "dopri5 (adaptive, default) | rk4 (fixed step)")
       ->check(CLI::IsMember({"dopri5", "rk4"}));
@@ -150,9 +155,14 @@ int Run(const RunOptions& o) {
     fmt::print(stderr, "suspsim run: {}\n", e.what());
     return kExitBadInput;
   }
+  if (o.html && !HtmlReportAvailable()) {
+    fmt::print(stderr, "suspsim run: --html: {}\n", HtmlUnavailableMessage());
+    return kExitCannotWrite;
+  }
   const std::filesystem::path dir(o.out_dir);
   CaseOptions options;
   options.embed_scenario_toml = true;
+  options.keep_trajectory = o.html;
   CaseRun result;
   try {
     if (!o.out_dir.empty()) {
@@ -183,6 +193,10 @@ int Run(const RunOptions& o) {
     try {
       WriteFileAtomically(dir / "summary.json", RunSummaryJson(report));
       WriteFileAtomically(dir / "scenario.toml", report.scenario_toml);
+      if (o.html) {
+        WriteHtmlReport(dir / "report.html",
+                        RunHtmlReport(result.trajectory, result.status, report, scenario));
+      }
     } catch (const std::exception& e) {
       fmt::print(stderr, "suspsim run: {}\n", e.what());
       return kExitCannotWrite;

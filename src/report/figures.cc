@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 
 #include "suspsim/io/output.h"
+#include "suspsim/report/controller_style.h"
 
 extern char** environ;  // NOLINT: POSIX, for posix_spawnp
 
@@ -35,28 +36,7 @@ namespace fs = std::filesystem;
 /* ---- styles: one colour (Okabe-Ito palette) and one dash pattern per controller, defined
    identically in every script, so a controller looks the same in every figure ---------------- */
 
-struct LineStyle {
-  std::string_view colour;
-  std::string_view dash;  // gnuplot dashtype
-  double width;
-};
-
-struct NamedStyle {
-  std::string_view controller;
-  LineStyle style;
-};
-
-constexpr NamedStyle kControllerStyles[] = {
-    {"passive", {"#000000", "(3,3)", 1.5}},   {"backstepping", {"#E69F00", "(7,4)", 1.8}},
-    {"back-ppf", {"#0072B2", "(18,6)", 1.8}}, {"afppf-printed", {"#009E73", "(12,3,3,3)", 1.8}},
-    {"afppf", {"#D55E00", "solid", 1.8}},
-};
-
-// For controllers the paper does not have, in alphabetical order.
-constexpr LineStyle kOtherStyles[] = {{"#CC79A7", "(8,3,2,3,2,3)", 1.8},
-                                      {"#56B4E9", "(6,6)", 1.8},
-                                      {"#882255", "(3,6)", 1.8},
-                                      {"#999933", "(16,4,4,4)", 1.8}};
+using LineStyle = ControllerLineStyle;
 
 constexpr std::string_view kGuideStyle = R"(lc rgb "#555555" dt (9,5) lw 1.6)";
 constexpr std::string_view kFaultFill = "#e6e6e6";
@@ -534,19 +514,8 @@ void WriteDataBlocks(ScriptOut out, const Context& ctx, const BlockColumns& bloc
   fmt::format_to(out, "set datafile separator whitespace\n\n");
 }
 
-// The paper's controllers have their own style; the others take kOtherStyles in turn.
 LineStyle StyleOfController(const Context& ctx, std::size_t c) {
-  for (const NamedStyle& s : kControllerStyles) {
-    if (s.controller == ctx.controllers[c]) return s.style;
-  }
-  std::size_t rank = 0;  // among the controllers before c without a style of their own
-  for (std::size_t k = 0; k < c; ++k) {
-    bool other = true;
-    for (const NamedStyle& s : kControllerStyles)
-      other = other && s.controller != ctx.controllers[k];
-    rank += other ? 1 : 0;
-  }
-  return kOtherStyles[rank % std::size(kOtherStyles)];
+  return suspsim::StyleOfController(ctx.controllers, c);
 }
 
 void WriteStyles(ScriptOut out, const Context& ctx) {
@@ -820,24 +789,10 @@ std::optional<std::string> Finish(const Job& job, int exit_code) {
 }
 
 std::vector<std::string> ControllerOrder(const std::vector<FigureRun>& runs) {
-  std::vector<std::string> known, others;
-  for (const NamedStyle& s : kControllerStyles) {
-    for (const FigureRun& r : runs) {
-      if (r.controller == s.controller) {
-        known.emplace_back(s.controller);
-        break;
-      }
-    }
-  }
-  for (const FigureRun& r : runs) {
-    const bool is_known = std::find(known.begin(), known.end(), r.controller) != known.end();
-    if (!is_known && std::find(others.begin(), others.end(), r.controller) == others.end()) {
-      others.push_back(r.controller);
-    }
-  }
-  std::sort(others.begin(), others.end());
-  known.insert(known.end(), others.begin(), others.end());
-  return known;
+  std::vector<std::string> names;
+  names.reserve(runs.size());
+  for (const FigureRun& r : runs) names.push_back(r.controller);
+  return DrawingOrder(names);
 }
 
 std::vector<DrawnRun> SummariseRuns(const std::vector<FigureRun>& runs, const fs::path& figures_dir,

@@ -11,10 +11,7 @@ namespace suspsim {
 namespace {
 
 const PaperCase* Find(const std::vector<PaperCase>& cases, ControllerKind kind, bool fault) {
-  for (const PaperCase& c : cases) {
-    if (c.controller == kind && c.fault == fault) return &c;
-  }
-  return nullptr;
+  return FindPaperCase(cases, kind, fault);
 }
 
 double ExitSeconds(const RunReport& r, const char* channel, double dt) {
@@ -34,6 +31,14 @@ double WorstRatio(const RunReport& r) {
 std::string Fault(bool on) { return on ? "on" : "off"; }
 
 }  // namespace
+
+const PaperCase* FindPaperCase(const std::vector<PaperCase>& cases, ControllerKind kind,
+                               bool fault) {
+  for (const PaperCase& c : cases) {
+    if (c.controller == kind && c.fault == fault) return &c;
+  }
+  return nullptr;
+}
 
 std::string PaperCaseStem(const PaperCase& c) {
   return fmt::format("{}_fault-{}", ControllerName(c.controller), Fault(c.fault));

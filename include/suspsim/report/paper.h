@@ -29,6 +29,10 @@ using PaperProgress = std::function<void(int, int, const PaperCase&)>;
 /// Runs every controller of the catalogue with the scenario's faults removed and kept.
 std::vector<PaperCase> RunPaperCases(const Scenario& scenario, const PaperProgress& progress = {});
 
+/// The case of `kind` with or without the fault; nullptr when `cases` has none.
+const PaperCase* FindPaperCase(const std::vector<PaperCase>& cases, ControllerKind kind,
+                               bool fault);
+
 /// Percent reductions of RMS heave and pitch acceleration of `value` against `reference`.
 struct Reduction {
   double heave_percent{};
