@@ -80,7 +80,8 @@ suspsim_layer(suspsim_sweep
   SOURCES
     sweep/draws.cc sweep/engine.cc sweep/progress.cc sweep/runs_csv.cc sweep/statistics.cc
     sweep/study.cc sweep/summary.cc sweep/sweep_figures.cc sweep/sweep_output.cc
-    sweep/sweep_trajectories.cc sweep/league.cc
+    sweep/sweep_trajectories.cc sweep/league.cc sweep/sweep_html.cc
+    sweep/league_html.cc
   PUBLIC suspsim_report
   PRIVATE fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json TBB::tbb)
 

@@ -67,6 +67,7 @@ struct SweepOptions {
   bool resume{false};
   bool keep_trajectories{false};  // every run's trajectories in OUT/trajectories.h5
   bool no_figures{false};
+  bool html{false};  // OUT/report.html
   bool quiet{false};
   long stop_after{0};  // hidden, for tests: stop after this many runs (0: never)
 };
@@ -83,6 +84,7 @@ struct CompareOptions {
   int threads{0};
   bool frontier{false};  // also the LQ trade-off curves
   bool no_figures{false};
+  bool html{false};  // OUT/report.html
   bool quiet{false};
 };
 void AddCompareOptions(CLI::App& cmd, CompareOptions& options);

@@ -16,6 +16,7 @@
 #include "suspsim/report/gnuplot_process.h"
 #include "suspsim/simulation/csv_writer.h"
 #include "suspsim/sweep/league.h"
+#include "suspsim/sweep/sweep_html.h"
 
 namespace suspsim::cli {
 
@@ -42,6 +43,9 @@ void AddCompareOptions(CLI::App& cmd, CompareOptions& o) {
                "frontier.png (frontier.gp)");
   cmd.add_flag("--no-figures", o.no_figures,
                "Write the figures' data and gnuplot scripts but do not run gnuplot");
+  cmd.add_flag("--html", o.html,
+               "Also write OUT/report.html: one self-contained interactive page (the league in "
+               "sortable tables, the spread of the ranks)");
   cmd.add_option("--threads", o.threads, "Runs at once (0: all cores)")->capture_default_str();
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
 }
@@ -85,6 +89,10 @@ PluginConfig Plugin(const CompareOptions& o) {
 }  // namespace
 
 int Compare(const CompareOptions& o) {
+  if (o.html && !HtmlReportAvailable()) {
+    fmt::print(stderr, "suspsim compare: --html: {}\n", HtmlUnavailableMessage());
+    return kExitCannotWrite;
+  }
   std::vector<sweep::LeagueScenario> scenarios;
   std::vector<ControllerKind> kinds;
   try {
@@ -121,6 +129,7 @@ int Compare(const CompareOptions& o) {
     WriteFileAtomically(out / "league_ranks.csv", sweep::LeagueRankMatrixCsv(league, 1));
     WriteFileAtomically(out / "league_mean_ranks.csv", sweep::LeagueMeanRanksCsv(league));
     WriteFileAtomically(out / "league.gp", sweep::LeagueGnuplotScript(league));
+    std::string frontier_csv;
     if (o.frontier) {
       // the nominal car and the laws' gains of the ISO scenario of the set
       const Scenario& iso = scenarios.at(3).scenario;  // iso8608_b_72kmh: the paper's car
@@ -134,11 +143,15 @@ int Compare(const CompareOptions& o) {
         for (const FrontierPlacement& p : frontier.laws) linear = linear || p.controller == name;
         if (!linear) frontier.laws.push_back(SimulatedPlacement(iso_c, kind, frontier));
       }
-      WriteFileAtomically(out / "frontier.csv", FrontierCsv(frontier));
+      frontier_csv = FrontierCsv(frontier);
+      WriteFileAtomically(out / "frontier.csv", frontier_csv);
       WriteFileAtomically(out / "frontier_points.csv", FrontierPointsCsv(frontier));
       WriteFileAtomically(out / "frontier.md", FrontierMarkdown(frontier));
       WriteFileAtomically(out / "frontier.gp", FrontierGnuplotScript());
       if (!o.quiet) fmt::print("{}", FrontierMarkdown(frontier));
+    }
+    if (o.html) {
+      WriteHtmlReport(out / "report.html", sweep::LeagueHtmlReport(league, frontier_csv));
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "suspsim compare: {}\n", e.what());

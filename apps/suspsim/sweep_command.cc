@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "mpi_sweep.h"
 #include "suspsim/io/scenario_io.h"
+#include "suspsim/report/html_report.h"
 #include "suspsim/sweep/engine.h"
 #include "suspsim/sweep/progress.h"
 #include "suspsim/sweep/runs_csv.h"
@@ -39,6 +40,9 @@ void AddSweepOptions(CLI::App& cmd, SweepOptions& o) {
                "Write every case of every run to OUT/trajectories.h5 (HDF5, a group per run "
                "and case; not with --resume or several MPI ranks)");
   cmd.add_flag("--no-figures", o.no_figures, "Skip the gnuplot figures");
+  cmd.add_flag("--html", o.html,
+               "Also write OUT/report.html: one self-contained interactive page (the summary, "
+               "box plots per case and window, the failed and worst runs, the study)");
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
   // For tests of --resume: stop (exit 3) after this many runs, as if killed.
   cmd.add_option("--stop-after", o.stop_after, "")->group("")->check(CLI::PositiveNumber);
@@ -48,11 +52,12 @@ namespace {
 
 using sweep::RunResult;
 
-void PrintOutcome(const sweep::SweepOutput& output, bool figures, bool trajectories) {
-  fmt::print("suspsim sweep: wrote {0}/runs.csv, {0}/summary.md, {0}/summary.json{1}{2}\n",
+void PrintOutcome(const sweep::SweepOutput& output, bool figures, bool trajectories, bool html) {
+  fmt::print("suspsim sweep: wrote {0}/runs.csv, {0}/summary.md, {0}/summary.json{1}{2}{3}\n",
              output.dir().string(),
              trajectories ? fmt::format(", {}/trajectories.h5", output.dir().string()) : "",
-             figures ? fmt::format(", {}/figures/", output.dir().string()) : "");
+             figures ? fmt::format(", {}/figures/", output.dir().string()) : "",
+             html ? fmt::format(", {}/report.html", output.dir().string()) : "");
 }
 
 // Kept trajectories cover every run only when this process does all of them at once: a resumed
@@ -178,14 +183,14 @@ LocalOutcome RunInThisProcess(const SweepOptions& o, const sweep::Study& study,
 // The summaries and figures, once every run is in runs.csv.
 int WriteSummaries(const SweepOptions& o, sweep::SweepOutput& output) {
   try {
-    for (const std::string& notice : output.Finish(!o.no_figures)) {
+    for (const std::string& notice : output.Finish(!o.no_figures, o.html)) {
       fmt::print(stderr, "suspsim sweep: {}\n", notice);
     }
   } catch (const std::exception& e) {
     fmt::print(stderr, "suspsim sweep: {}\n", e.what());
     return kExitCannotWrite;
   }
-  if (!o.quiet) PrintOutcome(output, !o.no_figures, o.keep_trajectories);
+  if (!o.quiet) PrintOutcome(output, !o.no_figures, o.keep_trajectories, o.html);
   return kExitOk;
 }
 
@@ -202,6 +207,10 @@ int Sweep(const SweepOptions& o) {
   }
   const bool root = mpi.root();
   if (const int status = CheckKeepTrajectories(o, mpi); status != kExitOk) return status;
+  if (o.html && !HtmlReportAvailable()) {
+    if (root) fmt::print(stderr, "suspsim sweep: --html: {}\n", HtmlUnavailableMessage());
+    return kExitCannotWrite;
+  }
 
   sweep::Study study;
   if (const int status = LoadStudy(o, root, &study); status != kExitOk) return status;

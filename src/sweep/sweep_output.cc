@@ -18,6 +18,7 @@
 #include "suspsim/sweep/runs_csv.h"
 #include "suspsim/sweep/summary.h"
 #include "suspsim/sweep/sweep_figures.h"
+#include "suspsim/sweep/sweep_html.h"
 
 namespace suspsim::sweep {
 namespace {
@@ -100,7 +101,7 @@ void SweepOutput::Append(std::string_view rows) {
   }
 }
 
-std::vector<std::string> SweepOutput::Finish(bool figures) {
+std::vector<std::string> SweepOutput::Finish(bool figures, bool html) {
   std::vector<std::string> notices;
   if (runs_ != nullptr) {
     const bool closed = std::fclose(runs_) == 0;
@@ -115,6 +116,10 @@ std::vector<std::string> SweepOutput::Finish(bool figures) {
   const std::vector<CaseSummary> cases = SummarizeRuns(table);
   WriteFileAtomically(dir_ / "summary.json", SweepSummaryJson(study_, cases));
   WriteFileAtomically(dir_ / "summary.md", SweepSummaryMarkdown(study_, cases));
+  if (html) {
+    WriteHtmlReport(dir_ / "report.html",
+                    SweepHtmlReport(study_, table, cases, ReadFile(dir_ / "scenario.toml")));
+  }
   if (figures) {
     if (!GnuplotAvailable()) {
       notices.emplace_back(

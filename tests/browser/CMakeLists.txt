@@ -1,5 +1,6 @@
 # The HTML report in a real browser: Debian's Chromium, driven by playwright-core (web/), on
-# report.html of `suspsim paper` and of a run whose scenario's texts look like markup.
+# report.html of `suspsim paper`, of a run and a study whose texts look like markup, and of
+# `suspsim compare`.
 # scripts/setup.sh installs all three; a build that is to be checked (SUSPSIM_WERROR, as in CI)
 # refuses to configure without them rather than skip the test.
 find_program(SUSPSIM_NODE node)
@@ -9,6 +10,7 @@ if(SUSPSIM_NODE AND SUSPSIM_CHROMIUM AND EXISTS ${_playwright} AND SUSPSIM_HTML_
   add_test(NAME browser.report
     COMMAND ${SUSPSIM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report_test.mjs
       --web ${PROJECT_SOURCE_DIR}/web --suspsim $<TARGET_FILE:suspsim_cli>
+      --source ${PROJECT_SOURCE_DIR}
       --work ${CMAKE_CURRENT_BINARY_DIR}/report)
   set_tests_properties(browser.report PROPERTIES TIMEOUT 300 LABELS browser
     ENVIRONMENT "SUSPSIM_CHROMIUM=${SUSPSIM_CHROMIUM}")

@@ -8,8 +8,11 @@
 //   - a table sorts when its header is clicked;
 //   - text from a scenario file that looks like markup is shown as text and runs nothing.
 //
-// Usage: node report_test.mjs --web DIR --suspsim EXE --work DIR
-//   DIR: web/ (with node_modules); EXE: the suspsim CLI; work: a scratch folder.
+//   - the reports of a study and of a league draw every box plot and table, without errors.
+//
+// Usage: node report_test.mjs --web DIR --suspsim EXE --source DIR --work DIR
+//   web: web/ (with node_modules); suspsim: the CLI; source: the source tree (studies/,
+//   scenarios/); work: a scratch folder.
 import { createRequire } from "node:module";
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
@@ -28,6 +31,7 @@ function argument(name) {
 const web = path.resolve(argument("--web"));
 const suspsim = path.resolve(argument("--suspsim"));
 const work = path.resolve(argument("--work"));
+const source = path.resolve(argument("--source"));
 const browserPath = process.env.SUSPSIM_CHROMIUM || "/usr/bin/chromium";
 const require = createRequire(path.join(web, "package.json"));
 const { chromium } = require("playwright-core");
@@ -221,6 +225,69 @@ async function checkEscaping(browser) {
   await page.close();
 }
 
+// Box plots: one per chart of the data, one box per group that has values.
+async function checkBoxPlots(page, data, what) {
+  const charts = data.sections.filter((s) => s.kind === "distributions").flatMap((s) => s.charts);
+  check(charts.length > 0, `${what}: ${charts.length} box plots in the data`);
+  const drawn = await page.evaluate(() =>
+    window.suspsimReport.distributions.map((d) => ({
+      id: d.id,
+      boxes: d.element.querySelectorAll("rect.box").length,
+      medians: d.element.querySelectorAll("line.median").length,
+    }))
+  );
+  check(drawn.length === charts.length, `${what}: ${drawn.length} box plots drawn`);
+  for (let i = 0; i < charts.length && i < drawn.length; ++i) {
+    const groups = charts[i].groups.filter((g) => g.values.some((v) => v !== null)).length;
+    check(
+      drawn[i].boxes === groups && drawn[i].medians === groups,
+      `${what}: box plot ${charts[i].id} has ${drawn[i].boxes} boxes for ${groups} groups`
+    );
+  }
+}
+
+async function checkTables(page, data, what) {
+  const tables = data.sections.filter((s) => s.kind === "table");
+  const rows = await page.evaluate(() => window.suspsimReport.tables.map((t) =>
+    t.element.querySelectorAll("tbody tr").length));
+  check(
+    rows.length === tables.length && tables.every((t, i) => t.rows.length === rows[i]),
+    `${what}: ${tables.length} tables with all their rows (${rows.join(",")})`
+  );
+}
+
+async function checkSweepReport(browser) {
+  const name = "<script>alert(3)</script> study";
+  const quick = fs.readFileSync(path.join(source, "studies", "quick.toml"), "utf8");
+  const study = path.join(work, "hostile-study.toml");
+  fs.writeFileSync(study, quick.replace(/^name = .*$/m, `name = ${JSON.stringify(name)}`));
+  const out = path.join(work, "sweep-out");
+  fs.rmSync(out, { recursive: true, force: true });
+  run(["sweep", study, "--out", out, "--html", "--no-figures", "--quiet"]);
+  const file = path.join(out, "report.html");
+  const data = embeddedData(file);
+  const { page, problems, dialogs } = await openReport(browser, file);
+  check(problems.length === 0, `sweep: no console error or exception (${problems.join("; ")})`);
+  check(dialogs.length === 0, "sweep: the study's name ran nothing");
+  check((await page.evaluate(() => document.body.innerText)).includes(name), "sweep: its name is shown as text");
+  await checkBoxPlots(page, data, "sweep");
+  await checkTables(page, data, "sweep");
+  await page.close();
+}
+
+async function checkCompareReport(browser) {
+  const out = path.join(work, "compare-out");
+  run(["compare", "--scenarios", path.join(source, "scenarios"), "--controllers",
+    "passive,skyhook,back-ppf", "--out", out, "--html", "--no-figures", "--quiet"]);
+  const file = path.join(out, "report.html");
+  const data = embeddedData(file);
+  const { page, problems } = await openReport(browser, file);
+  check(problems.length === 0, `compare: no console error or exception (${problems.join("; ")})`);
+  await checkBoxPlots(page, data, "compare");
+  await checkTables(page, data, "compare");
+  await page.close();
+}
+
 const browser = await chromium.launch({
   executablePath: browserPath,
   headless: true,
@@ -233,6 +300,8 @@ try {
   run(["paper", "--out", paperOut, "--html", "--no-figures", "--quiet"]);
   await checkPaperReport(browser, path.join(paperOut, "report.html"));
   await checkEscaping(browser);
+  await checkSweepReport(browser);
+  await checkCompareReport(browser);
 } finally {
   await browser.close();
 }

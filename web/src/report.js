@@ -348,6 +348,8 @@
   }
 
   function renderDistributions(section, host) {
+    const grid = el("div", { class: "figure-grid" });
+    host.appendChild(grid);
     for (const chart of section.charts) {
       const box = el("div", { class: "dist", id: "dist-" + chart.id });
       const h = el("h3", null, chart.title);
@@ -365,7 +367,7 @@
         h.appendChild(toggle);
       }
       box.appendChild(plot);
-      host.appendChild(box);
+      grid.appendChild(box);
       drawBoxPlot(chart, plot, false);
       state.distributions.push({ id: chart.id, groups: chart.groups.length, element: box });
     }

@@ -33,9 +33,10 @@ class SweepOutput {
   /// Appends the rows of a run (RunsCsvRows) and flushes. Throws std::runtime_error.
   void Append(std::string_view rows);
 
-  /// Sorts runs.csv, writes summary.md and summary.json and, when `figures`, the figures.
-  /// Returns notices for the user (e.g. figures skipped because gnuplot is missing).
-  std::vector<std::string> Finish(bool figures);
+  /// Sorts runs.csv, writes summary.md and summary.json, when `figures` the figures and when
+  /// `html` report.html (sweep_html.h). Returns notices for the user (e.g. figures skipped
+  /// because gnuplot is missing). Throws std::runtime_error when a file cannot be written.
+  std::vector<std::string> Finish(bool figures, bool html = false);
 
   const std::filesystem::path& dir() const noexcept { return dir_; }
 
