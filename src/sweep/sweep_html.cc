@@ -133,6 +133,7 @@ HtmlTable WorstRuns(const Study& study, const RunsTable& table,
   for (const std::string& key : study.VariedKeys()) columns.push_back(key);
   if (!metric.empty() && table.HasColumn(metric)) columns.push_back(metric);
   std::vector<std::size_t> index;
+  index.reserve(columns.size());
   for (const std::string& c : columns) index.push_back(table.Column(c));
   t.columns = columns;
   t.columns.insert(t.columns.begin(), "why listed");
