@@ -30,6 +30,20 @@ set_tests_properties(independent.lqr_scipy PROPERTIES
   TIMEOUT 120 LABELS independent FIXTURES_REQUIRED lqr_design_json
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
+# The vehicle models' undamped eigenfrequencies against numpy: the gtest writes them with the
+# models' M and K (fixture setup), tests/python/modal_numpy_check.py compares to 1e-9 relative.
+add_test(NAME independent.modal_json
+         COMMAND suspsim_tests --gtest_filter=VehicleModels.UndampedEigenfrequencies)
+set_tests_properties(independent.modal_json PROPERTIES
+  TIMEOUT 60 LABELS independent FIXTURES_SETUP modal_json
+  ENVIRONMENT "SUSPSIM_MODAL_JSON=${CMAKE_CURRENT_BINARY_DIR}/modal.json")
+add_test(NAME independent.modal_numpy
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/modal_numpy_check.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/modal.json)
+set_tests_properties(independent.modal_numpy PROPERTIES
+  TIMEOUT 60 LABELS independent FIXTURES_REQUIRED modal_json
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 add_subdirectory(plugin)
 add_subdirectory(cli)
 add_subdirectory(c_api)

@@ -1,0 +1,89 @@
+#pragma once
+/// @file quarter_car.h
+/// The 2-DOF quarter car: one corner of a vehicle, the body's share m_s over one wheel m_u, a
+/// suspension spring k_s and damper c_s in parallel with an actuator between them, and a tire
+/// as a spring k_t and damper c_t to the road (the model of most active-suspension papers and
+/// textbooks, e.g. Hrovat 1997, Automatica 33(10); Rajamani, Vehicle Dynamics, ch. 9). About the
+/// static equilibrium, z up:
+///   m_s z_s'' = -k_s (z_s - z_u) - c_s (z_s' - z_u') + F
+///   m_u z_u'' =  k_s (z_s - z_u) + c_s (z_s' - z_u') - k_t (z_u - z_r) - c_t (z_u' - z_r') - F
+/// with F the actuator force, positive pushing the body up and the wheel down.
+
+#include <array>
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace suspsim {
+
+/// Physical parameters. Defaults: the paper's half car's front axle as a quarter car, its
+/// sprung mass the share over that axle (m_s d / (c + d) = 1200 x 1.5 / 2.7 kg).
+struct QuarterCarParams {
+  double sprung_mass_kg{1200.0 * 1.5 / 2.7};  ///< m_s
+  double unsprung_mass_kg{100.0};             ///< m_u
+  double spring_N_per_m{15000.0};             ///< k_s
+  double damper_Ns_per_m{1500.0};             ///< c_s
+  double tire_stiffness_N_per_m{150000.0};    ///< k_t
+  double tire_damping_Ns_per_m{1100.0};       ///< c_t
+  double stroke_limit_m{0.3};                 ///< z_M: RSD = deflection / z_M
+  double gravity_m_per_s2{9.81};              ///< for the static wheel load of the RTF
+  bool operator==(const QuarterCarParams&) const = default;
+};
+
+/// Throws std::invalid_argument naming the field, its value and the allowed range when a mass,
+/// stiffness, limit or g is not finite and positive, or a damping is negative or not finite.
+void Validate(const QuarterCarParams& params);
+
+/// The road under the wheel.
+struct QuarterCarRoad {
+  double z_m{};
+  double zdot_m_per_s{};
+};
+
+/// Derived outputs with the parameters given.
+struct QuarterCarOutputs {
+  double deflection_m{};  ///< z_s - z_u
+  double rsd{};           ///< deflection / z_M
+  double tire_force_N{};  ///< k_t (z_u - z_r) + c_t (z_u' - z_r'), positive = load taken off
+  double rtf{};           ///< tire force / static wheel load (m_s + m_u) g
+};
+
+class QuarterCar {
+ public:
+  static constexpr std::string_view kName{"quarter"};
+  static constexpr int kDegreesOfFreedom = 2;
+  /// State x = (z_s, z_s', z_u, z_u'): m, m/s.
+  enum Index : int { kZs = 0, kZsDot = 1, kZu = 2, kZuDot = 3 };
+  using State = std::array<double, 4>;
+  using Road = QuarterCarRoad;
+  using Forces = double;  ///< the actuator force F, N
+  using Matrix = Eigen::Matrix<double, 2, 2>;
+
+  explicit QuarterCar(const QuarterCarParams& params) : p_(params) { Validate(params); }
+
+  State Derivatives(const State& x, const Road& road, double force_N) const noexcept {
+    const double suspension =
+        p_.spring_N_per_m * (x[kZs] - x[kZu]) + p_.damper_Ns_per_m * (x[kZsDot] - x[kZuDot]);
+    const double tire = p_.tire_stiffness_N_per_m * (x[kZu] - road.z_m) +
+                        p_.tire_damping_Ns_per_m * (x[kZuDot] - road.zdot_m_per_s);
+    return {x[kZsDot], (-suspension + force_N) / p_.sprung_mass_kg, x[kZuDot],
+            (suspension - tire - force_N) / p_.unsprung_mass_kg};
+  }
+
+  QuarterCarOutputs Outputs(const State& x, const Road& road) const noexcept;
+
+  /// M, C, K of q = (z_s, z_u).
+  Matrix MassMatrix() const;
+  Matrix DampingMatrix() const;
+  Matrix StiffnessMatrix() const;
+
+  /// Kinetic energy plus the springs' potential (J), with the road at zero.
+  double MechanicalEnergy(const State& x) const noexcept;
+
+  const QuarterCarParams& params() const noexcept { return p_; }
+
+ private:
+  QuarterCarParams p_;
+};
+
+}  // namespace suspsim

@@ -1,0 +1,354 @@
+// The vehicle models against mechanics: M, C and K as written equal the Jacobian of the
+// dynamics the simulator integrates; the undamped eigenfrequencies; the quarter car's transfer
+// function from road velocity to body acceleration, analytically and through the closed loop;
+// energy conservation without damping. The eigenfrequencies are also written for numpy
+// (tests/python/modal_numpy_check.py) when SUSPSIM_MODAL_JSON names a file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <nlohmann/json.hpp>
+
+#include "suspsim/simulation/closed_loop.h"
+#include "suspsim/simulation/simulation_config.h"
+#include "suspsim/vehicle/half_car_model.h"
+#include "suspsim/vehicle/quarter_car.h"
+#include "suspsim/vehicle/vehicle_model.h"
+
+namespace suspsim {
+namespace {
+
+static_assert(VehicleModel<QuarterCar>);
+static_assert(VehicleModel<HalfCar>);
+
+template <VehicleModel V>
+constexpr int kStates = 2 * V::kDegreesOfFreedom;
+template <VehicleModel V>
+using StateMatrix = Eigen::Matrix<double, kStates<V>, kStates<V>>;
+
+// The Jacobian of Derivatives at rest, by central differences (h = 1e-5: the models are linear
+// but for the half car's sin psi, whose error at that h is 1.7e-11 relative).
+template <VehicleModel V>
+StateMatrix<V> Jacobian(const V& model) {
+  constexpr double h = 1e-5;
+  StateMatrix<V> a;
+  for (int j = 0; j < kStates<V>; ++j) {
+    typename V::State plus{}, minus{};
+    plus[j] = h;
+    minus[j] = -h;
+    const auto fp = model.Derivatives(plus, {}, {});
+    const auto fm = model.Derivatives(minus, {}, {});
+    for (int i = 0; i < kStates<V>; ++i) a(i, j) = (fp[i] - fm[i]) / (2.0 * h);
+  }
+  return a;
+}
+
+// [0 I; -M^-1 K  -M^-1 C] in the interleaved layout (q_0, q_0', q_1, q_1', ...).
+template <VehicleModel V>
+StateMatrix<V> FromMatrices(const V& model) {
+  constexpr int n = V::kDegreesOfFreedom;
+  using Matrix = Eigen::Matrix<double, n, n>;
+  const Matrix m_inv = model.MassMatrix().inverse();
+  const Matrix mk = -m_inv * model.StiffnessMatrix();
+  const Matrix mc = -m_inv * model.DampingMatrix();
+  StateMatrix<V> a = StateMatrix<V>::Zero();
+  for (int i = 0; i < n; ++i) {
+    a(2 * i, 2 * i + 1) = 1.0;
+    for (int j = 0; j < n; ++j) {
+      a(2 * i + 1, 2 * j) = mk(i, j);
+      a(2 * i + 1, 2 * j + 1) = mc(i, j);
+    }
+  }
+  return a;
+}
+
+template <VehicleModel V>
+void ExpectMatricesAreTheDynamics(const V& model) {
+  const StateMatrix<V> from_dynamics = Jacobian(model);
+  const StateMatrix<V> from_matrices = FromMatrices(model);
+  const double scale = from_matrices.cwiseAbs().maxCoeff();
+  for (int i = 0; i < kStates<V>; ++i) {
+    for (int j = 0; j < kStates<V>; ++j) {
+      EXPECT_NEAR(from_dynamics(i, j), from_matrices(i, j), 1e-9 * scale) << i << "," << j;
+    }
+  }
+}
+
+// Undamped angular eigenfrequencies (rad/s), ascending: from the dynamics (|Im| of the
+// Jacobian's eigenvalues, each pair once) and from K v = w^2 M v.
+template <VehicleModel V>
+std::vector<double> FrequenciesOfDynamics(const V& model) {
+  Eigen::EigenSolver<StateMatrix<V>> solver(Jacobian(model));
+  std::vector<double> w;
+  for (int i = 0; i < kStates<V>; ++i) {
+    const double im = solver.eigenvalues()[i].imag();
+    if (im > 0.0) w.push_back(im);
+  }
+  std::sort(w.begin(), w.end());
+  return w;
+}
+
+template <VehicleModel V>
+std::vector<double> FrequenciesOfMatrices(const V& model) {
+  using Matrix = Eigen::Matrix<double, V::kDegreesOfFreedom, V::kDegreesOfFreedom>;
+  Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> solver(model.StiffnessMatrix(),
+                                                          model.MassMatrix());
+  std::vector<double> w;
+  for (int i = 0; i < V::kDegreesOfFreedom; ++i) w.push_back(std::sqrt(solver.eigenvalues()[i]));
+  return w;
+}
+
+QuarterCarParams UndampedQuarter() {
+  QuarterCarParams p;
+  p.damper_Ns_per_m = 0.0;
+  p.tire_damping_Ns_per_m = 0.0;
+  return p;
+}
+
+HalfCarParams UndampedHalf() {
+  HalfCarParams p;
+  p.damper_front_Ns_per_m = p.damper_rear_Ns_per_m = 0.0;
+  p.tire_damping_front_Ns_per_m = p.tire_damping_rear_Ns_per_m = 0.0;
+  return p;
+}
+
+template <VehicleModel V>
+nlohmann::json ModalJson(const V& model) {
+  nlohmann::json j;
+  const auto matrix = [](const auto& m) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (int i = 0; i < m.rows(); ++i) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int k = 0; k < m.cols(); ++k) row.push_back(m(i, k));
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  j["mass"] = matrix(model.MassMatrix());
+  j["stiffness"] = matrix(model.StiffnessMatrix());
+  j["frequencies_of_dynamics_rad_per_s"] = FrequenciesOfDynamics(model);
+  return j;
+}
+
+TEST(VehicleModels, MatricesAreTheDynamicsTheSimulatorIntegrates) {
+  ExpectMatricesAreTheDynamics(QuarterCar(QuarterCarParams{}));
+  ExpectMatricesAreTheDynamics(HalfCar(HalfCarParams{}, MomentArms::kConstant));
+  ExpectMatricesAreTheDynamics(HalfCar(HalfCarParams{}, MomentArms::kExactCos));
+  HalfCarParams asymmetric;  // nothing equal front and rear
+  asymmetric.spring_rear_N_per_m = 21000.0;
+  asymmetric.damper_rear_Ns_per_m = 1900.0;
+  asymmetric.unsprung_mass_rear_kg = 85.0;
+  ExpectMatricesAreTheDynamics(HalfCar(asymmetric, MomentArms::kConstant));
+}
+
+TEST(VehicleModels, UndampedEigenfrequencies) {
+  const QuarterCar quarter(UndampedQuarter());
+  const HalfCar half(UndampedHalf(), MomentArms::kConstant);
+  const auto check = [](const std::vector<double>& a, const std::vector<double>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-9 * b[i]) << i;
+  };
+  check(FrequenciesOfDynamics(quarter), FrequenciesOfMatrices(quarter));
+  check(FrequenciesOfDynamics(half), FrequenciesOfMatrices(half));
+  // the quarter car's two modes in closed form: w^2 = (b -+ sqrt(b^2 - 4 ks kt / (ms mu))) / 2,
+  // b = ks/ms + (ks + kt)/mu
+  const QuarterCarParams& p = quarter.params();
+  const double b = p.spring_N_per_m / p.sprung_mass_kg +
+                   (p.spring_N_per_m + p.tire_stiffness_N_per_m) / p.unsprung_mass_kg;
+  const double c =
+      p.spring_N_per_m * p.tire_stiffness_N_per_m / (p.sprung_mass_kg * p.unsprung_mass_kg);
+  const double disc = std::sqrt(b * b - 4.0 * c);
+  check(FrequenciesOfDynamics(quarter), {std::sqrt((b - disc) / 2), std::sqrt((b + disc) / 2)});
+
+  if (const char* path = std::getenv("SUSPSIM_MODAL_JSON")) {
+    nlohmann::json j;
+    j["quarter"] = ModalJson(quarter);
+    j["half"] = ModalJson(half);
+    std::ofstream(path) << j.dump(2);
+  }
+}
+
+// Road velocity v_r to body acceleration z_s'': z_r = v_r / s, so
+//   H(s) = s (c_s s + k_s)(c_t s + k_t) / [(m_s s^2 + c_s s + k_s)(m_u s^2 + (c_s + c_t) s + k_s
+//          + k_t) - (c_s s + k_s)^2].
+std::complex<double> AnalyticBodyAccelerationPerRoadVelocity(const QuarterCarParams& p, double w) {
+  const std::complex<double> s(0.0, w);
+  const auto suspension = p.damper_Ns_per_m * s + p.spring_N_per_m;
+  const auto tire = p.tire_damping_Ns_per_m * s + p.tire_stiffness_N_per_m;
+  const auto den =
+      (p.sprung_mass_kg * s * s + suspension) * (p.unsprung_mass_kg * s * s + suspension + tire) -
+      suspension * suspension;
+  return s * suspension * tire / den;
+}
+
+// The same from the model's own equations: the state's response to the road, x = (jw I - A)^-1
+// (b_z z_r + b_v v_r) with z_r = v_r / (jw), and z_s'' = row 1 of (A x + b).
+std::complex<double> ModelBodyAccelerationPerRoadVelocity(const QuarterCar& model, double w) {
+  using C4 = Eigen::Matrix<std::complex<double>, 4, 1>;
+  const Eigen::Matrix4d a = Jacobian(model);
+  const auto road_column = [&model](QuarterCarRoad road) {
+    const auto f = model.Derivatives({}, road, 0.0);
+    return Eigen::Vector4d(f[0], f[1], f[2], f[3]);
+  };
+  const std::complex<double> jw(0.0, w);
+  const C4 b = road_column({1.0, 0.0}).cast<std::complex<double>>() / jw +
+               road_column({0.0, 1.0}).cast<std::complex<double>>();
+  const Eigen::Matrix4cd lhs = jw * Eigen::Matrix4cd::Identity() - a.cast<std::complex<double>>();
+  const C4 x = lhs.partialPivLu().solve(b);
+  return (a.cast<std::complex<double>>() * x + b)(QuarterCar::kZsDot);
+}
+
+TEST(QuarterCarModel, TransferFunctionFromRoadVelocityToBodyAcceleration) {
+  const QuarterCarParams p;
+  const QuarterCar model(p);
+  for (const double f_hz : {0.1, 0.5, 1.0, 1.4, 2.0, 4.0, 8.0, 10.0, 15.0, 30.0}) {
+    const double w = 2.0 * std::numbers::pi * f_hz;
+    const auto analytic = AnalyticBodyAccelerationPerRoadVelocity(p, w);
+    const auto of_model = ModelBodyAccelerationPerRoadVelocity(model, w);
+    EXPECT_NEAR(std::abs(of_model - analytic), 0.0, 1e-6 * std::abs(analytic)) << f_hz << " Hz";
+  }
+}
+
+/* ---- through the closed loop: the library's loop with a force-free controller ------------ */
+
+template <class Forces>
+struct NoForce {
+  using State = std::array<double, 0>;
+  using Measurement = StateMeasurement<QuarterCar::State>;
+  State InitialState() const noexcept { return {}; }
+  double Compute(const Measurement&, const State&, State&) const noexcept { return 0.0; }
+  std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
+};
+
+template <class Forces>
+struct IdealActuator {
+  using Command = Forces;
+  using State = std::array<double, 0>;
+  struct Regime {};
+  struct Delivered {
+    Forces forces;
+  };
+  State InitialState() const noexcept { return {}; }
+  Regime RegimeAt(double) const noexcept { return {}; }
+  Delivered Deliver(const Forces& u, const Regime&, const State&, State&) const noexcept {
+    return {u};
+  }
+  std::vector<double> Breakpoints(double) const { return {}; }
+};
+
+template <class Forces>
+struct Direct {
+  template <class Output>
+  Forces Allocate(const Output& u) const noexcept {
+    return Forces(u);
+  }
+};
+
+template <class Sample>
+struct Keep {
+  std::vector<Sample>& samples;
+  void Begin(const StreamInfo&) {}
+  void Consume(const Sample& s) { samples.push_back(s); }
+};
+
+TEST(QuarterCarModel, ClosedLoopSineResponseMatchesTheTransferFunction) {
+  const QuarterCarParams p;
+  const double f_hz = 2.0, w = 2.0 * std::numbers::pi * f_hz, amplitude_m = 0.01;
+  const auto road = [=](double t) {
+    return QuarterCarRoad{amplitude_m * std::sin(w * t), amplitude_m * w * std::cos(w * t)};
+  };
+  const VehiclePlant plant(QuarterCar(p), road);
+  using Plant = std::remove_const_t<decltype(plant)>;
+  SimulationConfig config;
+  config.duration_s = 20.0;
+  config.relative_tolerance = 1e-11;
+  config.absolute_tolerance = 1e-14;
+  Validate(config);
+  std::vector<Plant::Sample> samples;
+  Keep<Plant::Sample> keep{samples};
+  const SimulationStatus status =
+      SimulateClosedLoop(plant, NoForce<double>{}, Direct<double>{}, IdealActuator<double>{},
+                         config, QuarterCar::State{}, keep);
+  ASSERT_TRUE(status.ok()) << status.message;
+  // the steady state over the last 10 periods (transients decay as exp(-2 t)): projections of
+  // z_s'' on sin and cos give its amplitude and phase
+  double s_part = 0.0, c_part = 0.0;
+  int n = 0;
+  for (const auto& s : samples) {
+    if (s.t_s < 15.0 - 1e-9 || s.t_s >= 20.0 - 1e-9) continue;
+    s_part += s.x_dot[QuarterCar::kZsDot] * std::sin(w * s.t_s);
+    c_part += s.x_dot[QuarterCar::kZsDot] * std::cos(w * s.t_s);
+    ++n;
+  }
+  ASSERT_EQ(n, 5000);
+  // z_s'' = Re(H v_hat e^{jwt}) with v_r = A w cos(wt): v_hat = A w
+  const std::complex<double> measured(2.0 * c_part / n, 2.0 * s_part / n);
+  const std::complex<double> expected =
+      std::conj(AnalyticBodyAccelerationPerRoadVelocity(p, w)) * amplitude_m * w;
+  EXPECT_NEAR(std::abs(measured - expected), 0.0, 1e-6 * std::abs(expected));
+}
+
+template <VehicleModel V>
+double EnergyDrift(const V& model, const typename V::State& x0, double duration_s) {
+  const auto flat = [](double) { return typename V::Road{}; };
+  const VehiclePlant plant(model, flat);
+  using Plant = std::remove_const_t<decltype(plant)>;
+  struct ZeroLaw {
+    using State = std::array<double, 0>;
+    using Measurement = StateMeasurement<typename V::State>;
+    State InitialState() const noexcept { return {}; }
+    typename V::Forces Compute(const Measurement&, const State&, State&) const noexcept {
+      return {};
+    }
+    std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+    std::span<const std::string_view> StateNames() const noexcept { return {}; }
+  };
+  SimulationConfig config;
+  config.duration_s = duration_s;
+  config.relative_tolerance = 1e-12;
+  config.absolute_tolerance = 1e-15;
+  Validate(config);
+  std::vector<typename Plant::Sample> samples;
+  Keep<typename Plant::Sample> keep{samples};
+  const SimulationStatus status =
+      SimulateClosedLoop(plant, ZeroLaw{}, Direct<typename V::Forces>{},
+                         IdealActuator<typename V::Forces>{}, config, x0, keep);
+  EXPECT_TRUE(status.ok()) << status.message;
+  const double e0 = model.MechanicalEnergy(x0);
+  double worst = 0.0;
+  for (const auto& s : samples) worst = std::max(worst, std::abs(model.MechanicalEnergy(s.x) - e0));
+  return worst / e0;
+}
+
+TEST(VehicleModels, EnergyIsConservedWithoutDamping) {
+  EXPECT_LT(EnergyDrift(QuarterCar(UndampedQuarter()), {0.05, 0.0, -0.01, 0.3}, 10.0), 1e-8);
+  // the exact arms conserve the half car's energy exactly (errata E2)
+  EXPECT_LT(EnergyDrift(HalfCar(UndampedHalf(), MomentArms::kExactCos),
+                        {0.05, 0.0, 0.04, 0.1, -0.01, 0.2, 0.02, 0.0}, 10.0),
+            1e-8);
+  // with damping it is not: the check can fail
+  EXPECT_GT(EnergyDrift(QuarterCar(QuarterCarParams{}), {0.05, 0.0, -0.01, 0.3}, 1.0), 0.5);
+}
+
+TEST(QuarterCarModel, RejectsBadParameters) {
+  QuarterCarParams p;
+  p.unsprung_mass_kg = -1.0;
+  EXPECT_THROW(QuarterCar{p}, std::invalid_argument);
+  p = QuarterCarParams{};
+  p.tire_damping_Ns_per_m = std::nan("");
+  EXPECT_THROW(QuarterCar{p}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace suspsim
