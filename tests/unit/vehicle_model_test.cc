@@ -149,6 +149,26 @@ TEST(VehicleModels, MatricesAreTheDynamicsTheSimulatorIntegrates) {
   asymmetric.damper_rear_Ns_per_m = 1900.0;
   asymmetric.unsprung_mass_rear_kg = 85.0;
   ExpectMatricesAreTheDynamics(HalfCar(asymmetric, MomentArms::kConstant));
+  ExpectMatricesAreTheDynamics(HalfCar::SmallAngle(asymmetric));
+}
+
+TEST(VehicleModels, SmallAngleHalfCarTakesRoadAndForcesAsTheSimulatorsHalfCar) {
+  HalfCarParams p;
+  p.spring_rear_N_per_m = 21000.0;
+  const HalfCar exact(p, MomentArms::kConstant);
+  const HalfCar linear = HalfCar::SmallAngle(p);
+  const RoadInput roads[] = {
+      {1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+  for (const RoadInput& road : roads) {
+    const auto a = exact.Derivatives({}, road, {});
+    const auto b = linear.Derivatives({}, road, {});
+    for (int i = 0; i < 8; ++i) EXPECT_NEAR(a[i], b[i], 1e-12 * (1.0 + std::abs(a[i]))) << i;
+  }
+  for (const WheelForces u : {WheelForces{1000.0, 0.0}, WheelForces{0.0, 1000.0}}) {
+    const auto a = exact.Derivatives({}, {}, u);
+    const auto b = linear.Derivatives({}, {}, u);
+    for (int i = 0; i < 8; ++i) EXPECT_NEAR(a[i], b[i], 1e-12 * (1.0 + std::abs(a[i]))) << i;
+  }
 }
 
 TEST(VehicleModels, UndampedEigenfrequencies) {
@@ -339,6 +359,121 @@ TEST(VehicleModels, EnergyIsConservedWithoutDamping) {
             1e-8);
   // with damping it is not: the check can fail
   EXPECT_GT(EnergyDrift(QuarterCar(QuarterCarParams{}), {0.05, 0.0, -0.01, 0.3}, 1.0), 0.5);
+}
+
+// With I = m_s c d the body's mass splits into m_s d/(c+d) over the front axle and m_s c/(c+d)
+// over the rear with no coupling (dynamic index 1): at small angles the half car is two
+// independent quarter cars, one per axle, whatever the roads and the actuator forces. Here c = d,
+// two different roads, and a skyhook force on each axle from its own body point's velocity.
+TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
+  HalfCarParams p;
+  p.cg_to_front_axle_m = p.cg_to_rear_axle_m = 1.35;
+  p.pitch_inertia_kg_m2 = p.sprung_mass_kg * 1.35 * 1.35;
+  p.unsprung_mass_rear_kg = 80.0;  // the axles differ, so that a mix-up shows
+  p.damper_rear_Ns_per_m = 1900.0;
+  const double c = p.cg_to_front_axle_m, d = p.cg_to_rear_axle_m;
+  constexpr double kSky = 2500.0;  // N s/m
+  const double w_f = 2.0 * std::numbers::pi * 1.5, w_r = 2.0 * std::numbers::pi * 3.1;
+  const auto front_road = [=](double t) {
+    return QuarterCarRoad{0.02 * std::sin(w_f * t), 0.02 * w_f * std::cos(w_f * t)};
+  };
+  const auto rear_road = [=](double t) {
+    return QuarterCarRoad{0.01 * std::sin(w_r * t + 0.4), 0.01 * w_r * std::cos(w_r * t + 0.4)};
+  };
+  SimulationConfig config;
+  config.duration_s = 5.0;
+  config.relative_tolerance = 1e-12;
+  config.absolute_tolerance = 1e-15;
+  Validate(config);
+
+  // the half car
+  const auto roads = [=](double t) {
+    const QuarterCarRoad f = front_road(t), r = rear_road(t);
+    return RoadInput{f.z_m, r.z_m, f.zdot_m_per_s, r.zdot_m_per_s};
+  };
+  struct HalfSkyhook {
+    using State = std::array<double, 0>;
+    using Measurement = StateMeasurement<HalfCarState>;
+    double c, d;
+    State InitialState() const noexcept { return {}; }
+    WheelForces Compute(const Measurement& y, const State&, State&) const noexcept {
+      return {-kSky * (y.x[kZsDot] - c * y.x[kPitchDot]),
+              -kSky * (y.x[kZsDot] + d * y.x[kPitchDot])};
+    }
+    std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+    std::span<const std::string_view> StateNames() const noexcept { return {}; }
+  };
+  const VehiclePlant half(HalfCar::SmallAngle(p), roads);
+  std::vector<decltype(half)::Sample> half_samples;
+  Keep<decltype(half)::Sample> keep_half{half_samples};
+  ASSERT_TRUE(SimulateClosedLoop(half, HalfSkyhook{c, d}, Direct<WheelForces>{},
+                                 IdealActuator<WheelForces>{}, config, HalfCarState{}, keep_half)
+                  .ok());
+
+  // the two quarter cars
+  struct QuarterSkyhook {
+    using State = std::array<double, 0>;
+    using Measurement = StateMeasurement<QuarterCar::State>;
+    State InitialState() const noexcept { return {}; }
+    double Compute(const Measurement& y, const State&, State&) const noexcept {
+      return -kSky * y.x[QuarterCar::kZsDot];
+    }
+    std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+    std::span<const std::string_view> StateNames() const noexcept { return {}; }
+  };
+  const auto quarter_run = [&](const QuarterCarParams& q, auto road) {
+    const VehiclePlant plant(QuarterCar(q), road);
+    std::vector<typename decltype(plant)::Sample> samples;
+    Keep<typename decltype(plant)::Sample> keep{samples};
+    EXPECT_TRUE(SimulateClosedLoop(plant, QuarterSkyhook{}, Direct<double>{},
+                                   IdealActuator<double>{}, config, QuarterCar::State{}, keep)
+                    .ok());
+    return samples;
+  };
+  QuarterCarParams front;
+  front.sprung_mass_kg = p.sprung_mass_kg * d / (c + d);
+  front.unsprung_mass_kg = p.unsprung_mass_front_kg;
+  front.spring_N_per_m = p.spring_front_N_per_m;
+  front.damper_Ns_per_m = p.damper_front_Ns_per_m;
+  front.tire_stiffness_N_per_m = p.tire_stiffness_front_N_per_m;
+  front.tire_damping_Ns_per_m = p.tire_damping_front_Ns_per_m;
+  QuarterCarParams rear = front;
+  rear.sprung_mass_kg = p.sprung_mass_kg * c / (c + d);
+  rear.unsprung_mass_kg = p.unsprung_mass_rear_kg;
+  rear.spring_N_per_m = p.spring_rear_N_per_m;
+  rear.damper_Ns_per_m = p.damper_rear_Ns_per_m;
+  rear.tire_stiffness_N_per_m = p.tire_stiffness_rear_N_per_m;
+  rear.tire_damping_Ns_per_m = p.tire_damping_rear_Ns_per_m;
+  const auto qf = quarter_run(front, front_road);
+  const auto qr = quarter_run(rear, rear_road);
+
+  ASSERT_EQ(half_samples.size(), qf.size());
+  ASSERT_EQ(half_samples.size(), qr.size());
+  // each signal against 1e-9 of its own largest magnitude
+  const auto check = [&](auto of_half, auto of_quarter, const auto& quarter, const char* what) {
+    double scale = 0.0, worst = 0.0;
+    for (std::size_t k = 0; k < quarter.size(); ++k) {
+      scale = std::max(scale, std::abs(of_quarter(quarter[k])));
+      worst = std::max(worst, std::abs(of_half(half_samples[k]) - of_quarter(quarter[k])));
+    }
+    EXPECT_GT(scale, 0.0) << what;
+    EXPECT_LE(worst, 1e-9 * scale) << what << ": " << worst << " of " << scale;
+  };
+  using HS = decltype(half)::Sample;
+  check([c](const HS& s) { return s.x[kZs] - c * s.x[kPitch]; },
+        [](const auto& s) { return s.x[QuarterCar::kZs]; }, qf, "front body point");
+  check([d](const HS& s) { return s.x[kZs] + d * s.x[kPitch]; },
+        [](const auto& s) { return s.x[QuarterCar::kZs]; }, qr, "rear body point");
+  check([](const HS& s) { return s.x[kZuf]; }, [](const auto& s) { return s.x[QuarterCar::kZu]; },
+        qf, "front wheel");
+  check([](const HS& s) { return s.x[kZur]; }, [](const auto& s) { return s.x[QuarterCar::kZu]; },
+        qr, "rear wheel");
+  check([c](const HS& s) { return s.x_dot[kZsDot] - c * s.x_dot[kPitchDot]; },
+        [](const auto& s) { return s.x_dot[QuarterCar::kZsDot]; }, qf, "front body acceleration");
+  check([d](const HS& s) { return s.x_dot[kZsDot] + d * s.x_dot[kPitchDot]; },
+        [](const auto& s) { return s.x_dot[QuarterCar::kZsDot]; }, qr, "rear body acceleration");
+  check([](const HS& s) { return s.forces.front_N; }, [](const auto& s) { return s.forces; }, qf,
+        "front actuator force");
 }
 
 TEST(QuarterCarModel, RejectsBadParameters) {

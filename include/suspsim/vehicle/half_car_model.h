@@ -20,13 +20,18 @@ class HalfCar {
   using Forces = WheelForces;
   using Matrix = Eigen::Matrix<double, 4, 4>;
 
-  /// Throws what Validate(HalfCarParams) throws.
+  /// The half car the simulator integrates (eq. 3 with E1/E2). Throws what
+  /// Validate(HalfCarParams) throws.
   HalfCar(const HalfCarParams& params, MomentArms arms) : p_(params), arms_(arms) {
     Validate(params);
   }
+  /// Its linearisation about the static equilibrium, M q'' + C q' + K q = Q(road, forces)
+  /// (sin psi = psi, cos psi = 1): for linear analysis and for the identities that hold only at
+  /// small angles (the split into two quarter cars when I = m_s c d).
+  static HalfCar SmallAngle(const HalfCarParams& params);
 
   State Derivatives(const State& x, const Road& road, const Forces& u) const noexcept {
-    return CalcDerivatives(p_, arms_, x, road, u);
+    return small_angle_ ? LinearDerivatives(x, road, u) : CalcDerivatives(p_, arms_, x, road, u);
   }
   HalfCarOutputs Outputs(const State& x, const Road& road) const noexcept {
     return CalcOutputs(p_, x, road);
@@ -44,10 +49,16 @@ class HalfCar {
 
   const HalfCarParams& params() const noexcept { return p_; }
   MomentArms arms() const noexcept { return arms_; }
+  bool small_angle() const noexcept { return small_angle_; }
 
  private:
+  State LinearDerivatives(const State& x, const Road& road, const Forces& u) const noexcept;
+
   HalfCarParams p_;
   MomentArms arms_;
+  bool small_angle_{false};
+  Matrix m_inv_k_{Matrix::Zero()};  ///< M^-1 K and M^-1 C of the small-angle model
+  Matrix m_inv_c_{Matrix::Zero()};
 };
 
 }  // namespace suspsim
