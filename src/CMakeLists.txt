@@ -32,7 +32,7 @@ suspsim_layer(suspsim_core
   SOURCES
     base/validation_error.cc
     actuation/actuation.cc actuation/actuator_fault.cc vehicle/half_car.cc vehicle/plant_physics.cc
-    vehicle/half_car_model.cc vehicle/quarter_car.cc
+    vehicle/half_car_model.cc vehicle/quarter_car.cc vehicle/full_car.cc
     road/road.cc road/road_segments.cc sensing/vehicle_sensors.cc
     estimation/kalman_design.cc estimation/kalman_filter.cc estimation/riccati.cc
     control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc

@@ -2,7 +2,7 @@
 (the Jacobian of Derivatives, in C++) against numpy's eigenvalues of M^-1 K, from the mass and
 stiffness matrices the models declare. Reads the JSON file the gtest
 VehicleModels.UndampedEigenfrequencies writes ({"quarter": {"mass", "stiffness",
-"frequencies_of_dynamics_rad_per_s"}, "half": {...}}). Exits non-zero when the file is missing,
+"frequencies_of_dynamics_rad_per_s"}, "half": {...}, "full": {...}}). Exits non-zero when the file is missing,
 a model is missing, or a frequency differs by more than 1e-9 relative.
 
     /usr/bin/python3 tests/python/modal_numpy_check.py FILE
@@ -13,7 +13,7 @@ import sys
 import numpy as np
 
 TOLERANCE = 1e-9
-MODELS = ("quarter", "half")
+MODELS = ("quarter", "half", "full")
 
 
 def main(argv):

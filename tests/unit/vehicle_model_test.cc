@@ -19,8 +19,10 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "suspsim/actuation/ideal_actuation.h"
 #include "suspsim/simulation/closed_loop.h"
 #include "suspsim/simulation/simulation_config.h"
+#include "suspsim/vehicle/full_car.h"
 #include "suspsim/vehicle/half_car_model.h"
 #include "suspsim/vehicle/quarter_car.h"
 #include "suspsim/vehicle/vehicle_model.h"
@@ -30,6 +32,28 @@ namespace {
 
 static_assert(VehicleModel<QuarterCar>);
 static_assert(VehicleModel<HalfCar>);
+static_assert(VehicleModel<FullCar>);
+
+// A full car with nothing symmetric and both anti-roll bars.
+FullCarParams AsymmetricFullCar() {
+  FullCarParams p;
+  p.unsprung_mass_kg = {48.0, 52.0, 45.0, 55.0};
+  p.spring_N_per_m = {7000.0, 8000.0, 9000.0, 9500.0};
+  p.damper_Ns_per_m = {700.0, 800.0, 900.0, 950.0};
+  p.tire_stiffness_N_per_m = {74000.0, 76000.0, 99000.0, 101000.0};
+  p.tire_damping_Ns_per_m = {540.0, 560.0, 590.0, 610.0};
+  p.track_front_m = 1.55;
+  p.track_rear_m = 1.45;
+  p.anti_roll_front_N_per_m = 12000.0;
+  p.anti_roll_rear_N_per_m = 5000.0;
+  return p;
+}
+
+FullCarParams Undamped(FullCarParams p) {
+  p.damper_Ns_per_m = {0.0, 0.0, 0.0, 0.0};
+  p.tire_damping_Ns_per_m = {0.0, 0.0, 0.0, 0.0};
+  return p;
+}
 
 template <VehicleModel V>
 constexpr int kStates = 2 * V::kDegreesOfFreedom;
@@ -150,6 +174,9 @@ TEST(VehicleModels, MatricesAreTheDynamicsTheSimulatorIntegrates) {
   asymmetric.unsprung_mass_rear_kg = 85.0;
   ExpectMatricesAreTheDynamics(HalfCar(asymmetric, MomentArms::kConstant));
   ExpectMatricesAreTheDynamics(HalfCar::SmallAngle(asymmetric));
+  ExpectMatricesAreTheDynamics(FullCar(FullCarParams{}, MomentArms::kConstant));
+  ExpectMatricesAreTheDynamics(FullCar(AsymmetricFullCar(), MomentArms::kConstant));
+  ExpectMatricesAreTheDynamics(FullCar(AsymmetricFullCar(), MomentArms::kExactCos));
 }
 
 TEST(VehicleModels, SmallAngleHalfCarTakesRoadAndForcesAsTheSimulatorsHalfCar) {
@@ -180,6 +207,17 @@ TEST(VehicleModels, UndampedEigenfrequencies) {
   };
   check(FrequenciesOfDynamics(quarter), FrequenciesOfMatrices(quarter));
   check(FrequenciesOfDynamics(half), FrequenciesOfMatrices(half));
+  const FullCar full(Undamped(AsymmetricFullCar()), MomentArms::kConstant);
+  check(FrequenciesOfDynamics(full), FrequenciesOfMatrices(full));
+  // the symmetric full car has the half car's four modes (its sides are the half car's halves)
+  // and three of its own: roll and the two wheels' anti-phase hop
+  const FullCar symmetric(SymmetricFullCar(UndampedHalf(), 400.0, 1.5, 1.5), MomentArms::kConstant);
+  const std::vector<double> of_full = FrequenciesOfMatrices(symmetric);
+  for (const double w : FrequenciesOfMatrices(half)) {
+    EXPECT_TRUE(std::any_of(of_full.begin(), of_full.end(), [w](double v) {
+      return std::abs(v - w) <= 1e-9 * w;
+    })) << w;
+  }
   // the quarter car's two modes in closed form: w^2 = (b -+ sqrt(b^2 - 4 ks kt / (ms mu))) / 2,
   // b = ks/ms + (ks + kt)/mu
   const QuarterCarParams& p = quarter.params();
@@ -194,6 +232,7 @@ TEST(VehicleModels, UndampedEigenfrequencies) {
     nlohmann::json j;
     j["quarter"] = ModalJson(quarter);
     j["half"] = ModalJson(half);
+    j["full"] = ModalJson(full);
     std::ofstream(path) << j.dump(2);
   }
 }
@@ -252,27 +291,22 @@ struct NoForce {
 };
 
 template <class Forces>
-struct IdealActuator {
-  using Command = Forces;
-  using State = std::array<double, 0>;
-  struct Regime {};
-  struct Delivered {
-    Forces forces;
-  };
-  State InitialState() const noexcept { return {}; }
-  Regime RegimeAt(double) const noexcept { return {}; }
-  Delivered Deliver(const Forces& u, const Regime&, const State&, State&) const noexcept {
-    return {u};
-  }
-  std::vector<double> Breakpoints(double) const { return {}; }
-};
-
+using IdealActuator = IdealActuation<Forces>;
 template <class Forces>
-struct Direct {
-  template <class Output>
-  Forces Allocate(const Output& u) const noexcept {
-    return Forces(u);
+using Direct = IdentityAllocation<Forces>;
+
+// A skyhook damper on each axle of the half car, from its own body point's velocity, N s/m.
+struct HalfSkyhook {
+  using State = std::array<double, 0>;
+  using Measurement = StateMeasurement<HalfCarState>;
+  double c, d, gain_Ns_per_m;
+  State InitialState() const noexcept { return {}; }
+  WheelForces Compute(const Measurement& y, const State&, State&) const noexcept {
+    return {-gain_Ns_per_m * (y.x[kZsDot] - c * y.x[kPitchDot]),
+            -gain_Ns_per_m * (y.x[kZsDot] + d * y.x[kPitchDot])};
   }
+  std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
 };
 
 template <class Sample>
@@ -357,6 +391,14 @@ TEST(VehicleModels, EnergyIsConservedWithoutDamping) {
   EXPECT_LT(EnergyDrift(HalfCar(UndampedHalf(), MomentArms::kExactCos),
                         {0.05, 0.0, 0.04, 0.1, -0.01, 0.2, 0.02, 0.0}, 10.0),
             1e-8);
+  FullCar::State x0{};
+  x0[FullCar::kZs] = 0.05;
+  x0[FullCar::kPitchDot] = 0.1;
+  x0[FullCar::kRoll] = 0.03;
+  x0[FullCar::kWheel0 + 1] = 0.2;
+  x0[FullCar::kWheel0 + 6] = -0.01;
+  EXPECT_LT(EnergyDrift(FullCar(Undamped(AsymmetricFullCar()), MomentArms::kExactCos), x0, 10.0),
+            1e-8);
   // with damping it is not: the check can fail
   EXPECT_GT(EnergyDrift(QuarterCar(QuarterCarParams{}), {0.05, 0.0, -0.01, 0.3}, 1.0), 0.5);
 }
@@ -391,22 +433,10 @@ TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
     const QuarterCarRoad f = front_road(t), r = rear_road(t);
     return RoadInput{f.z_m, r.z_m, f.zdot_m_per_s, r.zdot_m_per_s};
   };
-  struct HalfSkyhook {
-    using State = std::array<double, 0>;
-    using Measurement = StateMeasurement<HalfCarState>;
-    double c, d;
-    State InitialState() const noexcept { return {}; }
-    WheelForces Compute(const Measurement& y, const State&, State&) const noexcept {
-      return {-kSky * (y.x[kZsDot] - c * y.x[kPitchDot]),
-              -kSky * (y.x[kZsDot] + d * y.x[kPitchDot])};
-    }
-    std::span<const std::string_view> SignalNames() const noexcept { return {}; }
-    std::span<const std::string_view> StateNames() const noexcept { return {}; }
-  };
   const VehiclePlant half(HalfCar::SmallAngle(p), roads);
   std::vector<decltype(half)::Sample> half_samples;
   Keep<decltype(half)::Sample> keep_half{half_samples};
-  ASSERT_TRUE(SimulateClosedLoop(half, HalfSkyhook{c, d}, Direct<WheelForces>{},
+  ASSERT_TRUE(SimulateClosedLoop(half, HalfSkyhook{c, d, kSky}, Direct<WheelForces>{},
                                  IdealActuator<WheelForces>{}, config, HalfCarState{}, keep_half)
                   .ok());
 
@@ -474,6 +504,107 @@ TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
         [](const auto& s) { return s.x_dot[QuarterCar::kZsDot]; }, qr, "rear body acceleration");
   check([](const HS& s) { return s.forces.front_N; }, [](const auto& s) { return s.forces; }, qf,
         "front actuator force");
+}
+
+// Equal left and right tracks, symmetric parameters, no anti-roll bar: the full car is the half
+// car (each corner half of its axle), in the simulator's geometry (sin theta, constant arms and
+// exact ones), with a skyhook force per axle shared by its two corners. Roll stays exactly zero.
+TEST(VehicleModels, SymmetricFullCarOnEqualTracksIsTheHalfCar) {
+  for (const MomentArms arms : {MomentArms::kConstant, MomentArms::kExactCos}) {
+    const HalfCarParams p;
+    const double c = p.cg_to_front_axle_m, d = p.cg_to_rear_axle_m;
+    constexpr double kSky = 2500.0;  // N s/m per axle
+    const double w_f = 2.0 * std::numbers::pi * 1.5;
+    const auto axle_road = [=](double t) {
+      return std::array<double, 4>{0.03 * std::sin(w_f * t), 0.02 * std::sin(2.3 * w_f * t),
+                                   0.03 * w_f * std::cos(w_f * t),
+                                   0.02 * 2.3 * w_f * std::cos(2.3 * w_f * t)};
+    };
+    const auto half_road = [=](double t) {
+      const auto r = axle_road(t);
+      return RoadInput{r[0], r[1], r[2], r[3]};
+    };
+    const auto full_road = [=](double t) {
+      const auto r = axle_road(t);
+      return FullCarRoad{{r[0], r[0], r[1], r[1]}, {r[2], r[2], r[3], r[3]}};
+    };
+    struct FullSkyhook {
+      using State = std::array<double, 0>;
+      using Measurement = StateMeasurement<FullCar::State>;
+      double c, d;
+      State InitialState() const noexcept { return {}; }
+      PerCorner Compute(const Measurement& y, const State&, State&) const noexcept {
+        const double front = -kSky * (y.x[FullCar::kZsDot] - c * y.x[FullCar::kPitchDot]);
+        const double rear = -kSky * (y.x[FullCar::kZsDot] + d * y.x[FullCar::kPitchDot]);
+        return {front / 2, front / 2, rear / 2, rear / 2};
+      }
+      std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+      std::span<const std::string_view> StateNames() const noexcept { return {}; }
+    };
+    SimulationConfig config;
+    config.duration_s = 5.0;
+    config.relative_tolerance = 1e-12;
+    config.absolute_tolerance = 1e-15;
+    Validate(config);
+    const VehiclePlant half(HalfCar(p, arms), half_road);
+    std::vector<decltype(half)::Sample> hs;
+    Keep<decltype(half)::Sample> keep_half{hs};
+    ASSERT_TRUE(SimulateClosedLoop(half, HalfSkyhook{c, d, kSky}, Direct<WheelForces>{},
+                                   IdealActuator<WheelForces>{}, config, HalfCarState{}, keep_half)
+                    .ok());
+    const VehiclePlant full(FullCar(SymmetricFullCar(p, 400.0, 1.5, 1.5), arms), full_road);
+    std::vector<decltype(full)::Sample> fs;
+    Keep<decltype(full)::Sample> keep_full{fs};
+    ASSERT_TRUE(SimulateClosedLoop(full, FullSkyhook{c, d}, Direct<PerCorner>{},
+                                   IdealActuator<PerCorner>{}, config, FullCar::State{}, keep_full)
+                    .ok());
+    ASSERT_EQ(hs.size(), fs.size());
+    const std::pair<int, int> pairs[] = {{kZs, FullCar::kZs},          {kPitch, FullCar::kPitch},
+                                         {kZuf, FullCar::kWheel0},     {kZuf, FullCar::kWheel0 + 2},
+                                         {kZur, FullCar::kWheel0 + 4}, {kZur, FullCar::kWheel0 + 6},
+                                         {kZsDot, FullCar::kZsDot}};
+    for (const auto& [h, f] : pairs) {
+      double scale = 0.0, worst = 0.0;
+      for (std::size_t k = 0; k < hs.size(); ++k) {
+        scale = std::max(scale, std::abs(hs[k].x[h]));
+        worst = std::max(worst, std::abs(hs[k].x[h] - fs[k].x[f]));
+      }
+      EXPECT_GT(scale, 0.0);
+      EXPECT_LE(worst, 1e-9 * scale)
+          << "half " << h << " / full " << f << ", arms " << static_cast<int>(arms);
+    }
+    double roll = 0.0;
+    for (const auto& s : fs)
+      roll = std::max({roll, std::abs(s.x[FullCar::kRoll]), std::abs(s.x[FullCar::kRollDot])});
+    EXPECT_EQ(roll, 0.0);
+  }
+}
+
+TEST(FullCarModel, AntiRollBarsStiffenRollOnly) {
+  FullCarParams soft = Undamped(FullCarParams{});
+  FullCarParams stiff = soft;
+  stiff.anti_roll_front_N_per_m = 20000.0;
+  stiff.anti_roll_rear_N_per_m = 10000.0;
+  const FullCar a(soft, MomentArms::kConstant), b(stiff, MomentArms::kConstant);
+  // heave and pitch: the same stiffness; roll: k_bar (y_l - y_r)^2 more on each axle
+  const auto ka = a.StiffnessMatrix(), kb = b.StiffnessMatrix();
+  EXPECT_DOUBLE_EQ(kb(0, 0), ka(0, 0));
+  EXPECT_DOUBLE_EQ(kb(1, 1), ka(1, 1));
+  EXPECT_NEAR(kb(2, 2) - ka(2, 2), 20000.0 * 1.5 * 1.5 + 10000.0 * 1.5 * 1.5, 1e-6);
+  const auto fa = FrequenciesOfMatrices(a), fb = FrequenciesOfMatrices(b);
+  EXPECT_GT(fb.back(), fa.back());  // a wheel-hop mode in anti-phase stiffens too
+}
+
+TEST(FullCarModel, RejectsBadParametersNamingTheCorner) {
+  FullCarParams p;
+  p.spring_N_per_m[kRearRight] = 0.0;
+  try {
+    FullCar car(p, MomentArms::kConstant);
+    FAIL() << "accepted a zero spring";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("spring_N_per_m.rear_right"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(QuarterCarModel, RejectsBadParameters) {
