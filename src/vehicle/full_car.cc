@@ -142,7 +142,7 @@ FullCar::Matrix FullCar::MassMatrix() const {
   Vector7 m;
   m << p_.sprung_mass_kg, p_.pitch_inertia_kg_m2, p_.roll_inertia_kg_m2, p_.unsprung_mass_kg[0],
       p_.unsprung_mass_kg[1], p_.unsprung_mass_kg[2], p_.unsprung_mass_kg[3];
-  const Matrix diagonal = m.asDiagonal();
+  Matrix diagonal = m.asDiagonal();
   return diagonal;
 }
 

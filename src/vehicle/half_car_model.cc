@@ -51,9 +51,9 @@ HalfCar::State HalfCar::LinearDerivatives(const State& x, const Road& road,
 }
 
 HalfCar::Matrix HalfCar::MassMatrix() const {
-  const Matrix m = Vector4(p_.sprung_mass_kg, p_.pitch_inertia_kg_m2, p_.unsprung_mass_front_kg,
-                           p_.unsprung_mass_rear_kg)
-                       .asDiagonal();
+  Matrix m = Vector4(p_.sprung_mass_kg, p_.pitch_inertia_kg_m2, p_.unsprung_mass_front_kg,
+                     p_.unsprung_mass_rear_kg)
+                 .asDiagonal();
   return m;
 }
 
