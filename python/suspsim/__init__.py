@@ -126,12 +126,13 @@ def simulate(scenario="paper", controller=None, fault=None, out_dir=None):
     return Result(_suspsim.simulate(scenario, controller, fault, out))
 
 
-def paper(out_dir=None, figures=False, scenario=None):
+def paper(out_dir=None, figures=False, scenario=None, html=False):
     """Runs every controller with the fault off and on on the `paper` scenario (or `scenario`),
     as `suspsim paper`; with out_dir writes summary.{md,csv,json}, scenario.toml and runs/*.csv
-    there (and, with figures=True, figures 3-11 via gnuplot). Returns a PaperResult."""
+    there (with figures=True also figures 3-11 via gnuplot, with html=True the interactive
+    report.html of docs/report.md). Returns a PaperResult."""
     out = None if out_dir is None else str(out_dir)
-    return PaperResult(_suspsim.run_paper(scenario, out, figures))
+    return PaperResult(_suspsim.run_paper(scenario, out, figures, html))
 
 
 class SweepResult:

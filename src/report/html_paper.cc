@@ -173,7 +173,8 @@ HtmlTable ExitsTable(const std::vector<PaperCase>& cases) {
 HtmlReport PaperHtmlReport(const std::vector<PaperCase>& cases, const Scenario& scenario,
                            const std::string& chain) {
   HtmlReport report;
-  report.title = fmt::format("suspsim paper: {} ({} chain)", scenario.name, chain);
+  report.title = chain.empty() ? fmt::format("suspsim paper: {}", scenario.name)
+                               : fmt::format("suspsim paper: {} ({} chain)", scenario.name, chain);
   report.subtitle =
       "Adaptive fuzzy observer control for a half-car active suspension with prescribed "
       "performance and actuator fault: every controller with the fault off and on.";

@@ -106,3 +106,26 @@ def test_paper_summary_equals_cli(cli, tmp_path):
     assert py_csv[0] == cli_csv[0] and len(py_csv) == len(cli_csv)
     assert len(p.cases) == 12
     assert "back-ppf_fault-on" in p.cases
+
+
+def _report_data(path):
+    """The JSON the report draws itself from (the page's data block, its escapes undone)."""
+    text = path.read_text()
+    start = text.index('id="suspsim-data">') + len('id="suspsim-data">')
+    return json.loads(text[start:text.index("</script>", start)])
+
+
+def test_paper_html_report_has_the_cli_reports_figures(cli, tmp_path):
+    code, _, err = run_cli(cli, "paper", "--no-figures", "--quiet", "--html", "--out", tmp_path / "cli")
+    assert code == 0, err
+    suspsim.paper(out_dir=tmp_path / "py", html=True)
+    mine, theirs = _report_data(tmp_path / "py" / "report.html"), _report_data(tmp_path / "cli" / "report.html")
+    figures = lambda d: [f for s in d["sections"] if s["kind"] == "figures" for f in s["figures"]]
+    assert [f["id"] for f in figures(mine)] == [f["id"] for f in figures(theirs)]
+    assert len(figures(mine)) == 24  # figures 3-10 as 11 plots, twice, and figure 11's two
+    assert mine["grids"] == theirs["grids"]
+    assert [s["y"] for f in figures(mine) for s in f["series"]] == \
+        [s["y"] for f in figures(theirs) for s in f["series"]]
+    assert mine["title"] == "suspsim paper: paper" and theirs["title"].endswith("(ideal chain)")
+    with pytest.raises(ValueError, match="out_dir"):
+        suspsim.paper(html=True)

@@ -14,7 +14,7 @@ namespace suspsim {
 
 /// The reproduction: the paper's claims with a verdict measured on `cases`, the tables of
 /// summary.csv and of the envelope exits, figures 3-11, the scenario and its provenance.
-/// `chain` names the chain ("ideal", "deployed") in the title.
+/// `chain` names the chain ("ideal", "deployed") in the title; empty: none named.
 HtmlReport PaperHtmlReport(const std::vector<PaperCase>& cases, const Scenario& scenario,
                            const std::string& chain = "ideal");
 
