@@ -83,3 +83,23 @@ BENCHMARK(BM_HalfCarRun)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullCarRun)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+
+// The same on a flat road, from rest (the steps are the 1 ms maximum step all the same): the cost
+// of the model and the loop
+// without the road's sin and cos (six stages per step evaluate the road).
+void BM_QuarterCarFlat(benchmark::State& state) {
+  Run(state, QuarterCar(QuarterCarParams{}), [](double) { return QuarterCarRoad{}; });
+}
+void BM_HalfCarFlat(benchmark::State& state) {
+  Run(state, HalfCar(HalfCarParams{}, MomentArms::kConstant), [](double) { return RoadInput{}; });
+}
+void BM_FullCarFlat(benchmark::State& state) {
+  Run(state, FullCar(FullCarParams{}, MomentArms::kConstant), [](double) { return FullCarRoad{}; });
+}
+BENCHMARK(BM_QuarterCarFlat)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HalfCarFlat)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullCarFlat)->Unit(benchmark::kMillisecond);
+
+}  // namespace
