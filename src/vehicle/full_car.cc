@@ -77,15 +77,15 @@ FullCar::FullCar(const FullCarParams& params, MomentArms arms) : p_(params), arm
 }
 
 FullCar::Suspension FullCar::SuspensionOf(const State& x) const noexcept {
-  const detail::SinCosValue pitch = detail::SinCos(x[kPitch]);
-  const detail::SinCosValue roll = detail::SinCos(x[kRoll]);
+  const detail::SinCosValue pitch = detail::SinCos(x[kPitchAngle]);
+  const detail::SinCosValue roll = detail::SinCos(x[kRollAngle]);
   Suspension s;
   PerCorner rate{};
   for (int i = 0; i < 4; ++i) {
     const int w = kWheel0 + 2 * i;
-    s.deflection_m[i] = x[kZs] - x_[i] * pitch.sin + y_[i] * roll.sin - x[w];
-    rate[i] =
-        x[kZsDot] - x_[i] * pitch.cos * x[kPitchDot] + y_[i] * roll.cos * x[kRollDot] - x[w + 1];
+    s.deflection_m[i] = x[kHeave] - x_[i] * pitch.sin + y_[i] * roll.sin - x[w];
+    rate[i] = x[kHeaveRate] - x_[i] * pitch.cos * x[kPitchRate] + y_[i] * roll.cos * x[kRollRate] -
+              x[w + 1];
   }
   for (int i = 0; i < 4; ++i) {
     const double bar = IsFront(i) ? p_.anti_roll_front_N_per_m : p_.anti_roll_rear_N_per_m;
@@ -112,15 +112,15 @@ FullCar::State FullCar::Derivatives(const State& x, const Road& road,
     dx[w + 1] = (s.force_N[i] - u[i] - tire) / p_.unsprung_mass_kg[i];
   }
   if (arms_ == MomentArms::kExactCos) {
-    pitch *= detail::SinCos(x[kPitch]).cos;
-    roll *= detail::SinCos(x[kRoll]).cos;
+    pitch *= detail::SinCos(x[kPitchAngle]).cos;
+    roll *= detail::SinCos(x[kRollAngle]).cos;
   }
-  dx[kZs] = x[kZsDot];
-  dx[kZsDot] = heave / p_.sprung_mass_kg;
-  dx[kPitch] = x[kPitchDot];
-  dx[kPitchDot] = pitch / p_.pitch_inertia_kg_m2;
-  dx[kRoll] = x[kRollDot];
-  dx[kRollDot] = roll / p_.roll_inertia_kg_m2;
+  dx[kHeave] = x[kHeaveRate];
+  dx[kHeaveRate] = heave / p_.sprung_mass_kg;
+  dx[kPitchAngle] = x[kPitchRate];
+  dx[kPitchRate] = pitch / p_.pitch_inertia_kg_m2;
+  dx[kRollAngle] = x[kRollRate];
+  dx[kRollRate] = roll / p_.roll_inertia_kg_m2;
   return dx;
 }
 
@@ -172,9 +172,9 @@ FullCar::Matrix FullCar::StiffnessMatrix() const {
 
 double FullCar::MechanicalEnergy(const State& x) const noexcept {
   const Suspension s = SuspensionOf(x);
-  double e = 0.5 * p_.sprung_mass_kg * x[kZsDot] * x[kZsDot] +
-             0.5 * p_.pitch_inertia_kg_m2 * x[kPitchDot] * x[kPitchDot] +
-             0.5 * p_.roll_inertia_kg_m2 * x[kRollDot] * x[kRollDot];
+  double e = 0.5 * p_.sprung_mass_kg * x[kHeaveRate] * x[kHeaveRate] +
+             0.5 * p_.pitch_inertia_kg_m2 * x[kPitchRate] * x[kPitchRate] +
+             0.5 * p_.roll_inertia_kg_m2 * x[kRollRate] * x[kRollRate];
   for (int i = 0; i < 4; ++i) {
     const int w = kWheel0 + 2 * i;
     e += 0.5 * p_.unsprung_mass_kg[i] * x[w + 1] * x[w + 1] +

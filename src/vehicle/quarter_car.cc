@@ -19,10 +19,10 @@ void Validate(const QuarterCarParams& p) {
 
 QuarterCarOutputs QuarterCar::Outputs(const State& x, const Road& road) const noexcept {
   QuarterCarOutputs out;
-  out.deflection_m = x[kZs] - x[kZu];
+  out.deflection_m = x[kBody] - x[kWheel];
   out.rsd = out.deflection_m / p_.stroke_limit_m;
-  out.tire_force_N = p_.tire_stiffness_N_per_m * (x[kZu] - road.z_m) +
-                     p_.tire_damping_Ns_per_m * (x[kZuDot] - road.zdot_m_per_s);
+  out.tire_force_N = p_.tire_stiffness_N_per_m * (x[kWheel] - road.z_m) +
+                     p_.tire_damping_Ns_per_m * (x[kWheelRate] - road.zdot_m_per_s);
   out.rtf = out.tire_force_N / ((p_.sprung_mass_kg + p_.unsprung_mass_kg) * p_.gravity_m_per_s2);
   return out;
 }
@@ -49,11 +49,11 @@ QuarterCar::Matrix QuarterCar::StiffnessMatrix() const {
 }
 
 double QuarterCar::MechanicalEnergy(const State& x) const noexcept {
-  const double deflection = x[kZs] - x[kZu];
-  return 0.5 * p_.sprung_mass_kg * x[kZsDot] * x[kZsDot] +
-         0.5 * p_.unsprung_mass_kg * x[kZuDot] * x[kZuDot] +
+  const double deflection = x[kBody] - x[kWheel];
+  return 0.5 * p_.sprung_mass_kg * x[kBodyRate] * x[kBodyRate] +
+         0.5 * p_.unsprung_mass_kg * x[kWheelRate] * x[kWheelRate] +
          0.5 * p_.spring_N_per_m * deflection * deflection +
-         0.5 * p_.tire_stiffness_N_per_m * x[kZu] * x[kZu];
+         0.5 * p_.tire_stiffness_N_per_m * x[kWheel] * x[kWheel];
 }
 
 }  // namespace suspsim

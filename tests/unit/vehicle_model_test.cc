@@ -264,7 +264,7 @@ std::complex<double> ModelBodyAccelerationPerRoadVelocity(const QuarterCar& mode
                road_column({0.0, 1.0}).cast<std::complex<double>>();
   const Eigen::Matrix4cd lhs = jw * Eigen::Matrix4cd::Identity() - a.cast<std::complex<double>>();
   const C4 x = lhs.partialPivLu().solve(b);
-  return (a.cast<std::complex<double>>() * x + b)(QuarterCar::kZsDot);
+  return (a.cast<std::complex<double>>() * x + b)(QuarterCar::kBodyRate);
 }
 
 TEST(QuarterCarModel, TransferFunctionFromRoadVelocityToBodyAcceleration) {
@@ -341,8 +341,8 @@ TEST(QuarterCarModel, ClosedLoopSineResponseMatchesTheTransferFunction) {
   int n = 0;
   for (const auto& s : samples) {
     if (s.t_s < 15.0 - 1e-9 || s.t_s >= 20.0 - 1e-9) continue;
-    s_part += s.x_dot[QuarterCar::kZsDot] * std::sin(w * s.t_s);
-    c_part += s.x_dot[QuarterCar::kZsDot] * std::cos(w * s.t_s);
+    s_part += s.x_dot[QuarterCar::kBodyRate] * std::sin(w * s.t_s);
+    c_part += s.x_dot[QuarterCar::kBodyRate] * std::cos(w * s.t_s);
     ++n;
   }
   ASSERT_EQ(n, 5000);
@@ -392,9 +392,9 @@ TEST(VehicleModels, EnergyIsConservedWithoutDamping) {
                         {0.05, 0.0, 0.04, 0.1, -0.01, 0.2, 0.02, 0.0}, 10.0),
             1e-8);
   FullCar::State x0{};
-  x0[FullCar::kZs] = 0.05;
-  x0[FullCar::kPitchDot] = 0.1;
-  x0[FullCar::kRoll] = 0.03;
+  x0[FullCar::kHeave] = 0.05;
+  x0[FullCar::kPitchRate] = 0.1;
+  x0[FullCar::kRollAngle] = 0.03;
   x0[FullCar::kWheel0 + 1] = 0.2;
   x0[FullCar::kWheel0 + 6] = -0.01;
   EXPECT_LT(EnergyDrift(FullCar(Undamped(AsymmetricFullCar()), MomentArms::kExactCos), x0, 10.0),
@@ -446,7 +446,7 @@ TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
     using Measurement = StateMeasurement<QuarterCar::State>;
     State InitialState() const noexcept { return {}; }
     double Compute(const Measurement& y, const State&, State&) const noexcept {
-      return -kSky * y.x[QuarterCar::kZsDot];
+      return -kSky * y.x[QuarterCar::kBodyRate];
     }
     std::span<const std::string_view> SignalNames() const noexcept { return {}; }
     std::span<const std::string_view> StateNames() const noexcept { return {}; }
@@ -491,17 +491,18 @@ TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
   };
   using HS = decltype(half)::Sample;
   check([c](const HS& s) { return s.x[kZs] - c * s.x[kPitch]; },
-        [](const auto& s) { return s.x[QuarterCar::kZs]; }, qf, "front body point");
+        [](const auto& s) { return s.x[QuarterCar::kBody]; }, qf, "front body point");
   check([d](const HS& s) { return s.x[kZs] + d * s.x[kPitch]; },
-        [](const auto& s) { return s.x[QuarterCar::kZs]; }, qr, "rear body point");
-  check([](const HS& s) { return s.x[kZuf]; }, [](const auto& s) { return s.x[QuarterCar::kZu]; },
-        qf, "front wheel");
-  check([](const HS& s) { return s.x[kZur]; }, [](const auto& s) { return s.x[QuarterCar::kZu]; },
-        qr, "rear wheel");
+        [](const auto& s) { return s.x[QuarterCar::kBody]; }, qr, "rear body point");
+  check([](const HS& s) { return s.x[kZuf]; },
+        [](const auto& s) { return s.x[QuarterCar::kWheel]; }, qf, "front wheel");
+  check([](const HS& s) { return s.x[kZur]; },
+        [](const auto& s) { return s.x[QuarterCar::kWheel]; }, qr, "rear wheel");
   check([c](const HS& s) { return s.x_dot[kZsDot] - c * s.x_dot[kPitchDot]; },
-        [](const auto& s) { return s.x_dot[QuarterCar::kZsDot]; }, qf, "front body acceleration");
+        [](const auto& s) { return s.x_dot[QuarterCar::kBodyRate]; }, qf,
+        "front body acceleration");
   check([d](const HS& s) { return s.x_dot[kZsDot] + d * s.x_dot[kPitchDot]; },
-        [](const auto& s) { return s.x_dot[QuarterCar::kZsDot]; }, qr, "rear body acceleration");
+        [](const auto& s) { return s.x_dot[QuarterCar::kBodyRate]; }, qr, "rear body acceleration");
   check([](const HS& s) { return s.forces.front_N; }, [](const auto& s) { return s.forces; }, qf,
         "front actuator force");
 }
@@ -534,8 +535,8 @@ TEST(VehicleModels, SymmetricFullCarOnEqualTracksIsTheHalfCar) {
       double c, d;
       State InitialState() const noexcept { return {}; }
       PerCorner Compute(const Measurement& y, const State&, State&) const noexcept {
-        const double front = -kSky * (y.x[FullCar::kZsDot] - c * y.x[FullCar::kPitchDot]);
-        const double rear = -kSky * (y.x[FullCar::kZsDot] + d * y.x[FullCar::kPitchDot]);
+        const double front = -kSky * (y.x[FullCar::kHeaveRate] - c * y.x[FullCar::kPitchRate]);
+        const double rear = -kSky * (y.x[FullCar::kHeaveRate] + d * y.x[FullCar::kPitchRate]);
         return {front / 2, front / 2, rear / 2, rear / 2};
       }
       std::span<const std::string_view> SignalNames() const noexcept { return {}; }
@@ -559,10 +560,10 @@ TEST(VehicleModels, SymmetricFullCarOnEqualTracksIsTheHalfCar) {
                                    IdealActuator<PerCorner>{}, config, FullCar::State{}, keep_full)
                     .ok());
     ASSERT_EQ(hs.size(), fs.size());
-    const std::pair<int, int> pairs[] = {{kZs, FullCar::kZs},          {kPitch, FullCar::kPitch},
-                                         {kZuf, FullCar::kWheel0},     {kZuf, FullCar::kWheel0 + 2},
-                                         {kZur, FullCar::kWheel0 + 4}, {kZur, FullCar::kWheel0 + 6},
-                                         {kZsDot, FullCar::kZsDot}};
+    const std::pair<int, int> pairs[] = {
+        {kZs, FullCar::kHeave},       {kPitch, FullCar::kPitchAngle}, {kZuf, FullCar::kWheel0},
+        {kZuf, FullCar::kWheel0 + 2}, {kZur, FullCar::kWheel0 + 4},   {kZur, FullCar::kWheel0 + 6},
+        {kZsDot, FullCar::kHeaveRate}};
     for (const auto& [h, f] : pairs) {
       double scale = 0.0, worst = 0.0;
       for (std::size_t k = 0; k < hs.size(); ++k) {
@@ -575,7 +576,8 @@ TEST(VehicleModels, SymmetricFullCarOnEqualTracksIsTheHalfCar) {
     }
     double roll = 0.0;
     for (const auto& s : fs)
-      roll = std::max({roll, std::abs(s.x[FullCar::kRoll]), std::abs(s.x[FullCar::kRollDot])});
+      roll =
+          std::max({roll, std::abs(s.x[FullCar::kRollAngle]), std::abs(s.x[FullCar::kRollRate])});
     EXPECT_EQ(roll, 0.0);
   }
 }

@@ -69,13 +69,14 @@ class FullCar {
   static constexpr std::string_view kName{"full"};
   static constexpr int kDegreesOfFreedom = 7;
   /// q = (z_s, theta, phi, z_fl, z_fr, z_rl, z_rr); the state interleaves each with its rate.
+  /// (Names of their own: the half car's kZs, kPitch, ... are in the same namespace.)
   enum Index : int {
-    kZs = 0,
-    kZsDot = 1,
-    kPitch = 2,
-    kPitchDot = 3,
-    kRoll = 4,
-    kRollDot = 5,
+    kHeave = 0,
+    kHeaveRate = 1,
+    kPitchAngle = 2,
+    kPitchRate = 3,
+    kRollAngle = 4,
+    kRollRate = 5,
     kWheel0 = 6  ///< z_u of corner i at kWheel0 + 2 i, its rate one after
   };
   using State = std::array<double, 14>;

@@ -52,8 +52,9 @@ class QuarterCar {
  public:
   static constexpr std::string_view kName{"quarter"};
   static constexpr int kDegreesOfFreedom = 2;
-  /// State x = (z_s, z_s', z_u, z_u'): m, m/s.
-  enum Index : int { kZs = 0, kZsDot = 1, kZu = 2, kZuDot = 3 };
+  /// State x = (z_s, z_s', z_u, z_u'): m, m/s. (Names of their own: the half car's kZs, ... are
+  /// in the same namespace.)
+  enum Index : int { kBody = 0, kBodyRate = 1, kWheel = 2, kWheelRate = 3 };
   using State = std::array<double, 4>;
   using Road = QuarterCarRoad;
   using Forces = double;  ///< the actuator force F, N
@@ -62,11 +63,11 @@ class QuarterCar {
   explicit QuarterCar(const QuarterCarParams& params) : p_(params) { Validate(params); }
 
   State Derivatives(const State& x, const Road& road, double force_N) const noexcept {
-    const double suspension =
-        p_.spring_N_per_m * (x[kZs] - x[kZu]) + p_.damper_Ns_per_m * (x[kZsDot] - x[kZuDot]);
-    const double tire = p_.tire_stiffness_N_per_m * (x[kZu] - road.z_m) +
-                        p_.tire_damping_Ns_per_m * (x[kZuDot] - road.zdot_m_per_s);
-    return {x[kZsDot], (-suspension + force_N) / p_.sprung_mass_kg, x[kZuDot],
+    const double suspension = p_.spring_N_per_m * (x[kBody] - x[kWheel]) +
+                              p_.damper_Ns_per_m * (x[kBodyRate] - x[kWheelRate]);
+    const double tire = p_.tire_stiffness_N_per_m * (x[kWheel] - road.z_m) +
+                        p_.tire_damping_Ns_per_m * (x[kWheelRate] - road.zdot_m_per_s);
+    return {x[kBodyRate], (-suspension + force_N) / p_.sprung_mass_kg, x[kWheelRate],
             (suspension - tire - force_N) / p_.unsprung_mass_kg};
   }
 
