@@ -43,6 +43,7 @@ suspsim_layer(suspsim_core
     control/controllers/lqr.cc control/controllers/plugin_law.cc
     simulation/closed_loop_messages.cc analysis/comfort.cc simulation/csv_writer.cc
     simulation/half_car_blocks.cc analysis/metrics.cc scenario/scenario.cc
+    analysis/column_metrics.cc simulation/vehicle_columns.cc
     simulation/simulation_validate.cc simulation/simulator.cc
     c_api/c_api_convert.cc c_api/c_api_error.cc c_api/controller_c.cc
   PUBLIC Boost::headers Eigen3::Eigen
@@ -51,7 +52,7 @@ suspsim_layer(suspsim_core
 suspsim_layer(suspsim_io
   SOURCES
     io/builtin_scenarios.cc io/column_units.cc io/hdf5_api.cc io/hdf5_trajectory.cc io/output.cc
-    io/run_case.cc
+    io/run_case.cc io/vehicle_case.cc
     io/scenario_edit.cc io/scenario_io.cc io/scenario_overrides.cc
     c_api/controller_c_scenario.cc c_api/plant_c.cc
   PUBLIC suspsim_core

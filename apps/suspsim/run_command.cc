@@ -124,6 +124,32 @@ void PrintReport(const RunReport& r, bool drives_actuators) {
   }
 }
 
+/// The quarter or full car's table: the body's RMS accelerations and the worst corner's peak RSD
+/// and RTF (every metric is in summary.json).
+void PrintModelReport(const RunReport& r) {
+  fmt::print("{} ({} car) / {} / fault {}: {} at t = {:.3f} s ({} steps, {:.1f} ms)\n", r.scenario,
+             ModelName(r.model), r.controller, r.fault_enabled ? "on" : "off",
+             TerminationName(r.status.reason), r.status.t_s, r.status.steps, 1e3 * r.wall_time_s);
+  const bool full = r.model == VehicleModelKind::kFull;
+  fmt::print("{:>8} {:>12} {:>14} {:>14} {:>14} {:>8} {:>8}\n", "window", "rms_zs_m", "rms_zs_acc",
+             full ? "rms_theta_acc" : "-", full ? "rms_phi_acc" : "-", "rsd_max", "rtf_max");
+  for (const ModelWindowMetrics& m : r.model_windows) {
+    double rsd = 0.0;
+    double rtf = 0.0;
+    for (const auto& [name, value] : m.values) {
+      if (name.starts_with("peak_rsd")) rsd = std::max(rsd, value);
+      if (name.starts_with("peak_rtf")) rtf = std::max(rtf, value);
+    }
+    const auto rotation = [&](const char* name) {
+      return full ? fmt::format("{:.4e}", m.At(name)) : std::string("-");
+    };
+    fmt::print("{:>8} {:>12.4e} {:>14.4e} {:>14} {:>14} {:>8.3f} {:>8.3f}\n", m.window.name,
+               m.At("rms_z_s_m"), m.At("rms_z_s_ddot_m_per_s2"),
+               rotation("rms_theta_ddot_rad_per_s2"), rotation("rms_phi_ddot_rad_per_s2"), rsd,
+               rtf);
+  }
+}
+
 /// The first envelope episodes on stderr; all of them are in summary.json.
 void PrintEnvelopeExits(const std::vector<EnvelopeEpisode>& exits) {
   constexpr std::size_t kEpisodesShown = 5;
@@ -153,6 +179,13 @@ int Run(const RunOptions& o) {
     Validate(scenario);
   } catch (const std::exception& e) {
     fmt::print(stderr, "suspsim run: {}\n", e.what());
+    return kExitBadInput;
+  }
+  if (scenario.model != VehicleModelKind::kHalf && (o.html || o.format == "hdf5")) {
+    fmt::print(stderr,
+               "suspsim run: {}: available for the half car only; scenario '{}' has plant.model = "
+               "\"{}\" (its trajectory is written as CSV)\n",
+               o.html ? "--html" : "--format hdf5", scenario.name, ModelName(scenario.model));
     return kExitBadInput;
   }
   if (o.html && !HtmlReportAvailable()) {
@@ -202,7 +235,13 @@ int Run(const RunOptions& o) {
       return kExitCannotWrite;
     }
   }
-  if (!o.quiet) PrintReport(report, DrivesActuators(scenario.controller.kind));
+  if (!o.quiet) {
+    if (report.model == VehicleModelKind::kHalf) {
+      PrintReport(report, DrivesActuators(scenario.controller.kind));
+    } else {
+      PrintModelReport(report);
+    }
+  }
   return result.status.ok() ? kExitOk : kExitStoppedEarly;
 }
 

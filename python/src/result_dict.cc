@@ -27,6 +27,14 @@ py::dict MetricsDict(const RunReport& report) {
     for (const auto& [name, value] : MetricFields(m)) w[py::str(std::string(name))] = value;
     windows[py::str(m.window.name)] = w;
   }
+  for (const ModelWindowMetrics& m : report.model_windows) {
+    py::dict w;
+    w["start_s"] = m.window.start_s;
+    w["end_s"] = m.window.end_s;
+    w["num_samples"] = m.num_samples;
+    for (const auto& [name, value] : m.values) w[py::str(name)] = value;
+    windows[py::str(m.window.name)] = w;
+  }
   return windows;
 }
 
@@ -55,6 +63,19 @@ py::list Exits(const RunReport& report) {
     exits.append(d);
   }
   return exits;
+}
+
+py::dict Assemble(const std::vector<std::string>& columns, const py::dict& arrays,
+                  const RunReport& report, const SimulationStatus& status) {
+  py::dict d;
+  d["columns"] = columns;
+  d["arrays"] = arrays;
+  d["metrics"] = MetricsDict(report);
+  d["status"] = Status(status);
+  d["envelope_exits"] = Exits(report);
+  d["summary_json"] = RunSummaryJson(report);
+  d["scenario_toml"] = report.scenario_toml;
+  return d;
 }
 
 }  // namespace
@@ -88,15 +109,21 @@ py::dict ResultDict(const SimulationResult& result, const RunReport& report,
 
   py::dict by_name;
   for (std::size_t c = 0; c < columns.size(); ++c) by_name[py::str(columns[c])] = arrays[c];
-  py::dict d;
-  d["columns"] = columns;
-  d["arrays"] = by_name;
-  d["metrics"] = MetricsDict(report);
-  d["status"] = Status(result.status);
-  d["envelope_exits"] = Exits(report);
-  d["summary_json"] = RunSummaryJson(report);
-  d["scenario_toml"] = report.scenario_toml;
-  return d;
+  return Assemble(columns, by_name, report, result.status);
+}
+
+py::dict ModelResultDict(const CaseRun& run) {
+  const ColumnTrajectory& t = run.model_trajectory;
+  const std::size_t n = t.num_rows();
+  const std::size_t width = t.columns.size();
+  py::dict by_name;
+  for (std::size_t c = 0; c < width; ++c) {
+    py::array_t<double> a(static_cast<py::ssize_t>(n));
+    double* out = a.mutable_data();
+    for (std::size_t i = 0; i < n; ++i) out[i] = t.values[i * width + c];
+    by_name[py::str(t.columns[c])] = a;
+  }
+  return Assemble(t.columns, by_name, run.report, run.status);
 }
 
 }  // namespace suspsim::python

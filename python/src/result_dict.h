@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include "suspsim/io/output.h"
+#include "suspsim/io/run_case.h"
 #include "suspsim/scenario/scenario.h"
 
 namespace suspsim::python {
@@ -18,5 +19,9 @@ pybind11::dict MetricsDict(const RunReport& report);
 
 pybind11::dict ResultDict(const SimulationResult& result, const RunReport& report,
                           const Scenario& scenario);
+
+/// The same for the quarter or the full car: the columns of its CSV (vehicle_columns.h) and its
+/// metrics by name (column_metrics.h).
+pybind11::dict ModelResultDict(const CaseRun& run);
 
 }  // namespace suspsim::python

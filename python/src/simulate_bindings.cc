@@ -90,6 +90,7 @@ py::dict SimulateScenario(const Scenario& base, const py::object& controller_arg
     }
   }
   if (controller.law) controller.law->RaisePendingInterrupt();
+  if (scenario.model != VehicleModelKind::kHalf) return ModelResultDict(run);
   const SimulationResult result{std::move(run.trajectory), run.status};
   const RunReport& report = run.report;
   return ResultDict(result, report, scenario);

@@ -123,36 +123,39 @@ std::vector<WindowMetrics> ComputeAllWindowMetrics(const Trajectory& trajectory,
   return sink.Finish();
 }
 
-EnvelopeExitSink::EnvelopeExitSink(const PerformanceEnvelope& heave,
-                                   const PerformanceEnvelope& pitch)
-    : channels_{{{"heave", heave, kZs}, {"pitch", pitch, kPitch}}} {}
-
-void EnvelopeExitSink::Consume(const Sample& s) {
-  for (Channel& ch : channels_) {
-    const double delta = Evaluate(ch.env.delta, s.t_s).delta;
-    const double e = s.x[ch.index];
-    const double bound = (e >= 0.0 ? ch.env.beta_upper : ch.env.beta_lower) * delta;
-    const bool outside = std::abs(e) >= bound;
-    if (outside) {
-      if (!ch.open) {
-        ch.open = true;
-        ch.current = EnvelopeEpisode{ch.name, s.t_s, s.t_s, 0.0, 0.0};
-      }
-      ch.current.end_s = s.t_s;
-      ch.current.worst_excess = std::max(ch.current.worst_excess, std::abs(e) - bound);
-      ch.current.worst_ratio = std::max(ch.current.worst_ratio, std::abs(e) / bound);
-    } else if (ch.open) {
-      episodes_.push_back(ch.current);
-      ch.open = false;
+void EnvelopeTracker::Add(double t_s, double e, std::vector<EnvelopeEpisode>& out) {
+  const double delta = Evaluate(env_.delta, t_s).delta;
+  const double bound = (e >= 0.0 ? env_.beta_upper : env_.beta_lower) * delta;
+  const bool outside = std::abs(e) >= bound;
+  if (outside) {
+    if (!open_) {
+      open_ = true;
+      current_ = EnvelopeEpisode{channel_, t_s, t_s, 0.0, 0.0};
     }
+    current_.end_s = t_s;
+    current_.worst_excess = std::max(current_.worst_excess, std::abs(e) - bound);
+    current_.worst_ratio = std::max(current_.worst_ratio, std::abs(e) / bound);
+  } else if (open_) {
+    Close(out);
   }
 }
 
+void EnvelopeTracker::Close(std::vector<EnvelopeEpisode>& out) {
+  if (open_) out.push_back(current_);
+  open_ = false;
+}
+
+EnvelopeExitSink::EnvelopeExitSink(const PerformanceEnvelope& heave,
+                                   const PerformanceEnvelope& pitch)
+    : channels_{{{"heave", heave}, {"pitch", pitch}}} {}
+
+void EnvelopeExitSink::Consume(const Sample& s) {
+  channels_[0].Add(s.t_s, s.x[kZs], episodes_);
+  channels_[1].Add(s.t_s, s.x[kPitch], episodes_);
+}
+
 std::vector<EnvelopeEpisode> EnvelopeExitSink::Finish() {
-  for (Channel& ch : channels_) {
-    if (ch.open) episodes_.push_back(ch.current);
-    ch.open = false;
-  }
+  for (EnvelopeTracker& ch : channels_) ch.Close(episodes_);
   std::sort(
       episodes_.begin(), episodes_.end(),
       [](const EnvelopeEpisode& a, const EnvelopeEpisode& b) { return a.start_s < b.start_s; });

@@ -22,6 +22,10 @@ suspsim_status suspsim_controller_create_from_scenario(const char* name_or_file,
   return Guard([&] {
     const suspsim::Scenario s = suspsim::ResolveScenario(name_or_file);
     suspsim::Validate(s);
+    if (s.model != suspsim::VehicleModelKind::kHalf) {
+      return Fail(SUSPSIM_ERROR_UNSUPPORTED,
+                  "plant.model: the C interface serves the half car; allowed: \"half\"");
+    }
     return suspsim::c_api::CreateController(s.controller, s.nominal, out);
   });
 }

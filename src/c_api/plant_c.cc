@@ -33,6 +33,10 @@ suspsim_status suspsim_plant_create_from_scenario(const char* name_or_file, susp
   return Guard([&] {
     const suspsim::Scenario s = suspsim::ResolveScenario(name_or_file);
     suspsim::Validate(s);
+    if (s.model != suspsim::VehicleModelKind::kHalf) {
+      return Fail(SUSPSIM_ERROR_UNSUPPORTED,
+                  "plant.model: the C interface serves the half car; allowed: \"half\"");
+    }
     if (s.actuators.has_dynamics()) {
       return Fail(SUSPSIM_ERROR_UNSUPPORTED,
                   "actuators.bandwidth_Hz or actuators.natural_frequency_Hz > 0: the C plant has "

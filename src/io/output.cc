@@ -88,6 +88,8 @@ std::string RunSummaryJson(const RunReport& r) {
   j["scenario"] = r.scenario;
   j["controller"] = r.controller;
   j["fault"] = r.fault_enabled;
+  // the half car's summaries read as they did before the other models existed
+  if (r.model != VehicleModelKind::kHalf) j["model"] = std::string(ModelName(r.model));
   j["status"] = {{"reason", std::string(TerminationName(r.status.reason))},
                  {"ok", r.status.ok()},
                  {"t_s", r.status.t_s},
@@ -97,14 +99,20 @@ std::string RunSummaryJson(const RunReport& r) {
   j["wall_time_s"] = r.wall_time_s;
   auto& windows = j["metrics"];
   windows = nlohmann::ordered_json::array();
-  for (const WindowMetrics& m : r.windows) {
+  // the half car's metrics or the other models' (one of the two lists is empty)
+  const auto add_window = [&windows](const TimeWindow& window, int num_samples,
+                                     const auto& values) {
     nlohmann::ordered_json w;
-    w["window"] = m.window.name;
-    w["start_s"] = m.window.start_s;
-    w["end_s"] = m.window.end_s;
-    w["num_samples"] = m.num_samples;
-    for (const auto& [name, value] : MetricFields(m)) w[std::string(name)] = value;
+    w["window"] = window.name;
+    w["start_s"] = window.start_s;
+    w["end_s"] = window.end_s;
+    w["num_samples"] = num_samples;
+    for (const auto& [name, value] : values) w[std::string(name)] = value;
     windows.push_back(w);
+  };
+  for (const WindowMetrics& m : r.windows) add_window(m.window, m.num_samples, MetricFields(m));
+  for (const ModelWindowMetrics& m : r.model_windows) {
+    add_window(m.window, m.num_samples, m.values);
   }
   auto& exits = j["envelope_exits"];
   exits = nlohmann::ordered_json::array();

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -11,10 +12,23 @@
 #include "suspsim/analysis/metrics.h"
 #include "suspsim/io/hdf5_trajectory.h"
 #include "suspsim/io/scenario_io.h"
+#include "vehicle_case.h"
 
 namespace suspsim {
 
+std::vector<double> ColumnTrajectory::Column(std::string_view name) const {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    if (columns[c] != name) continue;
+    std::vector<double> out;
+    out.reserve(num_rows());
+    for (std::size_t r = 0; r < num_rows(); ++r) out.push_back(values[r * columns.size() + c]);
+    return out;
+  }
+  throw std::out_of_range(fmt::format("no column '{}' in the trajectory", name));
+}
+
 CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
+  if (scenario.model != VehicleModelKind::kHalf) return detail::RunVehicleCase(scenario, options);
   const auto t0 = std::chrono::steady_clock::now();
   // inputs first (errors of the scenario), then the outputs (errors of the file system)
   Validate(scenario);

@@ -536,6 +536,7 @@ std::string BareOrQuoted(const std::string& key) {
 class Saver {
  public:
   static constexpr bool kLoading = false;
+  static constexpr bool kWritesFile = true;
 
   Saver(const std::map<std::string, std::string>& provenance, OutTable& out, std::string path)
       : provenance_(provenance), out_(out), path_(std::move(path)) {}

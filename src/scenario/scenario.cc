@@ -23,8 +23,7 @@ Iso8608Spec BuiltIso8608Spec(Iso8608Spec spec, double wheelbase_m, double durati
 
 /// The road as BuildRoad will build it, but without reading a measured road's file (the
 /// loader reads it); the keys are those of the road table.
-void ValidateRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s) {
-  const double wheelbase_m = truth.cg_to_front_axle_m + truth.cg_to_rear_axle_m;
+void ValidateRoad(const RoadConfig& road, double wheelbase_m, double duration_s) {
   if (const auto* sine = std::get_if<SineRoad>(&road)) {
     Validate(RoadProfile{*sine});
   } else if (const auto* bump = std::get_if<BumpRoad>(&road)) {
@@ -46,10 +45,12 @@ void ValidateRoad(const RoadConfig& road, const HalfCarParams& truth, double dur
   }
 }
 
-void ValidateInitialState(const HalfCarState& x) {
+template <std::size_t N>
+void ValidateInitialState(const std::array<double, N>& x,
+                          const std::array<std::string_view, N>& names) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
-      throw ValidationError({.key = std::string(kStateKeys[i]),
+      throw ValidationError({.key = std::string(names[i]),
                              .value = fmt::format("{}", x[i]),
                              .problem = "is invalid; allowed: finite",
                              .form = ValidationError::Form::kClause});
@@ -88,33 +89,121 @@ void ValidateWindows(const std::vector<TimeWindow>& windows) {
   }
 }
 
+/// What the quarter and the full car do not have yet (the half car has all of it), refused by
+/// name so that a file never runs with a part silently ignored.
+void ValidateOtherModelParts(const Scenario& s) {
+  const std::string_view model = ModelName(s.model);
+  const auto refuse = [&](std::string key, std::string_view what) {
+    throw ValidationError(
+        std::move(key), "",
+        fmt::format("{} is not available for plant.model = {} yet; allowed: {}", what,
+                    detail::Quoted(model), "the half car's (plant.model = \"half\")"));
+  };
+  if (!IsAvailableFor(s.model, s.controller.kind)) {
+    throw ValidationError(
+        "controller.kind", "",
+        fmt::format("{} is not available for plant.model = {} yet; allowed: {}",
+                    detail::Quoted(ControllerName(s.controller.kind)), detail::Quoted(model),
+                    "passive, backstepping, skyhook, groundhook, hybrid"));
+  }
+  if (s.model == VehicleModelKind::kQuarter) {
+    // one actuator: the heave channel is the actuator
+    if (!s.faults.pitch.empty()) refuse("faults.pitch", "a pitch channel");
+    if (!s.faults.front.empty()) refuse("faults.front", "a front actuator (use faults.heave)");
+    if (!s.faults.rear.empty()) refuse("faults.rear", "a rear actuator (use faults.heave)");
+  }
+  if (s.actuators.has_servo()) {
+    refuse("actuators.natural_frequency_Hz", "the second-order servo");
+  }
+  if (!(s.sensors == SensorConfig{})) refuse("sensors", "a sensor model");
+  // not keys of these models' files, but a program may set them
+  const PlantPhysics ideal{.validity_deflection_factor = s.physics.validity_deflection_factor,
+                           .validity_force_N = s.physics.validity_force_N};
+  if (!(s.physics == ideal)) refuse("plant.tire_contact", "a tire or end-stop model");
+}
+
 }  // namespace
+
+std::string_view ModelName(VehicleModelKind model) noexcept {
+  switch (model) {
+    case VehicleModelKind::kQuarter: return "quarter";
+    case VehicleModelKind::kFull: return "full";
+    case VehicleModelKind::kHalf: break;
+  }
+  return "half";
+}
+
+bool IsAvailableFor(VehicleModelKind model, ControllerKind kind) noexcept {
+  if (model == VehicleModelKind::kHalf) return true;
+  switch (kind) {
+    case ControllerKind::kPassive:
+    case ControllerKind::kBackstepping:
+    case ControllerKind::kSkyhook:
+    case ControllerKind::kGroundhook:
+    case ControllerKind::kHybrid: return true;
+    default: return false;
+  }
+}
+
+double WheelbaseOf(const Scenario& s) noexcept {
+  if (s.model == VehicleModelKind::kFull) {
+    return s.full.truth.cg_to_front_axle_m + s.full.truth.cg_to_rear_axle_m;
+  }
+  // the quarter car drives on the front track only; the rear's delay is that of the half car
+  return s.truth.cg_to_front_axle_m + s.truth.cg_to_rear_axle_m;
+}
 
 void Validate(const Scenario& s) {
   // Each part under its table in a scenario file (field_list.h), in the file's order.
-  ValidateIn("plant.nominal", [&] { Validate(s.nominal); });
-  ValidateIn("plant.truth", [&] { Validate(s.truth); });
+  const bool half = s.model == VehicleModelKind::kHalf;
+  if (s.model == VehicleModelKind::kQuarter) {
+    ValidateIn("plant.nominal", [&] { Validate(s.quarter.nominal); });
+    ValidateIn("plant.truth", [&] { Validate(s.quarter.truth); });
+  } else if (s.model == VehicleModelKind::kFull) {
+    ValidateIn("plant.nominal", [&] { Validate(s.full.nominal); });
+    ValidateIn("plant.truth", [&] { Validate(s.full.truth); });
+  } else {
+    ValidateIn("plant.nominal", [&] { Validate(s.nominal); });
+    ValidateIn("plant.truth", [&] { Validate(s.truth); });
+  }
   ValidateIn("plant", [&] { Validate(s.physics); });
-  ValidateIn("road", [&] { ValidateRoad(s.road, s.truth, s.simulation.duration_s); });
+  ValidateIn("road", [&] { ValidateRoad(s.road, WheelbaseOf(s), s.simulation.duration_s); });
   ValidateIn("faults", [&] { Validate(s.faults); });
   ValidateIn("controller", [&] { Validate(s.controller); });
   ValidateIn("actuators", [&] { Validate(s.actuators); });
-  ValidateIn("sensors", [&] { Validate(s.sensors); });
-  ValidateIn("estimator", [&] { Validate(s.estimator); });
+  if (half) {
+    ValidateIn("sensors", [&] { Validate(s.sensors); });
+    ValidateIn("estimator", [&] { Validate(s.estimator); });
+  }
   ValidateIn("simulation", [&] { Validate(s.simulation); });
-  // The sensors against the control period: the parts are valid by now, so only these
-  // cross-checks can throw, and their keys are already scenario paths.
-  Validate(
-      Plant{s.truth, s.arms, s.physics, FlatRoad{}, s.faults, s.actuators, s.sensors, s.estimator},
-      s.simulation);
-  ValidateIn("initial_state", [&] { ValidateInitialState(s.initial_state); });
+  if (half) {
+    // The sensors against the control period: the parts are valid by now, so only these
+    // cross-checks can throw, and their keys are already scenario paths.
+    Validate(Plant{s.truth, s.arms, s.physics, FlatRoad{}, s.faults, s.actuators, s.sensors,
+                   s.estimator},
+             s.simulation);
+  } else {
+    ValidateOtherModelParts(s);
+  }
+  ValidateIn("initial_state", [&] {
+    if (s.model == VehicleModelKind::kQuarter) {
+      ValidateInitialState(s.quarter.initial_state, QuarterCar::kStateNames);
+    } else if (s.model == VehicleModelKind::kFull) {
+      ValidateInitialState(s.full.initial_state, FullCar::kStateNames);
+    } else {
+      ValidateInitialState(s.initial_state, kStateKeys);
+    }
+  });
   ValidateIn("envelope.heave", [&] { Validate(s.heave_envelope, ""); });
   ValidateIn("envelope.pitch", [&] { Validate(s.pitch_envelope, ""); });
   ValidateIn("metrics.windows", [&] { ValidateWindows(s.metric_windows); });
 }
 
 RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s) {
-  const double wheelbase = truth.cg_to_front_axle_m + truth.cg_to_rear_axle_m;
+  return BuildRoad(road, truth.cg_to_front_axle_m + truth.cg_to_rear_axle_m, duration_s);
+}
+
+RoadProfile BuildRoad(const RoadConfig& road, double wheelbase, double duration_s) {
   struct Builder {
     double wheelbase;
     double duration_s;

@@ -8,8 +8,6 @@
 namespace suspsim {
 namespace {
 
-constexpr const char* kCornerNames[] = {"front_left", "front_right", "rear_left", "rear_right"};
-
 // The other corner of the same axle.
 constexpr int Partner(int i) noexcept { return i ^ 1; }
 constexpr bool IsLeft(int i) noexcept { return (i & 1) == 0; }
@@ -30,7 +28,7 @@ void Validate(const FullCarParams& p) {
   RequirePositive(p.track_front_m, "track_front_m");
   RequirePositive(p.track_rear_m, "track_rear_m");
   for (int i = 0; i < 4; ++i) {
-    const std::string corner = kCornerNames[i];
+    const std::string corner(kCornerKeys[i]);
     RequirePositive(p.unsprung_mass_kg[i], ("unsprung_mass_kg." + corner).c_str());
     RequirePositive(p.spring_N_per_m[i], ("spring_N_per_m." + corner).c_str());
     RequireNonNegative(p.damper_Ns_per_m[i], ("damper_Ns_per_m." + corner).c_str());

@@ -276,3 +276,40 @@ suspsim_cli_test(compare_frontier 0 "# The LQ frontier" "\\| skyhook \\| 0\\.346
                  "\\| backstepping \\| [0-9.e-]+ \\| 36\\.5[0-9] \\| nan \\| nan \\| [0-9.]+ \\| nan \\| nan \\| simulated \\|"
                  -- ${SUSPSIM_CLI} compare --scenarios ${PROJECT_SOURCE_DIR}/scenarios
                     --controllers skyhook,backstepping --frontier --out ${CLI_WORK_DIR}/compare_frontier)
+
+# ---- the quarter and the full car ---------------------------------------------------------------
+# Every shipped scenario of scenarios/quarter and scenarios/full runs to the end (exit 0) with the
+# model's columns in its CSV and the model named in summary.json; the loop asserts it found files.
+add_test(NAME cli.vehicle_model_scenarios_run
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; scenarios="$2"; dir="$3/vehicle_models"
+    rm -rf "$dir"
+    n=0
+    for model in quarter full; do
+      for f in "$scenarios/$model"/*.toml; do
+        [ -f "$f" ] || continue
+        out="$dir/$model/$(basename "$f" .toml)"
+        "$cli" run "$f" --out "$out" -q 2>/dev/null || { echo "$f exited $?"; exit 1; }
+        grep -q "\"model\": \"$model\"" "$out/summary.json" || { echo "$f: no model"; exit 1; }
+        header=$(head -n 1 "$out/trajectory.csv")
+        case "$model" in
+          quarter) want="t_s,z_s_m,z_s_dot_m_per_s,z_u_m,z_u_dot_m_per_s,z_s_ddot_m_per_s2" ;;
+          full) want="t_s,z_s_m,z_s_dot_m_per_s,theta_rad,theta_dot_rad_per_s,phi_rad" ;;
+        esac
+        case "$header" in "$want"*) ;; *) echo "$f: header $header"; exit 1 ;; esac
+        rows=$(($(wc -l < "$out/trajectory.csv") - 1))
+        [ "$rows" -gt 1000 ] || { echo "$f: $rows rows"; exit 1; }
+        n=$((n + 1))
+      done
+    done
+    [ "$n" -ge 6 ] || { echo "found $n scenario files, expected at least 6"; exit 1; }
+    echo "ok: $n"
+  ]=] _ ${SUSPSIM_CLI} ${PROJECT_SOURCE_DIR}/scenarios ${CLI_WORK_DIR})
+set_tests_properties(cli.vehicle_model_scenarios_run PROPERTIES TIMEOUT 120 LABELS cli)
+suspsim_cli_test(vehicle_model_no_html 2 "--html: available for the half car only"
+                 -- ${SUSPSIM_CLI} run ${PROJECT_SOURCE_DIR}/scenarios/quarter/bump.toml --html
+                    --out ${CLI_WORK_DIR}/vehicle_no_html)
+suspsim_cli_test(vehicle_model_law_not_yet 2
+                 "controller.kind: \"afppf\" is not available for plant.model = \"full\" yet"
+                 -- ${SUSPSIM_CLI} run ${PROJECT_SOURCE_DIR}/scenarios/full/bump.toml --controller afppf)

@@ -12,15 +12,16 @@ set(SUSPSIM_BAD_SCENARIO_DIR ${PROJECT_SOURCE_DIR}/tests/scenarios_bad)
 
 # ---- shipped scenarios ----------------------------------------------------------------------
 file(GLOB SUSPSIM_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${SUSPSIM_SCENARIO_DIR}/*.toml
-     ${SUSPSIM_SCENARIO_DIR}/deployment/*.toml)
+     ${SUSPSIM_SCENARIO_DIR}/deployment/*.toml ${SUSPSIM_SCENARIO_DIR}/quarter/*.toml
+     ${SUSPSIM_SCENARIO_DIR}/full/*.toml)
 if(NOT SUSPSIM_SHIPPED_SCENARIOS)
   message(FATAL_ERROR "no shipped scenarios (scenarios/*.toml) found: the loop below would add no test")
 endif()
 foreach(scenario IN LISTS SUSPSIM_SHIPPED_SCENARIOS)
   get_filename_component(stem ${scenario} NAME_WE)
   get_filename_component(folder ${scenario} DIRECTORY)
-  if(folder MATCHES "/deployment$")
-    set(stem "deployment_${stem}")
+  if(folder MATCHES "/(deployment|quarter|full)$")
+    set(stem "${CMAKE_MATCH_1}_${stem}")
   endif()
   add_test(NAME cli.scenario.run.${stem}
     COMMAND ${SUSPSIM_BASH} -c [=[

@@ -99,3 +99,31 @@ def test_early_stop_is_a_status_not_an_exception():
     assert r.status["reason"] == "wall_time_budget"
 
 
+
+
+@pytest.mark.parametrize("model", ["quarter", "full"])
+def test_other_vehicle_models_run_with_their_own_columns(model):
+    from conftest import SOURCE_DIR
+    s = suspsim.load_scenario(SOURCE_DIR / "scenarios" / model / "bump.toml")
+    assert s["plant.model"] == model
+    r = suspsim.simulate(s)
+    assert r.status["ok"], r.status["message"]
+    assert r.columns[:2] == ["t_s", "z_s_m"]
+    assert len(r["t_s"]) == len(r["z_s_m"]) > 1000
+    # the metrics follow the columns: the RMS of z_s'' from the array equals the reported one
+    window = r.metrics["0-5s"]
+    acc = r["z_s_ddot_m_per_s2"]
+    assert window["rms_z_s_ddot_m_per_s2"] == pytest.approx(np.sqrt(np.mean(acc ** 2)), rel=1e-12)
+    assert r.summary["model"] == model
+    if model == "full":
+        assert "phi_rad" in r and "rtf_rr" in r
+        assert window["peak_phi_rad"] == 0.0  # both sides on the same track
+    else:
+        assert "theta_rad" not in r
+
+
+def test_a_key_of_another_model_is_refused():
+    s = suspsim.scenario("paper")
+    s["plant.model"] = "quarter"
+    with pytest.raises(suspsim.ScenarioError, match="plant.nominal.pitch_inertia_kg_m2"):
+        s["plant.nominal.pitch_inertia_kg_m2"] = 600.0

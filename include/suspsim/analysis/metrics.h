@@ -114,6 +114,23 @@ struct EnvelopeEpisode {
   double worst_ratio{};   ///< max of |e| / bound
 };
 
+/// The episodes of one channel's error outside its envelope, sample by sample (any model).
+class EnvelopeTracker {
+ public:
+  EnvelopeTracker(std::string channel, const PerformanceEnvelope& envelope)
+      : channel_(std::move(channel)), env_(envelope) {}
+  /// The error e (m or rad) at t_s; a finished episode goes to `out`.
+  void Add(double t_s, double e, std::vector<EnvelopeEpisode>& out);
+  /// Closes an open episode into `out`.
+  void Close(std::vector<EnvelopeEpisode>& out);
+
+ private:
+  std::string channel_;
+  PerformanceEnvelope env_;
+  bool open_{false};
+  EnvelopeEpisode current_{};
+};
+
 /// Streams the episodes where e <= -beta_l delta or e >= beta_u delta (e = z_s for heave, psi
 /// for pitch), at output-sample resolution.
 class EnvelopeExitSink final : public SampleSink {
@@ -125,14 +142,7 @@ class EnvelopeExitSink final : public SampleSink {
   std::vector<EnvelopeEpisode> Finish();
 
  private:
-  struct Channel {
-    const char* name;
-    PerformanceEnvelope env;
-    int index;
-    bool open{false};
-    EnvelopeEpisode current{};
-  };
-  std::array<Channel, 2> channels_;
+  std::array<EnvelopeTracker, 2> channels_;
   std::vector<EnvelopeEpisode> episodes_;
 };
 

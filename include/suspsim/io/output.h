@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "suspsim/analysis/column_metrics.h"
 #include "suspsim/analysis/metrics.h"
 #include "suspsim/control/prescribed_performance.h"
 #include "suspsim/scenario/scenario.h"
@@ -65,7 +66,12 @@ struct RunReport {
   std::string controller;
   bool fault_enabled{false};
   SimulationStatus status;
+  /// The half car's metrics per window (plant.model = half).
   std::vector<WindowMetrics> windows;
+  /// The vehicle model; for the quarter and the full car the metrics per window are
+  /// `model_windows` (column_metrics.h) and `windows` is empty.
+  VehicleModelKind model{VehicleModelKind::kHalf};
+  std::vector<ModelWindowMetrics> model_windows;
   std::vector<EnvelopeEpisode> envelope_exits;
   double wall_time_s{0.0};
   std::string scenario_toml;  ///< the resolved scenario, when available

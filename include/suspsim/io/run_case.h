@@ -9,6 +9,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "suspsim/control/controllers/external_controller.h"
 #include "suspsim/io/output.h"
@@ -36,15 +38,31 @@ struct CaseOptions {
   std::string external_law_name{"external"};
 };
 
+/// A kept trajectory of the quarter or the full car: its columns (vehicle_columns.h) and one
+/// row per sample, row-major.
+struct ColumnTrajectory {
+  std::vector<std::string> columns;
+  std::vector<double> values;
+  std::size_t num_rows() const noexcept {
+    return columns.empty() ? 0 : values.size() / columns.size();
+  }
+  /// The column `name` over time; throws std::out_of_range naming it when there is none.
+  std::vector<double> Column(std::string_view name) const;
+};
+
 struct CaseRun {
   SimulationStatus status;
   RunReport report;       ///< names, fault flag, status, metrics, exits, provenance, wall time
-  Trajectory trajectory;  ///< empty unless options.keep_trajectory
+  Trajectory trajectory;  ///< the half car's; empty unless options.keep_trajectory
+  ColumnTrajectory model_trajectory;  ///< the quarter or full car's, if options.keep_trajectory
 };
 
 /// Runs one case. Throws std::invalid_argument / ScenarioError for a scenario that does not
 /// validate or whose parts cannot be built (a gain a controller rejects, a road file that does
 /// not load), and OutputError (csv_writer.h) when a trajectory file cannot be written.
+/// The scenario's plant.model decides the vehicle; the quarter and the full car run the laws
+/// of vehicle_laws.h (not an external law: options.external_law must be empty) and write the
+/// CSV trajectory only (not HDF5).
 CaseRun RunCase(const Scenario& scenario, const CaseOptions& options = {});
 
 }  // namespace suspsim

@@ -103,6 +103,19 @@ inline constexpr std::array<NamedValue<EndStops>, 2> kEndStopNames{{
     {EndStops::kProgressive, "progressive"},
 }};
 
+inline constexpr std::array<NamedValue<VehicleModelKind>, 3> kVehicleModelNames{{
+    {VehicleModelKind::kQuarter, "quarter"},
+    {VehicleModelKind::kHalf, "half"},
+    {VehicleModelKind::kFull, "full"},
+}};
+
+/// Whether a visitor writes a file (the saver), which leaves out `plant.model` for the half car
+/// so that a half car's file reads as it did before the key existed.
+template <class V>
+inline constexpr bool kWritesFile = requires {
+  V::kWritesFile;
+};
+
 /// `road.type`, indexed like the alternatives of RoadConfig.
 inline constexpr std::array<std::string_view, 5> kRoadTypeNames{"flat", "sine", "bump", "iso8608",
                                                                 "measured"};
@@ -140,6 +153,50 @@ void VisitFields(HalfCarParams& p, V& v) {
   v.Number("cg_to_rear_axle_m", p.cg_to_rear_axle_m);
   v.Number("stroke_limit_m", p.stroke_limit_m);
   v.Number("gravity_m_per_s2", p.gravity_m_per_s2);
+}
+
+template <class V>
+void VisitFields(QuarterCarParams& p, V& v) {
+  v.Number("sprung_mass_kg", p.sprung_mass_kg);
+  v.Number("unsprung_mass_kg", p.unsprung_mass_kg);
+  v.Number("spring_N_per_m", p.spring_N_per_m);
+  v.Number("damper_Ns_per_m", p.damper_Ns_per_m);
+  v.Number("tire_stiffness_N_per_m", p.tire_stiffness_N_per_m);
+  v.Number("tire_damping_Ns_per_m", p.tire_damping_Ns_per_m);
+  v.Number("stroke_limit_m", p.stroke_limit_m);
+  v.Number("gravity_m_per_s2", p.gravity_m_per_s2);
+}
+
+/// Per-corner values are tables {front_left, front_right, rear_left, rear_right} (or arrays of
+/// four numbers in that order).
+template <class V>
+void VisitFields(FullCarParams& p, V& v) {
+  const auto corners = std::span<const std::string_view>(kCornerKeys);
+  v.Number("sprung_mass_kg", p.sprung_mass_kg);
+  v.Number("pitch_inertia_kg_m2", p.pitch_inertia_kg_m2);
+  v.Number("roll_inertia_kg_m2", p.roll_inertia_kg_m2);
+  v.Number("cg_to_front_axle_m", p.cg_to_front_axle_m);
+  v.Number("cg_to_rear_axle_m", p.cg_to_rear_axle_m);
+  v.Number("track_front_m", p.track_front_m);
+  v.Number("track_rear_m", p.track_rear_m);
+  v.NamedArray("unsprung_mass_kg", p.unsprung_mass_kg, corners);
+  v.NamedArray("spring_N_per_m", p.spring_N_per_m, corners);
+  v.NamedArray("damper_Ns_per_m", p.damper_Ns_per_m, corners);
+  v.NamedArray("tire_stiffness_N_per_m", p.tire_stiffness_N_per_m, corners);
+  v.NamedArray("tire_damping_Ns_per_m", p.tire_damping_Ns_per_m, corners);
+  v.Number("anti_roll_front_N_per_m", p.anti_roll_front_N_per_m);
+  v.Number("anti_roll_rear_N_per_m", p.anti_roll_rear_N_per_m);
+  v.Number("stroke_limit_m", p.stroke_limit_m);
+  v.Number("gravity_m_per_s2", p.gravity_m_per_s2);
+}
+
+/// The `nominal` and `truth` tables of the quarter or full car (truth defaults to nominal, as
+/// for the half car).
+template <class Model, class V>
+void VisitSetup(VehicleSetup<Model>& setup, V& plant) {
+  plant.Table("nominal", setup.nominal);
+  if constexpr (std::remove_reference_t<decltype(plant)>::kLoading) setup.truth = setup.nominal;
+  plant.Table("truth", setup.truth);
 }
 
 // ---- road (the wheelbase of bump and ISO 8608 roads is c + d of the true plant: no key) ----
@@ -392,12 +449,29 @@ void VisitFields(Scenario& s, V& v) {
   v.Text("name", s.name, FieldNeed::kRequired);
   v.Text("description", s.description, FieldNeed::kOptional);
   v.Table("plant", [&s](auto& plant) {
+    using PlantVisitor = std::remove_reference_t<decltype(plant)>;
+    // Read first: it decides which keys the rest of the table has.
+    if (!kWritesFile<PlantVisitor> || s.model != VehicleModelKind::kHalf) {
+      plant.Choice("model", s.model,
+                   std::span<const NamedValue<VehicleModelKind>>(kVehicleModelNames));
+    }
+    if (s.model != VehicleModelKind::kHalf) {
+      // the quarter and the full car: no tire or end-stop model yet, the validity limits
+      if (s.model == VehicleModelKind::kFull) {
+        plant.Choice("arms", s.arms, std::span<const NamedValue<MomentArms>>(kMomentArmsNames));
+      }
+      plant.Number("validity_deflection_factor", s.physics.validity_deflection_factor);
+      plant.Number("validity_force_N", s.physics.validity_force_N);
+      if (s.model == VehicleModelKind::kQuarter) VisitSetup(s.quarter, plant);
+      if (s.model == VehicleModelKind::kFull) VisitSetup(s.full, plant);
+      return;
+    }
     plant.Choice("arms", s.arms, std::span<const NamedValue<MomentArms>>(kMomentArmsNames));
     VisitFields(s.physics, plant);
     plant.Table("nominal", s.nominal);
     // The one default that depends on another value: the true plant is the nominal one
     // unless the file says otherwise, key by key.
-    if constexpr (std::remove_reference_t<decltype(plant)>::kLoading) s.truth = s.nominal;
+    if constexpr (PlantVisitor::kLoading) s.truth = s.nominal;
     plant.Table("truth", s.truth);
   });
   v.Table("road", [&s](auto& road) {
@@ -410,7 +484,19 @@ void VisitFields(Scenario& s, V& v) {
   v.Table("estimator", s.estimator);
   v.Table("controller", s.controller);
   v.Table("simulation", s.simulation);
-  v.NamedArray("initial_state", s.initial_state, std::span<const std::string_view>(kStateKeys));
+  switch (s.model) {
+    case VehicleModelKind::kQuarter:
+      v.NamedArray("initial_state", s.quarter.initial_state,
+                   std::span<const std::string_view>(QuarterCar::kStateNames));
+      break;
+    case VehicleModelKind::kFull:
+      v.NamedArray("initial_state", s.full.initial_state,
+                   std::span<const std::string_view>(FullCar::kStateNames));
+      break;
+    case VehicleModelKind::kHalf:
+      v.NamedArray("initial_state", s.initial_state, std::span<const std::string_view>(kStateKeys));
+      break;
+  }
   v.Table("envelope", [&s](auto& envelope) {
     envelope.Table("heave", s.heave_envelope);
     envelope.Table("pitch", s.pitch_envelope);

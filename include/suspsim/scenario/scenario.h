@@ -19,8 +19,10 @@
 #include "suspsim/control/prescribed_performance.h"
 #include "suspsim/road/road.h"
 #include "suspsim/simulation/simulator.h"
+#include "suspsim/vehicle/full_car.h"
 #include "suspsim/vehicle/half_car.h"
 #include "suspsim/vehicle/plant_physics.h"
+#include "suspsim/vehicle/quarter_car.h"
 
 namespace suspsim {
 
@@ -36,9 +38,26 @@ struct MeasuredRoadConfig {
 /// Iso8608Spec take their wheelbase from the true plant when built.
 using RoadConfig = std::variant<FlatRoad, SineRoad, BumpRoad, Iso8608Spec, MeasuredRoadConfig>;
 
+/// The vehicle model a scenario runs (`plant.model`).
+enum class VehicleModelKind { kQuarter, kHalf, kFull };
+
+/// The parameters and initial state of the quarter or the full car (vehicle_model.h): what a
+/// scenario of that model has where the half car has `nominal`, `truth` and `initial_state`.
+template <class Model>
+struct VehicleSetup {
+  typename Model::Params nominal;  ///< what controllers are designed with
+  typename Model::Params truth;    ///< what the plant integrates
+  typename Model::State initial_state{};
+  bool operator==(const VehicleSetup&) const = default;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
+  /// The half car (the paper's, default) or the quarter or full car. The half car's values are
+  /// `nominal`, `truth`, `arms`, `physics` and `initial_state`; the others' are in `quarter` and
+  /// `full` (and `arms` for the full car). A scenario file holds the chosen model's keys only.
+  VehicleModelKind model{VehicleModelKind::kHalf};
   HalfCarParams nominal;  ///< what controllers are designed with
   HalfCarParams truth;    ///< what the plant integrates
   MomentArms arms{MomentArms::kConstant};
@@ -51,6 +70,8 @@ struct Scenario {
   ControllerConfig controller;
   SimulationConfig simulation;
   HalfCarState initial_state{};
+  VehicleSetup<QuarterCar> quarter;    ///< model = quarter
+  VehicleSetup<FullCar> full;          ///< model = full
   PerformanceEnvelope heave_envelope;  ///< the performance requirement checked on every run (m)
   PerformanceEnvelope pitch_envelope;  ///< (rad)
   std::vector<TimeWindow> metric_windows;
@@ -68,6 +89,17 @@ void Validate(const Scenario& scenario);
 
 /// Prepares the road profile (synthesises or loads it); the wheelbase is the true one.
 RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s);
+/// The same for a wheelbase (m): the rear track's delay is wheelbase / speed.
+RoadProfile BuildRoad(const RoadConfig& road, double wheelbase_m, double duration_s);
+
+/// `plant.model`'s spelling: "quarter", "half", "full".
+std::string_view ModelName(VehicleModelKind model) noexcept;
+/// Whether a controller kind runs on a vehicle model (every kind on the half car; on the
+/// quarter and the full car: passive, backstepping, skyhook, groundhook, hybrid).
+bool IsAvailableFor(VehicleModelKind model, ControllerKind kind) noexcept;
+/// The true wheelbase c + d the road's rear track is delayed by (the quarter car drives on the
+/// front track; its scenario's rear track is the half car's).
+double WheelbaseOf(const Scenario& scenario) noexcept;
 
 /// The true plant of a scenario.
 Plant BuildPlant(const Scenario& scenario);

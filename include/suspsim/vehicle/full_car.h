@@ -23,6 +23,11 @@ namespace suspsim {
 
 enum FullCarCorner : int { kFrontLeft = 0, kFrontRight = 1, kRearLeft = 2, kRearRight = 3 };
 using PerCorner = std::array<double, 4>;
+/// The corners' names, in corner order: the keys of a per-corner table in a scenario file.
+inline constexpr std::array<std::string_view, 4> kCornerKeys{"front_left", "front_right",
+                                                             "rear_left", "rear_right"};
+/// The same as column suffixes.
+inline constexpr std::array<std::string_view, 4> kCornerSuffixes{"fl", "fr", "rl", "rr"};
 
 /// Defaults: the paper's half car with each axle's values shared equally by its two corners (so
 /// that a symmetric full car on equal tracks is the half car, section 2 of docs/model.md), a
@@ -80,6 +85,13 @@ class FullCar {
     kWheel0 = 6  ///< z_u of corner i at kWheel0 + 2 i, its rate one after
   };
   using State = std::array<double, 14>;
+  using Params = FullCarParams;
+  /// The state's names in files (unit-suffixed), in state order.
+  static constexpr std::array<std::string_view, 14> kStateNames{
+      "z_s_m",    "z_s_dot_m_per_s",    "theta_rad", "theta_dot_rad_per_s",
+      "phi_rad",  "phi_dot_rad_per_s",  "z_u_fl_m",  "z_u_fl_dot_m_per_s",
+      "z_u_fr_m", "z_u_fr_dot_m_per_s", "z_u_rl_m",  "z_u_rl_dot_m_per_s",
+      "z_u_rr_m", "z_u_rr_dot_m_per_s"};
   using Road = FullCarRoad;
   using Forces = PerCorner;  ///< actuator forces per corner, N, positive pushes the body up
   using Matrix = Eigen::Matrix<double, 7, 7>;

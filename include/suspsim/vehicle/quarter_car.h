@@ -56,6 +56,10 @@ class QuarterCar {
   /// in the same namespace.)
   enum Index : int { kBody = 0, kBodyRate = 1, kWheel = 2, kWheelRate = 3 };
   using State = std::array<double, 4>;
+  using Params = QuarterCarParams;
+  /// The state's names in files (unit-suffixed), in state order.
+  static constexpr std::array<std::string_view, 4> kStateNames{"z_s_m", "z_s_dot_m_per_s", "z_u_m",
+                                                               "z_u_dot_m_per_s"};
   using Road = QuarterCarRoad;
   using Forces = double;  ///< the actuator force F, N
   using Matrix = Eigen::Matrix<double, 2, 2>;

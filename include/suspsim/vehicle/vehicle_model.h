@@ -55,7 +55,9 @@ class VehiclePlant {
     State x{};
     State x_dot{};
     Road road{};
-    Forces forces{};
+    Forces forces{};     ///< delivered to the plant
+    Forces commanded{};  ///< asked of the actuators (the actuation's `commanded`, if it has one)
+    bool saturated{false};
   };
 
   VehiclePlant(V model, RoadFn road, std::vector<double> breakpoints = {})
@@ -74,7 +76,10 @@ class VehiclePlant {
   }
   template <class Parts>
   Sample MakeSample(const Parts& p) const noexcept {
-    return {p.t_s, p.x, p.x_dot, p.road, p.delivered.forces};
+    Sample s{p.t_s, p.x, p.x_dot, p.road, p.delivered.forces};
+    if constexpr (requires { p.delivered.commanded; }) s.commanded = p.delivered.commanded;
+    if constexpr (requires { p.delivered.saturated; }) s.saturated = p.delivered.saturated;
+    return s;
   }
   const V& model() const noexcept { return model_; }
 

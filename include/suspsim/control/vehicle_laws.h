@@ -1,0 +1,130 @@
+#pragma once
+/// @file vehicle_laws.h
+/// The control laws that serve every vehicle model of vehicle_model.h beside the half car's
+/// own (controllers/): the classical backstepping of backstepping.h on each of the model's body
+/// channels (channel_allocation.h), and skyhook, groundhook and hybrid damping of
+/// hook_damping.h at each corner. Each law is built from the NOMINAL model and returns one force
+/// per actuator (N, positive pushes the body up and the wheel down).
+///
+/// On the symmetric full car (SymmetricFullCar) these are the half car's laws: backstepping
+/// computes the half car's heave force and pitch moment (and a zero roll moment), and the
+/// allocation gives each corner half of the axle force of eq. (42); the hook laws use each
+/// axle's gain shared equally by its two corners. tests/unit/vehicle_run_test.cc checks the
+/// trajectories against the half car's to 1e-9.
+
+#include <array>
+#include <span>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+
+#include "suspsim/actuation/channel_allocation.h"
+#include "suspsim/base/blocks.h"
+#include "suspsim/control/controllers/backstepping.h"
+#include "suspsim/control/controllers/hook_damping.h"
+
+namespace suspsim {
+
+namespace detail {
+/// The nominal model a law is designed on: the constant arms of eq. (1), as the half car's laws
+/// (which know the nominal parameters only, not the arms the plant integrates).
+inline QuarterCar DesignModel(const QuarterCarParams& p) { return QuarterCar(p); }
+inline FullCar DesignModel(const FullCarParams& p) { return FullCar(p, MomentArms::kConstant); }
+}  // namespace detail
+
+/// No force: the law of the passive suspension (the actuation delivers nothing either).
+template <class Model>
+struct VehiclePassive {
+  using State = std::array<double, 0>;
+  using Measurement = StateMeasurement<typename Model::State>;
+  State InitialState() const noexcept { return {}; }
+  typename Model::Forces Compute(const Measurement&, const State&, State&) const noexcept {
+    return {};
+  }
+  std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
+};
+
+/// Backstepping on every body channel c of the model, e = q_c (heave, pitch, roll):
+///   s = e' + k1 e,   e'' = -e - k1 e' - k2 s,   F_c = J_c e'' - Q_c(x),
+/// with J_c the body's inertia and Q_c the nominal suspension's generalised force on the
+/// channel, then the allocation of channel_allocation.h.
+template <class Model>
+class VehicleBackstepping {
+ public:
+  using State = std::array<double, 0>;
+  using Measurement = StateMeasurement<typename Model::State>;
+  using Allocation = ChannelAllocation<Model>;
+
+  VehicleBackstepping(const BacksteppingGains& gains, const typename Model::Params& nominal)
+      : gains_(gains), model_(detail::DesignModel(nominal)), allocation_(nominal) {
+    Validate(gains_);
+  }
+  State InitialState() const noexcept { return {}; }
+  typename Model::Forces Compute(const Measurement& y, const State&, State&) const noexcept {
+    const double k1 = gains_.k1_per_s;
+    const double k2 = gains_.k2_per_s;
+    const typename Allocation::Channels loads = Allocation::BodyLoads(model_, y.x);
+    const typename Allocation::Channels inertia = allocation_.Inertias();
+    typename Allocation::Channels force{};
+    for (std::size_t c = 0; c < force.size(); ++c) {
+      // the body coordinates come first in every model's state, each with its rate
+      const double e = y.x[2 * c];
+      const double e_dot = y.x[2 * c + 1];
+      const double s = e_dot + k1 * e;
+      const double e_ddot = -e - k1 * e_dot - k2 * s;
+      force[c] = -loads[c] + inertia[c] * e_ddot;
+    }
+    return allocation_.Allocate(force);
+  }
+  std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
+
+ private:
+  BacksteppingGains gains_;
+  Model model_;
+  Allocation allocation_;
+};
+
+/// Skyhook, groundhook or hybrid damping at every corner i (hook_damping.h):
+///   F_i = -c_sky,i v_body,i + c_ground,i v_wheel,i,
+/// v_body,i the body's vertical velocity over the corner with small-angle arms
+/// (z_s' - x_i theta' + y_i phi'). The coefficients are per axle: the quarter car takes the
+/// front's, the full car shares each axle's equally between its two corners.
+template <class Model>
+class VehicleHookDamping {
+ public:
+  using State = std::array<double, 0>;
+  using Measurement = StateMeasurement<typename Model::State>;
+
+  VehicleHookDamping(const HookCoefficients& k, const typename Model::Params& nominal)
+      : k_(k), model_(detail::DesignModel(nominal)) {}
+  State InitialState() const noexcept { return {}; }
+  typename Model::Forces Compute(const Measurement& y, const State&, State&) const noexcept {
+    typename Model::Forces u{};
+    if constexpr (std::is_same_v<Model, QuarterCar>) {
+      u = -k_.sky_front_Ns_per_m * y.x[QuarterCar::kBodyRate] +
+          k_.ground_front_Ns_per_m * y.x[QuarterCar::kWheelRate];
+    } else {
+      for (int i = 0; i < 4; ++i) {
+        const bool front = i < 2;
+        const double sky = 0.5 * (front ? k_.sky_front_Ns_per_m : k_.sky_rear_Ns_per_m);
+        const double ground = 0.5 * (front ? k_.ground_front_Ns_per_m : k_.ground_rear_Ns_per_m);
+        const double v_body = y.x[FullCar::kHeaveRate] -
+                              model_.LongitudinalArm(i) * y.x[FullCar::kPitchRate] +
+                              model_.LateralArm(i) * y.x[FullCar::kRollRate];
+        u[static_cast<std::size_t>(i)] =
+            -sky * v_body + ground * y.x[static_cast<std::size_t>(FullCar::kWheel0 + 2 * i + 1)];
+      }
+    }
+    return u;
+  }
+  std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
+
+ private:
+  HookCoefficients k_;
+  Model model_;
+};
+
+}  // namespace suspsim

@@ -1,0 +1,215 @@
+// RunCase for the quarter and the full car: the blocks of vehicle_model.h, vehicle_laws.h and
+// vehicle_actuation.h in the one closed loop, every consumer fed from the model's columns.
+#include "vehicle_case.h"
+
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "suspsim/actuation/ideal_actuation.h"
+#include "suspsim/actuation/vehicle_actuation.h"
+#include "suspsim/analysis/column_metrics.h"
+#include "suspsim/control/vehicle_laws.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/simulation/closed_loop.h"
+#include "suspsim/simulation/csv_writer.h"
+#include "suspsim/simulation/vehicle_columns.h"
+
+namespace suspsim::detail {
+namespace {
+
+const VehicleSetup<QuarterCar>& SetupOf(const Scenario& s, const QuarterCar*) { return s.quarter; }
+const VehicleSetup<FullCar>& SetupOf(const Scenario& s, const FullCar*) { return s.full; }
+
+QuarterCar TrueModel(const Scenario& s, const QuarterCar*) { return QuarterCar(s.quarter.truth); }
+FullCar TrueModel(const Scenario& s, const FullCar*) { return FullCar(s.full.truth, s.arms); }
+
+VehicleColumns<QuarterCar> ColumnsOf(const Scenario& s, const QuarterCar*) {
+  return {s.quarter.truth, s.heave_envelope};
+}
+VehicleColumns<FullCar> ColumnsOf(const Scenario& s, const FullCar*) {
+  return {s.full.truth, s.arms, s.heave_envelope, s.pitch_envelope};
+}
+
+/// The plant with the validity limits of plant_physics.h (the half car's, per corner): a
+/// deflection beyond validity_deflection_factor z_M (these models have no end stop) or an
+/// actuator force beyond validity_force_N stops the run as physically invalid.
+template <class Model>
+class CheckedPlant : public VehicleRoadPlant<Model> {
+ public:
+  CheckedPlant(VehicleRoadPlant<Model> plant, const PlantPhysics& physics)
+      : VehicleRoadPlant<Model>(std::move(plant)), physics_(physics) {}
+
+  std::string PhysicalViolation(const VehicleSample<Model>& s) const {
+    const Model& model = this->model();
+    const double deflection_limit =
+        physics_.validity_deflection_factor * model.params().stroke_limit_m;
+    std::array<double, detail::kNumActuators<typename Model::Forces>> deflection{};
+    if constexpr (std::is_same_v<Model, QuarterCar>) {
+      deflection[0] = s.x[QuarterCar::kBody] - s.x[QuarterCar::kWheel];
+    } else {
+      deflection = model.SuspensionOf(s.x).deflection_m;
+    }
+    for (std::size_t i = 0; i < deflection.size(); ++i) {
+      if (deflection_limit > 0.0 && std::abs(deflection[i]) > deflection_limit) {
+        return fmt::format(
+            "the {} suspension deflection {:.4g} m exceeds {} z_M = {:.4g} m "
+            "(plant.validity_deflection_factor; the model has no end stop)",
+            CornerName(i), deflection[i], physics_.validity_deflection_factor, deflection_limit);
+      }
+      const double force = detail::ForceOf(s.forces, static_cast<int>(i));
+      if (physics_.validity_force_N > 0.0 && std::abs(force) > physics_.validity_force_N) {
+        return fmt::format(
+            "the {} actuator force {:.4g} N exceeds {:.4g} N (plant.validity_force_N)",
+            CornerName(i), force, physics_.validity_force_N);
+      }
+    }
+    return {};
+  }
+
+ private:
+  static std::string_view CornerName(std::size_t i) {
+    if constexpr (std::is_same_v<Model, QuarterCar>) {
+      static_cast<void>(i);
+      return "quarter car's";
+    } else {
+      return kCornerKeys[i];
+    }
+  }
+  PlantPhysics physics_;
+};
+
+/// Every consumer of a run: the window metrics, the envelope exits (heave, and pitch for the
+/// full car), the CSV file and the kept rows, all from one visit of the columns per sample.
+template <class Model>
+class CaseConsumer {
+ public:
+  using Sample = VehicleSample<Model>;
+  CaseConsumer(const Scenario& s, const CaseOptions& options)
+      : columns_(ColumnsOf(s, static_cast<const Model*>(nullptr))),
+        names_(ColumnNames<Model>(columns_)),
+        metrics_(s.metric_windows, names_),
+        keep_(options.keep_trajectory) {
+    trackers_.emplace_back("heave", s.heave_envelope);
+    if constexpr (std::is_same_v<Model, FullCar>) trackers_.emplace_back("pitch", s.pitch_envelope);
+    if (!options.trajectory_csv.empty()) csv_.emplace(options.trajectory_csv, columns_);
+    row_.reserve(names_.size());
+  }
+  void Begin(const StreamInfo& info) {
+    if (csv_) csv_->Begin(info);
+  }
+  void Consume(const Sample& s) {
+    row_.clear();
+    columns_.Visit(s, [this](std::string_view, double v) { row_.push_back(v); });
+    metrics_.Add(row_);
+    trackers_[0].Add(s.t_s, s.x[0], exits_);
+    if (trackers_.size() > 1) trackers_[1].Add(s.t_s, s.x[2], exits_);
+    if (csv_) csv_->Consume(s);
+    if (keep_) kept_.insert(kept_.end(), row_.begin(), row_.end());
+  }
+  void Finish(CaseRun& run) {
+    if (csv_) csv_->Commit();
+    run.report.model_windows = metrics_.Finish();
+    for (EnvelopeTracker& t : trackers_) t.Close(exits_);
+    std::sort(exits_.begin(), exits_.end(), [](const EnvelopeEpisode& a, const EnvelopeEpisode& b) {
+      return a.start_s < b.start_s;
+    });
+    run.report.envelope_exits = std::move(exits_);
+    if (keep_) run.model_trajectory = {names_, std::move(kept_)};
+  }
+
+ private:
+  VehicleColumns<Model> columns_;
+  std::vector<std::string> names_;
+  ColumnMetrics metrics_;
+  std::vector<EnvelopeTracker> trackers_;
+  std::vector<EnvelopeEpisode> exits_;
+  std::optional<CsvWriter<Sample, VehicleColumns<Model>>> csv_;
+  bool keep_;
+  std::vector<double> row_;
+  std::vector<double> kept_;
+};
+
+template <class Model>
+CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
+  const Model* tag = nullptr;
+  const VehicleSetup<Model>& setup = SetupOf(s, tag);
+  const RoadProfile profile = BuildRoad(s.road, WheelbaseOf(s), s.simulation.duration_s);
+  const PreparedRoad road(profile);
+  const CheckedPlant<Model> plant(
+      VehicleRoadPlant<Model>(TrueModel(s, tag), TrackRoad<Model>{&road},
+                              RoadBreakpoints(profile, s.simulation.duration_s)),
+      s.physics);
+  CaseConsumer<Model> consumer(s, options);
+  CaseRun run;
+  const auto simulate = [&](const auto& law, bool actuated) {
+    const VehicleActuation<Model> actuation(s.actuators, s.faults, setup.truth, actuated);
+    return SimulateClosedLoop(plant, law, IdentityAllocation<typename Model::Forces>{}, actuation,
+                              s.simulation, setup.initial_state, consumer);
+  };
+  const ControllerConfig& c = s.controller;
+  switch (c.kind) {
+    case ControllerKind::kPassive: run.status = simulate(VehiclePassive<Model>{}, false); break;
+    case ControllerKind::kBackstepping:
+      run.status = simulate(VehicleBackstepping<Model>(c.backstepping, setup.nominal), true);
+      break;
+    case ControllerKind::kSkyhook:
+      run.status =
+          simulate(VehicleHookDamping<Model>(CoefficientsOf(c.skyhook), setup.nominal), true);
+      break;
+    case ControllerKind::kGroundhook:
+      run.status =
+          simulate(VehicleHookDamping<Model>(CoefficientsOf(c.groundhook), setup.nominal), true);
+      break;
+    case ControllerKind::kHybrid:
+      run.status =
+          simulate(VehicleHookDamping<Model>(CoefficientsOf(c.hybrid), setup.nominal), true);
+      break;
+    default:
+      // Validate(Scenario) refuses the others (IsAvailableFor)
+      throw std::invalid_argument(
+          fmt::format("controller.kind: {} is not available for plant.model = {}",
+                      ControllerName(c.kind), ModelName(s.model)));
+  }
+  consumer.Finish(run);
+  return run;
+}
+
+}  // namespace
+
+CaseRun RunVehicleCase(const Scenario& scenario, const CaseOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Validate(scenario);
+  if (options.external_law) {
+    throw std::invalid_argument(
+        fmt::format("an external law runs on the half car only; scenario '{}' has plant.model = {}",
+                    scenario.name, ModelName(scenario.model)));
+  }
+  if (!options.trajectory_hdf5.empty()) {
+    throw std::invalid_argument(fmt::format(
+        "HDF5 trajectories are written for the half car only; scenario '{}' has plant.model = {} "
+        "(write CSV)",
+        scenario.name, ModelName(scenario.model)));
+  }
+  if (options.keep_trajectory) ValidateKeptTrajectory(scenario.simulation);
+  CaseRun run = scenario.model == VehicleModelKind::kQuarter
+                    ? RunModel<QuarterCar>(scenario, options)
+                    : RunModel<FullCar>(scenario, options);
+  RunReport& r = run.report;
+  r.status = run.status;
+  r.model = scenario.model;
+  r.scenario = scenario.name;
+  r.controller = std::string(ControllerName(scenario.controller.kind));
+  r.fault_enabled = !scenario.faults.empty();
+  r.provenance = scenario.provenance;
+  if (options.embed_scenario_toml) r.scenario_toml = SaveScenarioToString(scenario);
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+}  // namespace suspsim::detail

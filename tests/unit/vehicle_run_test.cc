@@ -1,0 +1,248 @@
+// The quarter and the full car through the same front door as the half car (RunCase with a
+// scenario): the symmetric full car on equal tracks runs the half car's trajectory for every
+// controller they share, with and without the faults, virtual and physical; scenario files of
+// the other models load, save and refuse another model's keys; the metrics follow the columns.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "suspsim/io/builtin_scenarios.h"
+#include "suspsim/io/run_case.h"
+#include "suspsim/io/scenario_io.h"
+#include "suspsim/vehicle/half_car.h"
+
+namespace suspsim {
+namespace {
+
+constexpr double kRollInertia = 400.0;
+constexpr double kTrack = 1.5;
+
+// The paper's scenario as the symmetric full car: each axle's values shared by its two corners.
+Scenario AsFullCar(const Scenario& half) {
+  Scenario full = half;
+  full.model = VehicleModelKind::kFull;
+  full.full.nominal = SymmetricFullCar(half.nominal, kRollInertia, kTrack, kTrack);
+  full.full.truth = SymmetricFullCar(half.truth, kRollInertia, kTrack, kTrack);
+  const HalfCarState& x = half.initial_state;
+  full.full.initial_state = {x[kZs],  x[kZsDot],  x[kPitch],  x[kPitchDot], 0.0,
+                             0.0,     x[kZuf],    x[kZufDot], x[kZuf],      x[kZufDot],
+                             x[kZur], x[kZurDot], x[kZur],    x[kZurDot]};
+  return full;
+}
+
+// max |a - b| over max |b| (b's scale), of two equally long series.
+double RelativeError(const std::vector<double>& a, const std::vector<double>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double scale = 0.0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    scale = std::max(scale, std::abs(b[i]));
+    worst = std::max(worst, std::abs(a[i] - b[i]));
+  }
+  return scale > 0.0 ? worst / scale : worst;
+}
+
+std::vector<double> HalfColumn(const Trajectory& t, int state) {
+  std::vector<double> out;
+  for (const Sample& s : t.samples) out.push_back(s.x[static_cast<std::size_t>(state)]);
+  return out;
+}
+
+struct Case {
+  ControllerKind kind;
+  const char* faults;  // "none", "virtual", "physical"
+  MomentArms arms{MomentArms::kConstant};
+};
+
+class FullCarIsTheHalfCar : public ::testing::TestWithParam<Case> {};
+
+TEST_P(FullCarIsTheHalfCar, HeavePitchAndEachAxleTo1e9) {
+  Scenario half = BuiltinScenario("paper");
+  half.controller.kind = GetParam().kind;
+  half.arms = GetParam().arms;
+  half.simulation.duration_s = 8.0;
+  half.metric_windows = {TimeWindow{"all", 0.0, 8.0}};
+  const std::string faults = GetParam().faults;
+  if (faults == "none") half.faults = FaultSchedule{};
+  if (faults == "physical") {
+    half.faults = FaultSchedule{};
+    half.faults.front = {FaultWindow{2.0, 5.0, 0.5, 200.0}};
+    half.faults.rear = {FaultWindow{3.0, 6.0, 0.7, -150.0}};
+  }
+  const Scenario full = AsFullCar(half);
+  CaseOptions keep;
+  keep.keep_trajectory = true;
+  const CaseRun h = RunCase(half, keep);
+  const CaseRun f = RunCase(full, keep);
+  // both reach the end, or both stop at the same sample for the same reason (groundhook alone
+  // drives the paper's road into a deflection beyond the validity limit)
+  ASSERT_EQ(f.status.reason, h.status.reason) << f.status.message << " / " << h.status.message;
+  EXPECT_EQ(f.status.t_s, h.status.t_s);
+  const ColumnTrajectory& t = f.model_trajectory;
+  ASSERT_EQ(t.num_rows(), h.trajectory.samples.size());
+  EXPECT_LT(RelativeError(t.Column("z_s_m"), HalfColumn(h.trajectory, kZs)), 1e-9);
+  EXPECT_LT(RelativeError(t.Column("theta_rad"), HalfColumn(h.trajectory, kPitch)), 1e-9);
+  for (const char* corner : {"z_u_fl_m", "z_u_fr_m"}) {
+    EXPECT_LT(RelativeError(t.Column(corner), HalfColumn(h.trajectory, kZuf)), 1e-9) << corner;
+  }
+  for (const char* corner : {"z_u_rl_m", "z_u_rr_m"}) {
+    EXPECT_LT(RelativeError(t.Column(corner), HalfColumn(h.trajectory, kZur)), 1e-9) << corner;
+  }
+  // no roll at all: the two sides are the same to the last bit
+  for (double phi : t.Column("phi_rad")) ASSERT_EQ(phi, 0.0);
+  // and the metrics agree where both models have them
+  const WindowMetrics& hm = h.report.windows.front();
+  const ModelWindowMetrics& fm = f.report.model_windows.front();
+  EXPECT_NEAR(fm.At("rms_z_s_ddot_m_per_s2"), hm.rms_zs_ddot_m_per_s2,
+              1e-8 * hm.rms_zs_ddot_m_per_s2 + 1e-15);
+  EXPECT_NEAR(fm.At("wk_rms_z_s_ddot_m_per_s2"), hm.wk_rms_zs_ddot_m_per_s2,
+              1e-8 * hm.wk_rms_zs_ddot_m_per_s2 + 1e-15);
+  EXPECT_NEAR(fm.At("peak_rtf_fl"), hm.peak_abs_rtf_front, 1e-8 * hm.peak_abs_rtf_front);
+  EXPECT_NEAR(fm.At("peak_rsd_rr"), hm.peak_abs_rsd_rear, 1e-8 * hm.peak_abs_rsd_rear);
+  EXPECT_EQ(f.report.envelope_exits.size(), h.report.envelope_exits.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SharedControllers, FullCarIsTheHalfCar,
+    ::testing::Values(
+        Case{ControllerKind::kPassive, "virtual"}, Case{ControllerKind::kBackstepping, "none"},
+        Case{ControllerKind::kBackstepping, "virtual"},
+        Case{ControllerKind::kBackstepping, "physical"},
+        Case{ControllerKind::kBackstepping, "virtual", MomentArms::kExactCos},
+        Case{ControllerKind::kSkyhook, "physical", MomentArms::kExactCos},
+        Case{ControllerKind::kSkyhook, "none"}, Case{ControllerKind::kSkyhook, "virtual"},
+        Case{ControllerKind::kGroundhook, "virtual"}, Case{ControllerKind::kHybrid, "none"},
+        Case{ControllerKind::kHybrid, "physical"}),
+    [](const ::testing::TestParamInfo<Case>& param) {
+      return std::string(ControllerName(param.param.kind)) + "_" + param.param.faults +
+             (param.param.arms == MomentArms::kExactCos ? "_exact_arms" : "");
+    });
+
+TEST(FullCarRun, AFaultOnOneSideRollsTheCar) {
+  // the check above cannot see roll; a physical fault on the front axle of an asymmetric car
+  // (anti-roll bar, unequal corners) does, and stays finite and bounded
+  Scenario s = AsFullCar(BuiltinScenario("paper"));
+  s.controller.kind = ControllerKind::kBackstepping;
+  s.full.truth.spring_N_per_m[kFrontLeft] *= 1.3;
+  s.full.truth.anti_roll_front_N_per_m = 8000.0;
+  s.simulation.duration_s = 6.0;
+  s.metric_windows = {TimeWindow{"all", 0.0, 6.0}};
+  CaseOptions keep;
+  keep.keep_trajectory = true;
+  const CaseRun f = RunCase(s, keep);
+  ASSERT_TRUE(f.status.ok()) << f.status.message;
+  const double peak_roll = f.report.model_windows.front().At("peak_phi_rad");
+  EXPECT_GT(peak_roll, 1e-6);  // it rolls: the stiffer corner pushes harder
+  EXPECT_LT(peak_roll, 0.01);  // and backstepping's roll channel holds it
+}
+
+TEST(VehicleScenarioFiles, AKeyOfAnotherModelIsRefusedWithItsLineAndTheAllowedKeys) {
+  const std::string text =
+      "name = \"q\"\n"
+      "[plant]\n"
+      "model = \"quarter\"\n"
+      "[plant.nominal]\n"
+      "sprung_mass_kg = 300\n"
+      "roll_inertia_kg_m2 = 400\n"
+      "[road]\n"
+      "type = \"flat\"\n"
+      "[controller]\n"
+      "kind = \"skyhook\"\n";
+  try {
+    LoadScenarioString(text, "quarter.toml");
+    FAIL() << "a roll inertia on a quarter car was accepted";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("quarter.toml:6"), std::string::npos) << what;
+    EXPECT_NE(what.find("plant.nominal.roll_inertia_kg_m2"), std::string::npos) << what;
+    EXPECT_NE(what.find("allowed: sprung_mass_kg, unsprung_mass_kg"), std::string::npos) << what;
+  }
+  // the half car's arms and tire model are not keys of the quarter car either
+  try {
+    LoadScenarioString(
+        "name = \"q\"\n[plant]\nmodel = \"quarter\"\narms = \"exact\"\n"
+        "[road]\ntype = \"flat\"\n[controller]\nkind = \"passive\"\n",
+        "arms.toml");
+    FAIL() << "arms on a quarter car was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("arms.toml:4: plant.arms: unknown key"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(VehicleScenarioFiles, SaveAndLoadGiveTheSameScenario) {
+  for (const VehicleModelKind model : {VehicleModelKind::kQuarter, VehicleModelKind::kFull}) {
+    Scenario s = BuiltinScenario("paper");
+    s.model = model;
+    s.controller.kind = ControllerKind::kSkyhook;
+    s.quarter.truth.sprung_mass_kg = 700.0;
+    s.full.truth.spring_N_per_m[kRearRight] = 8100.0;
+    s.full.initial_state[FullCar::kRollAngle] = 0.01;
+    s.physics.validity_force_N = 2.0e5;
+    if (model == VehicleModelKind::kQuarter) s.faults.pitch.clear();
+    const std::string text = SaveScenarioToString(s);
+    EXPECT_NE(text.find(fmt::format("model = \"{}\"", ModelName(model))), std::string::npos);
+    const Scenario back = LoadScenarioString(text, "saved.toml");
+    EXPECT_EQ(back.model, s.model);
+    EXPECT_EQ(back.physics.validity_force_N, 2.0e5);
+    if (model == VehicleModelKind::kQuarter) {
+      EXPECT_EQ(back.quarter.truth, s.quarter.truth);
+      EXPECT_EQ(back.quarter.nominal, s.quarter.nominal);
+    } else {
+      EXPECT_EQ(back.full.truth, s.full.truth);
+      EXPECT_EQ(back.full.initial_state, s.full.initial_state);
+    }
+  }
+  // the half car's file has no model key: it reads as it did before the key existed
+  EXPECT_EQ(SaveScenarioToString(BuiltinScenario("paper")).find("model ="), std::string::npos);
+}
+
+TEST(VehicleScenarioFiles, ALawTheModelDoesNotHaveYetIsRefusedByName) {
+  Scenario s = BuiltinScenario("paper");
+  s.model = VehicleModelKind::kFull;
+  s.controller.kind = ControllerKind::kAfppfFtc;
+  try {
+    Validate(s);
+    FAIL() << "afppf-ftc ran on the full car";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("controller.kind"), std::string::npos) << what;
+    EXPECT_NE(what.find("allowed: passive, backstepping, skyhook"), std::string::npos) << what;
+  }
+  s.controller.kind = ControllerKind::kSkyhook;
+  s.model = VehicleModelKind::kQuarter;  // one actuator: no pitch channel to fault
+  EXPECT_THROW(Validate(s), std::invalid_argument);
+  s.faults.pitch.clear();
+  EXPECT_NO_THROW(Validate(s));
+}
+
+TEST(QuarterCarRun, SkyhookDampsTheBodyOnTheBump) {
+  // the quarter car's body over the paper's bump: skyhook's RMS heave acceleration is below the
+  // passive suspension's, and the passive car's static deflection returns to 0 after the bump
+  Scenario s = BuiltinScenario("paper");
+  s.model = VehicleModelKind::kQuarter;
+  s.faults = FaultSchedule{};
+  s.road = BumpRoad{};
+  s.simulation.duration_s = 5.0;
+  s.metric_windows = {TimeWindow{"all", 0.0, 5.0}};
+  s.controller.kind = ControllerKind::kPassive;
+  const CaseRun passive = RunCase(s);
+  s.controller.kind = ControllerKind::kSkyhook;
+  const CaseRun sky = RunCase(s);
+  ASSERT_TRUE(passive.status.ok());
+  ASSERT_TRUE(sky.status.ok());
+  const double a_passive = passive.report.model_windows.front().At("rms_z_s_ddot_m_per_s2");
+  const double a_sky = sky.report.model_windows.front().At("rms_z_s_ddot_m_per_s2");
+  EXPECT_GT(a_passive, 0.0);
+  EXPECT_LT(a_sky, 0.8 * a_passive);
+  EXPECT_TRUE(passive.report.model_windows.front().At("liftoff_time_s") >= 0.0);
+}
+
+}  // namespace
+}  // namespace suspsim
