@@ -88,8 +88,8 @@ Scenario BuildRunScenario(const RunOptions& o) {
   const Scenario original = ResolveScenario(o.scenario_file.empty() ? o.scenario : o.scenario_file);
   Scenario s = original;
   if (!o.controller.empty()) s.controller.kind = ParseControllerKind(o.controller);
-  if (o.fault == "off") s.faults = FaultSchedule{};
-  if (o.fault == "on" && s.faults.empty()) {
+  if (o.fault == "off") RemoveFaults(s);
+  if (o.fault == "on" && !HasFaults(s)) {
     throw std::invalid_argument(
         fmt::format("--fault on: scenario '{}' has no fault schedule", s.name));
   }

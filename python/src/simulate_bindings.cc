@@ -30,8 +30,8 @@ Scenario RunScenario(const Scenario& base, const std::optional<std::string>& con
                      std::optional<bool> fault) {
   Scenario s = base;
   if (controller) s.controller.kind = ParseControllerKind(*controller);
-  if (fault && !*fault) s.faults = FaultSchedule{};
-  if (fault && *fault && s.faults.empty()) {
+  if (fault && !*fault) RemoveFaults(s);
+  if (fault && *fault && !HasFaults(s)) {
     throw std::invalid_argument(
         fmt::format("fault=True: scenario '{}' has no fault schedule", s.name));
   }

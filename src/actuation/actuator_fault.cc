@@ -12,7 +12,7 @@ namespace suspsim {
 namespace {
 
 // Keys under the owner "faults", the schedule's table in a scenario file.
-void ValidateChannel(const std::vector<FaultWindow>& windows, const char* channel) {
+void ValidateChannel(const std::vector<FaultWindow>& windows, std::string_view channel) {
   for (std::size_t i = 0; i < windows.size(); ++i) {
     const FaultWindow& w = windows[i];
     const std::string where = fmt::format("{}[{}]", channel, i);
@@ -96,14 +96,31 @@ WheelForces ApplyPhysicalFaults(const FaultSchedule& f, double t_s,
 }
 
 std::vector<double> FaultBreakpoints(const FaultSchedule& f, double t_end_s) {
+  return FaultBreakpoints(f, CornerFaults{}, t_end_s);
+}
+
+void Validate(const CornerFaults& faults, const std::array<std::string_view, 4>& names) {
+  for (std::size_t i = 0; i < 4; ++i) ValidateChannel(faults.corners[i], names[i]);
+}
+
+std::array<ChannelFault, 4> CornerFaultsAt(const CornerFaults& f, double t_s) noexcept {
+  std::array<ChannelFault, 4> out;
+  for (std::size_t i = 0; i < 4; ++i) out[i] = ChannelFaultAt(f.corners[i], t_s);
+  return out;
+}
+
+std::vector<double> FaultBreakpoints(const FaultSchedule& f, const CornerFaults& corners,
+                                     double t_end_s) {
   std::vector<double> times;
-  for (const auto* channel : {&f.heave, &f.pitch, &f.front, &f.rear}) {
-    for (const FaultWindow& w : *channel) {
+  const auto add = [&](const std::vector<FaultWindow>& channel) {
+    for (const FaultWindow& w : channel) {
       for (double t : {w.start_s, w.end_s}) {
         if (t > 0.0 && t < t_end_s) times.push_back(t);
       }
     }
-  }
+  };
+  for (const auto* channel : {&f.heave, &f.pitch, &f.front, &f.rear}) add(*channel);
+  for (const auto& channel : corners.corners) add(channel);
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
   return times;

@@ -142,13 +142,14 @@ CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
   const RoadProfile profile = BuildRoad(s.road, WheelbaseOf(s), s.simulation.duration_s);
   const PreparedRoad road(profile);
   const CheckedPlant<Model> plant(
-      VehicleRoadPlant<Model>(TrueModel(s, tag), TrackRoad<Model>{&road},
+      VehicleRoadPlant<Model>(TrueModel(s, tag), TrackRoad<Model>{&road, s.road_sides},
                               RoadBreakpoints(profile, s.simulation.duration_s)),
       s.physics);
   CaseConsumer<Model> consumer(s, options);
   CaseRun run;
   const auto simulate = [&](const auto& law, bool actuated) {
-    const VehicleActuation<Model> actuation(s.actuators, s.faults, setup.truth, actuated);
+    const VehicleActuation<Model> actuation(s.actuators, s.faults, s.corner_faults, setup.truth,
+                                            actuated);
     return SimulateClosedLoop(plant, law, IdentityAllocation<typename Model::Forces>{}, actuation,
                               s.simulation, setup.initial_state, consumer);
   };
@@ -156,7 +157,14 @@ CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
   switch (c.kind) {
     case ControllerKind::kPassive: run.status = simulate(VehiclePassive<Model>{}, false); break;
     case ControllerKind::kBackstepping:
-      run.status = simulate(VehicleBackstepping<Model>(c.backstepping, setup.nominal), true);
+      run.status = simulate(
+          VehicleBackstepping<Model>(BacksteppingAcceleration(c.backstepping), setup.nominal),
+          true);
+      break;
+    case ControllerKind::kBacksteppingPpf:
+      run.status = simulate(
+          VehicleBacksteppingPpf<Model>(BackPpfAcceleration(c.backstepping_ppf), setup.nominal),
+          true);
       break;
     case ControllerKind::kSkyhook:
       run.status =
@@ -205,7 +213,7 @@ CaseRun RunVehicleCase(const Scenario& scenario, const CaseOptions& options) {
   r.model = scenario.model;
   r.scenario = scenario.name;
   r.controller = std::string(ControllerName(scenario.controller.kind));
-  r.fault_enabled = !scenario.faults.empty();
+  r.fault_enabled = HasFaults(scenario);
   r.provenance = scenario.provenance;
   if (options.embed_scenario_toml) r.scenario_toml = SaveScenarioToString(scenario);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -104,7 +104,12 @@ void ValidateOtherModelParts(const Scenario& s) {
         "controller.kind", "",
         fmt::format("{} is not available for plant.model = {} yet; allowed: {}",
                     detail::Quoted(ControllerName(s.controller.kind)), detail::Quoted(model),
-                    "passive, backstepping, skyhook, groundhook, hybrid"));
+                    "passive, backstepping, back-ppf, skyhook, groundhook, hybrid"));
+  }
+  if (s.model != VehicleModelKind::kFull) {
+    // set by a program only: not keys of these models' files
+    if (!s.corner_faults.empty()) refuse("faults.front_left", "a fault of one corner");
+    if (s.road_sides != RoadSides::kBoth) refuse("road.sides", "a road on one side");
   }
   if (s.model == VehicleModelKind::kQuarter) {
     // one actuator: the heave channel is the actuator
@@ -138,11 +143,19 @@ bool IsAvailableFor(VehicleModelKind model, ControllerKind kind) noexcept {
   switch (kind) {
     case ControllerKind::kPassive:
     case ControllerKind::kBackstepping:
+    case ControllerKind::kBacksteppingPpf:
     case ControllerKind::kSkyhook:
     case ControllerKind::kGroundhook:
     case ControllerKind::kHybrid: return true;
     default: return false;
   }
+}
+
+bool HasFaults(const Scenario& s) noexcept { return !s.faults.empty() || !s.corner_faults.empty(); }
+
+void RemoveFaults(Scenario& s) noexcept {
+  s.faults = FaultSchedule{};
+  s.corner_faults = CornerFaults{};
 }
 
 double WheelbaseOf(const Scenario& s) noexcept {
@@ -168,7 +181,10 @@ void Validate(const Scenario& s) {
   }
   ValidateIn("plant", [&] { Validate(s.physics); });
   ValidateIn("road", [&] { ValidateRoad(s.road, WheelbaseOf(s), s.simulation.duration_s); });
-  ValidateIn("faults", [&] { Validate(s.faults); });
+  ValidateIn("faults", [&] {
+    Validate(s.faults);
+    Validate(s.corner_faults, kCornerKeys);
+  });
   ValidateIn("controller", [&] { Validate(s.controller); });
   ValidateIn("actuators", [&] { Validate(s.actuators); });
   if (half) {
@@ -182,6 +198,17 @@ void Validate(const Scenario& s) {
     Validate(Plant{s.truth, s.arms, s.physics, FlatRoad{}, s.faults, s.actuators, s.sensors,
                    s.estimator},
              s.simulation);
+    // set by a program only: not keys of the half car's files
+    if (!s.corner_faults.empty()) {
+      throw ValidationError("faults.front_left", "",
+                            "a fault of one corner is the full car's; allowed: plant.model = "
+                            "\"full\"");
+    }
+    if (s.road_sides != RoadSides::kBoth) {
+      throw ValidationError("road.sides", "",
+                            "a road on one side is the full car's; allowed: plant.model = "
+                            "\"full\"");
+    }
   } else {
     ValidateOtherModelParts(s);
   }

@@ -116,17 +116,22 @@ INSTANTIATE_TEST_SUITE_P(
         Case{ControllerKind::kBackstepping, "physical"},
         Case{ControllerKind::kBackstepping, "virtual", MomentArms::kExactCos},
         Case{ControllerKind::kSkyhook, "physical", MomentArms::kExactCos},
+        Case{ControllerKind::kBacksteppingPpf, "none"},
+        Case{ControllerKind::kBacksteppingPpf, "virtual"},
+        Case{ControllerKind::kBacksteppingPpf, "physical", MomentArms::kExactCos},
         Case{ControllerKind::kSkyhook, "none"}, Case{ControllerKind::kSkyhook, "virtual"},
         Case{ControllerKind::kGroundhook, "virtual"}, Case{ControllerKind::kHybrid, "none"},
         Case{ControllerKind::kHybrid, "physical"}),
     [](const ::testing::TestParamInfo<Case>& param) {
-      return std::string(ControllerName(param.param.kind)) + "_" + param.param.faults +
+      std::string name(ControllerName(param.param.kind));
+      std::replace(name.begin(), name.end(), '-', '_');  // gtest names are identifiers
+      return name + "_" + param.param.faults +
              (param.param.arms == MomentArms::kExactCos ? "_exact_arms" : "");
     });
 
 TEST(FullCarRun, AFaultOnOneSideRollsTheCar) {
-  // the check above cannot see roll; a physical fault on the front axle of an asymmetric car
-  // (anti-roll bar, unequal corners) does, and stays finite and bounded
+  // the check above cannot see roll; an asymmetric car (a stiffer front-left spring, a front
+  // anti-roll bar) on the paper's road with its faults does, and the roll stays bounded
   Scenario s = AsFullCar(BuiltinScenario("paper"));
   s.controller.kind = ControllerKind::kBackstepping;
   s.full.truth.spring_N_per_m[kFrontLeft] *= 1.3;
@@ -140,6 +145,76 @@ TEST(FullCarRun, AFaultOnOneSideRollsTheCar) {
   const double peak_roll = f.report.model_windows.front().At("peak_phi_rad");
   EXPECT_GT(peak_roll, 1e-6);  // it rolls: the stiffer corner pushes harder
   EXPECT_LT(peak_roll, 0.01);  // and backstepping's roll channel holds it
+}
+
+// The paper's full car without its faults, `duration_s` long, one window over all of it.
+Scenario PaperFullCar(ControllerKind kind, double duration_s) {
+  Scenario s = AsFullCar(BuiltinScenario("paper"));
+  s.controller.kind = kind;
+  s.faults = FaultSchedule{};
+  s.simulation.duration_s = duration_s;
+  s.metric_windows = {TimeWindow{"all", 0.0, duration_s}};
+  return s;
+}
+
+CaseRun RunKept(const Scenario& s) {
+  CaseOptions keep;
+  keep.keep_trajectory = true;
+  return RunCase(s, keep);
+}
+
+TEST(FullCarRun, ACornerFaultActsOnItsCornerAlone) {
+  // in the window, the failing corner delivers mu F + phi of what it was asked, the others all of
+  // it; and a fault of the front axle is the same as that fault on both front corners with half
+  // the bias each (the same arithmetic, so to the last bit)
+  Scenario s = PaperFullCar(ControllerKind::kBackstepping, 4.0);
+  s.corner_faults.corners[kFrontLeft] = {FaultWindow{1.0, 3.0, 0.5, 200.0}};
+  const CaseRun run = RunKept(s);
+  ASSERT_TRUE(run.status.ok()) << run.status.message;
+  const ColumnTrajectory& t = run.model_trajectory;
+  const std::vector<double> time = t.Column("t_s");
+  const std::vector<double> asked_fl = t.Column("F_cmd_fl_N"), got_fl = t.Column("F_fl_N");
+  const std::vector<double> asked_fr = t.Column("F_cmd_fr_N"), got_fr = t.Column("F_fr_N");
+  int inside = 0;
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    const bool faulty = time[i] >= 1.0 && time[i] < 3.0;
+    inside += faulty ? 1 : 0;
+    EXPECT_EQ(got_fl[i], faulty ? 0.5 * asked_fl[i] + 200.0 : asked_fl[i]) << time[i];
+    EXPECT_EQ(got_fr[i], asked_fr[i]) << time[i];
+  }
+  EXPECT_EQ(inside, 2000);
+  EXPECT_GT(run.report.model_windows.front().At("peak_phi_rad"), 1e-5);  // it rolls
+
+  Scenario axle = s;
+  axle.corner_faults = CornerFaults{};
+  axle.faults.front = {FaultWindow{1.0, 3.0, 0.5, 400.0}};
+  Scenario corners = s;
+  corners.corner_faults.corners[kFrontLeft] = {FaultWindow{1.0, 3.0, 0.5, 200.0}};
+  corners.corner_faults.corners[kFrontRight] = {FaultWindow{1.0, 3.0, 0.5, 200.0}};
+  const CaseRun a = RunKept(axle);
+  const CaseRun c = RunKept(corners);
+  EXPECT_EQ(a.model_trajectory.values, c.model_trajectory.values);
+}
+
+TEST(FullCarRun, ABumpUnderOneSideRollsTheCarThatWay) {
+  // the bump lifts the left wheels: the left body corner rises more than the right, i.e. the car
+  // rolls with phi > 0 (phi > 0 lowers the right side) while the left wheels are on the bump
+  Scenario s = PaperFullCar(ControllerKind::kPassive, 3.0);
+  s.road = BumpRoad{};
+  s.road_sides = RoadSides::kLeft;
+  const CaseRun run = RunKept(s);
+  ASSERT_TRUE(run.status.ok()) << run.status.message;
+  const ColumnTrajectory& t = run.model_trajectory;
+  const std::vector<double> right_road = t.Column("z_r_fr_m");
+  EXPECT_TRUE(std::all_of(right_road.begin(), right_road.end(), [](double z) { return z == 0.0; }));
+  const std::vector<double> left_road = t.Column("z_r_fl_m");
+  EXPECT_NEAR(*std::max_element(left_road.begin(), left_road.end()), BumpRoad{}.height_m, 1e-6);
+  const std::vector<double> phi = t.Column("phi_rad");
+  EXPECT_GT(*std::max_element(phi.begin(), phi.end()), 1e-3);
+  // on the half car the same key is refused: it has one track per axle
+  Scenario half = BuiltinScenario("paper");
+  half.road_sides = RoadSides::kLeft;
+  EXPECT_THROW(Validate(half), std::invalid_argument);
 }
 
 TEST(VehicleScenarioFiles, AKeyOfAnotherModelIsRefusedWithItsLineAndTheAllowedKeys) {
@@ -213,7 +288,8 @@ TEST(VehicleScenarioFiles, ALawTheModelDoesNotHaveYetIsRefusedByName) {
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("controller.kind"), std::string::npos) << what;
-    EXPECT_NE(what.find("allowed: passive, backstepping, skyhook"), std::string::npos) << what;
+    EXPECT_NE(what.find("allowed: passive, backstepping, back-ppf, skyhook"), std::string::npos)
+        << what;
   }
   s.controller.kind = ControllerKind::kSkyhook;
   s.model = VehicleModelKind::kQuarter;  // one actuator: no pitch channel to fault

@@ -5,6 +5,8 @@
 /// phi the stuck value. Faults act on the virtual channels F_v, F_psi (as in the paper) and/or
 /// on the physical front/rear actuators after the split of eq. (42).
 
+#include <algorithm>
+#include <array>
 #include <string_view>
 #include <vector>
 
@@ -81,5 +83,23 @@ inline WheelForces ApplyPhysicalFaults(const FaultRegime& r,
 
 /// Window edges in (0, t_end), sorted and unique: the simulator steps exactly onto each.
 std::vector<double> FaultBreakpoints(const FaultSchedule& f, double t_end_s);
+
+/// Faults of the single actuators of a car with one at each corner (the full car's
+/// faults.front_left, ..., in its corner order), after the schedule's channel and axle faults.
+struct CornerFaults {
+  std::array<std::vector<FaultWindow>, 4> corners;
+  bool operator==(const CornerFaults&) const = default;
+  bool empty() const noexcept {
+    return std::all_of(corners.begin(), corners.end(), [](const auto& c) { return c.empty(); });
+  }
+};
+/// Throws ValidationError as Validate(FaultSchedule) does, the channel of corner i named
+/// names[i].
+void Validate(const CornerFaults& faults, const std::array<std::string_view, 4>& names);
+/// Each corner's fault at one instant.
+std::array<ChannelFault, 4> CornerFaultsAt(const CornerFaults& f, double t_s) noexcept;
+/// FaultBreakpoints of the schedule and the corners together.
+std::vector<double> FaultBreakpoints(const FaultSchedule& f, const CornerFaults& corners,
+                                     double t_end_s);
 
 }  // namespace suspsim

@@ -26,26 +26,37 @@ class VehicleActuation {
   static constexpr int kActuators = detail::kNumActuators<Forces>;
   using Command = Forces;
   using State = std::array<double, kActuators>;  ///< the lagged forces (N), with a lag
-  using Regime = FaultRegime;
+  /// The faults in effect: the schedule's, and each corner's (the full car's).
+  struct Regime {
+    FaultRegime schedule;
+    std::array<ChannelFault, 4> corners{};
+  };
   struct Delivered {
     Forces forces{};        ///< on the plant
     Forces commanded{};     ///< what the actuators were asked for, after the virtual faults
     bool saturated{false};  ///< a command beyond the force limit
   };
 
-  /// `faults` must outlive the block. `actuated` false: the passive suspension.
+  /// `faults` and `corners` must outlive the block. `actuated` false: the passive suspension.
   VehicleActuation(const ActuatorConfig& actuators, const FaultSchedule& faults,
-                   const typename Model::Params& truth, bool actuated)
-      : actuators_(actuators), faults_(faults), allocation_(truth), actuated_(actuated) {}
+                   const CornerFaults& corners, const typename Model::Params& truth, bool actuated)
+      : actuators_(actuators),
+        faults_(faults),
+        corners_(corners),
+        allocation_(truth),
+        actuated_(actuated) {}
 
   State InitialState() const noexcept { return {}; }
-  Regime RegimeAt(double t_s) const noexcept { return FaultRegimeAt(faults_, t_s); }
+  Regime RegimeAt(double t_s) const noexcept {
+    return {FaultRegimeAt(faults_, t_s), CornerFaultsAt(corners_, t_s)};
+  }
   std::vector<double> Breakpoints(double t_end_s) const {
-    return actuated_ ? FaultBreakpoints(faults_, t_end_s) : std::vector<double>{};
+    return actuated_ ? FaultBreakpoints(faults_, corners_, t_end_s) : std::vector<double>{};
   }
 
-  Delivered Deliver(const Forces& command, const Regime& regime, const State& lag,
+  Delivered Deliver(const Forces& command, const Regime& faults, const State& lag,
                     State& lag_dot) const noexcept {
+    const FaultRegime& regime = faults.schedule;
     lag_dot = {};
     Delivered out;
     if (!actuated_) return out;
@@ -73,6 +84,7 @@ class VehicleActuation {
       if constexpr (kActuators == 4) {
         const ChannelFault& fault = i < 2 ? regime.front : regime.rear;
         if (fault.active) force = fault.effectiveness * force + 0.5 * fault.bias;
+        force = faults.corners[static_cast<std::size_t>(i)].Apply(force);
       }
       detail::ForceOf(out.forces, i) = force;
     }
@@ -82,6 +94,7 @@ class VehicleActuation {
  private:
   ActuatorConfig actuators_;
   const FaultSchedule& faults_;
+  const CornerFaults& corners_;
   ChannelAllocation<Model> allocation_;
   bool actuated_;
 };

@@ -1,10 +1,11 @@
 #pragma once
 /// @file vehicle_laws.h
 /// The control laws that serve every vehicle model of vehicle_model.h beside the half car's
-/// own (controllers/): the classical backstepping of backstepping.h on each of the model's body
-/// channels (channel_allocation.h), and skyhook, groundhook and hybrid damping of
-/// hook_damping.h at each corner. Each law is built from the NOMINAL model and returns one force
-/// per actuator (N, positive pushes the body up and the wheel down).
+/// own (controllers/): the classical backstepping of backstepping.h and Back-PPF of
+/// backstepping_ppf.h on each of the model's body channels (channel_allocation.h), and skyhook,
+/// groundhook and hybrid damping of hook_damping.h at each corner. Each law is built from the
+/// NOMINAL model and returns one force per actuator (N, positive pushes the body up and the wheel
+/// down).
 ///
 /// On the symmetric full car (SymmetricFullCar) these are the half car's laws: backstepping
 /// computes the half car's heave force and pitch moment (and a zero roll moment), and the
@@ -17,11 +18,14 @@
 #include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "suspsim/actuation/channel_allocation.h"
 #include "suspsim/base/blocks.h"
 #include "suspsim/control/controllers/backstepping.h"
+#include "suspsim/control/controllers/backstepping_ppf.h"
 #include "suspsim/control/controllers/hook_damping.h"
+#include "suspsim/control/prescribed_performance.h"
 
 namespace suspsim {
 
@@ -45,34 +49,30 @@ struct VehiclePassive {
   std::span<const std::string_view> StateNames() const noexcept { return {}; }
 };
 
-/// Backstepping on every body channel c of the model, e = q_c (heave, pitch, roll):
-///   s = e' + k1 e,   e'' = -e - k1 e' - k2 s,   F_c = J_c e'' - Q_c(x),
+/// A law on every body channel c of the model (heave, pitch, roll: the body coordinates come
+/// first in every model's state, each with its rate): the error e = q_c and its rate give the
+/// commanded error acceleration e'' = accel(c, t, e, e'), and
+///   F_c = J_c e'' - Q_c(x),
 /// with J_c the body's inertia and Q_c the nominal suspension's generalised force on the
 /// channel, then the allocation of channel_allocation.h.
-template <class Model>
-class VehicleBackstepping {
+template <class Model, class Acceleration>
+class VehicleChannelLaw {
  public:
   using State = std::array<double, 0>;
   using Measurement = StateMeasurement<typename Model::State>;
   using Allocation = ChannelAllocation<Model>;
 
-  VehicleBackstepping(const BacksteppingGains& gains, const typename Model::Params& nominal)
-      : gains_(gains), model_(detail::DesignModel(nominal)), allocation_(nominal) {
-    Validate(gains_);
-  }
+  VehicleChannelLaw(Acceleration acceleration, const typename Model::Params& nominal)
+      : acceleration_(std::move(acceleration)),
+        model_(detail::DesignModel(nominal)),
+        allocation_(nominal) {}
   State InitialState() const noexcept { return {}; }
   typename Model::Forces Compute(const Measurement& y, const State&, State&) const noexcept {
-    const double k1 = gains_.k1_per_s;
-    const double k2 = gains_.k2_per_s;
     const typename Allocation::Channels loads = Allocation::BodyLoads(model_, y.x);
     const typename Allocation::Channels inertia = allocation_.Inertias();
     typename Allocation::Channels force{};
     for (std::size_t c = 0; c < force.size(); ++c) {
-      // the body coordinates come first in every model's state, each with its rate
-      const double e = y.x[2 * c];
-      const double e_dot = y.x[2 * c + 1];
-      const double s = e_dot + k1 * e;
-      const double e_ddot = -e - k1 * e_dot - k2 * s;
+      const double e_ddot = acceleration_(c, y.t_s, y.x[2 * c], y.x[2 * c + 1]);
       force[c] = -loads[c] + inertia[c] * e_ddot;
     }
     return allocation_.Allocate(force);
@@ -81,10 +81,44 @@ class VehicleBackstepping {
   std::span<const std::string_view> StateNames() const noexcept { return {}; }
 
  private:
-  BacksteppingGains gains_;
+  Acceleration acceleration_;
   Model model_;
   Allocation allocation_;
 };
+
+/// Backstepping (backstepping.h): s = e' + k1 e, e'' = -e - k1 e' - k2 s.
+struct BacksteppingAcceleration {
+  explicit BacksteppingAcceleration(const BacksteppingGains& g) : gains(g) { Validate(gains); }
+  double operator()(std::size_t, double, double e, double e_dot) const noexcept {
+    const double s = e_dot + gains.k1_per_s * e;
+    return -e - gains.k1_per_s * e_dot - gains.k2_per_s * s;
+  }
+  BacksteppingGains gains;
+};
+
+/// Back-PPF (backstepping_ppf.h) on the transformed error of eq. (23) in the channel's envelope
+/// (heave: `heave`; pitch and roll: `pitch`, both in radians):
+///   alpha = e delta'/delta - k1 z/zeta,  s = e' - alpha,  e'' = alpha' - zeta z - k2 s,
+/// each channel's arithmetic the half car's, operation for operation.
+struct BackPpfAcceleration {
+  explicit BackPpfAcceleration(const BacksteppingPpfGains& g) : gains(g) { Validate(gains); }
+  double operator()(std::size_t c, double t_s, double e, double e_dot) const noexcept {
+    const double k1 = gains.k1_per_s;
+    const PerformanceEnvelope& envelope = c == 0 ? gains.heave : gains.pitch;
+    const TransformedError te = TransformError(envelope, t_s, e, e_dot);
+    const double z_over_zeta = te.z * te.zeta_inverse;
+    const double alpha = te.e * te.rate - k1 * z_over_zeta;
+    const double s = te.e_dot - alpha;
+    const double alpha_dot = te.r - k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
+    return alpha_dot - te.zeta * te.z - gains.k2_per_s * s;
+  }
+  BacksteppingPpfGains gains;
+};
+
+template <class Model>
+using VehicleBackstepping = VehicleChannelLaw<Model, BacksteppingAcceleration>;
+template <class Model>
+using VehicleBacksteppingPpf = VehicleChannelLaw<Model, BackPpfAcceleration>;
 
 /// Skyhook, groundhook or hybrid damping at every corner i (hook_damping.h):
 ///   F_i = -c_sky,i v_body,i + c_ground,i v_wheel,i,

@@ -95,6 +95,10 @@ namespace detail {
 class RoadSegments;
 }
 
+/// Which wheels of a car with a left and a right side drive on a single-track profile: both
+/// sides, or one side with the other on a flat road (a bump under the left wheels only).
+enum class RoadSides { kBoth, kLeft, kRight };
+
 /// Heights and velocities under both wheels at time t. Pure, noexcept, allocation-free and O(1).
 /// A SampledRoad whose moments do not match its samples (PrepareSpline not called) is evaluated
 /// as piecewise linear; one with no sample is flat, one with a single sample is constant.

@@ -109,6 +109,12 @@ inline constexpr std::array<NamedValue<VehicleModelKind>, 3> kVehicleModelNames{
     {VehicleModelKind::kFull, "full"},
 }};
 
+inline constexpr std::array<NamedValue<RoadSides>, 3> kRoadSidesNames{{
+    {RoadSides::kBoth, "both"},
+    {RoadSides::kLeft, "left"},
+    {RoadSides::kRight, "right"},
+}};
+
 /// Whether a visitor writes a file (the saver), which leaves out `plant.model` for the half car
 /// so that a half car's file reads as it did before the key existed.
 template <class V>
@@ -477,8 +483,18 @@ void VisitFields(Scenario& s, V& v) {
   v.Table("road", [&s](auto& road) {
     road.Variant("type", s.road, std::span<const std::string_view>(kRoadTypeNames),
                  FieldNeed::kRequired);
+    if (s.model == VehicleModelKind::kFull) {
+      road.Choice("sides", s.road_sides, std::span<const NamedValue<RoadSides>>(kRoadSidesNames));
+    }
   });
-  v.Table("faults", s.faults);
+  v.Table("faults", [&s](auto& faults) {
+    VisitFields(s.faults, faults);
+    if (s.model == VehicleModelKind::kFull) {
+      for (std::size_t i = 0; i < kCornerKeys.size(); ++i) {
+        faults.TableArray(kCornerKeys[i], s.corner_faults.corners[i]);
+      }
+    }
+  });
   v.Table("actuators", s.actuators);
   v.Table("sensors", s.sensors);
   v.Table("estimator", s.estimator);

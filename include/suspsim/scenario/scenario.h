@@ -70,10 +70,12 @@ struct Scenario {
   ControllerConfig controller;
   SimulationConfig simulation;
   HalfCarState initial_state{};
-  VehicleSetup<QuarterCar> quarter;    ///< model = quarter
-  VehicleSetup<FullCar> full;          ///< model = full
-  PerformanceEnvelope heave_envelope;  ///< the performance requirement checked on every run (m)
-  PerformanceEnvelope pitch_envelope;  ///< (rad)
+  VehicleSetup<QuarterCar> quarter;        ///< model = quarter
+  VehicleSetup<FullCar> full;              ///< model = full
+  RoadSides road_sides{RoadSides::kBoth};  ///< the full car's: which side drives on the road
+  CornerFaults corner_faults;              ///< the full car's single-actuator faults
+  PerformanceEnvelope heave_envelope;      ///< the performance requirement checked on every run (m)
+  PerformanceEnvelope pitch_envelope;      ///< (rad)
   std::vector<TimeWindow> metric_windows;
   /// Dotted file key (e.g. "plant.truth.sprung_mass_kg") -> "paper" | "assumed" | "measured":
   /// where a value comes from; the run summary repeats it (docs/scenario_format.md).
@@ -92,10 +94,15 @@ RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double
 /// The same for a wheelbase (m): the rear track's delay is wheelbase / speed.
 RoadProfile BuildRoad(const RoadConfig& road, double wheelbase_m, double duration_s);
 
+/// Whether a scenario has any fault (its schedule or, for the full car, a corner's).
+bool HasFaults(const Scenario& scenario) noexcept;
+/// Removes every fault (`--fault off`).
+void RemoveFaults(Scenario& scenario) noexcept;
+
 /// `plant.model`'s spelling: "quarter", "half", "full".
 std::string_view ModelName(VehicleModelKind model) noexcept;
 /// Whether a controller kind runs on a vehicle model (every kind on the half car; on the
-/// quarter and the full car: passive, backstepping, skyhook, groundhook, hybrid).
+/// quarter and the full car: passive, backstepping, back-ppf, skyhook, groundhook, hybrid).
 bool IsAvailableFor(VehicleModelKind model, ControllerKind kind) noexcept;
 /// The true wheelbase c + d the road's rear track is delayed by (the quarter car drives on the
 /// front track; its scenario's rear track is the half car's).

@@ -7,7 +7,8 @@
 ///
 /// The quarter car drives on the profile's front track. The full car's left and right wheels
 /// of an axle drive on the same track (the profile's front track for the front axle, its rear
-/// track, delayed by the wheelbase over the speed, for the rear).
+/// track, delayed by the wheelbase over the speed, for the rear), or one side does and the other
+/// rolls on a flat road (RoadSides).
 
 #include <array>
 #include <string>
@@ -24,18 +25,22 @@
 
 namespace suspsim {
 
-/// The road under each wheel of a model, from a prepared profile (which must outlive it).
+/// The road under each wheel of a model, from a prepared profile (which must outlive it). The
+/// full car's sides: both on the profile, or one of them with the other on a flat road.
 template <class Model>
 struct TrackRoad {
   const PreparedRoad* road;
+  RoadSides sides{RoadSides::kBoth};
   typename Model::Road operator()(double t_s) const noexcept {
     const RoadInput r = road->Evaluate(t_s);
     if constexpr (std::is_same_v<Model, QuarterCar>) {
       return {r.z_front_m, r.zdot_front_m_per_s};
     } else {
-      return {
-          {r.z_front_m, r.z_front_m, r.z_rear_m, r.z_rear_m},
-          {r.zdot_front_m_per_s, r.zdot_front_m_per_s, r.zdot_rear_m_per_s, r.zdot_rear_m_per_s}};
+      const double left = sides == RoadSides::kRight ? 0.0 : 1.0;
+      const double right = sides == RoadSides::kLeft ? 0.0 : 1.0;
+      return {{left * r.z_front_m, right * r.z_front_m, left * r.z_rear_m, right * r.z_rear_m},
+              {left * r.zdot_front_m_per_s, right * r.zdot_front_m_per_s,
+               left * r.zdot_rear_m_per_s, right * r.zdot_rear_m_per_s}};
     }
   }
 };
