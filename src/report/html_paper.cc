@@ -14,10 +14,6 @@
 namespace suspsim {
 namespace {
 
-const PaperCase* Find(const std::vector<PaperCase>& cases, ControllerKind kind, bool fault) {
-  return FindPaperCase(cases, kind, fault);
-}
-
 // The window [start, end], or the longest one when the scenario has no such window.
 std::size_t WindowIndex(const PaperCase& c, double start_s, double end_s) {
   const auto& w = c.report.windows;
@@ -41,11 +37,11 @@ using Row = std::vector<HtmlCell>;
 // Claim 1: "the RMS acceleration value is decreased by 68.1 %" against Back-PPF (with the
 // fault, in the steady faulty window 5.5-10 s).
 void ReductionClaims(const std::vector<PaperCase>& cases, std::vector<Row>& rows) {
-  const PaperCase* ppf = Find(cases, ControllerKind::kBacksteppingPpf, true);
+  const PaperCase* ppf = FindPaperCase(cases, ControllerKind::kBacksteppingPpf, true);
   if (ppf == nullptr) return;
   for (ControllerKind kind :
        {ControllerKind::kAfppf, ControllerKind::kAfppfPrinted, ControllerKind::kAfppfFtc}) {
-    const PaperCase* c = Find(cases, kind, true);
+    const PaperCase* c = FindPaperCase(cases, kind, true);
     if (c == nullptr) continue;
     const std::size_t w = WindowIndex(*c, 5.5, 10.0);
     const Reduction r = AccelerationReduction(c->report.windows[w], ppf->report.windows[w]);
@@ -64,8 +60,8 @@ void ReductionClaims(const std::vector<PaperCase>& cases, std::vector<Row>& rows
 void EnvelopeClaims(const std::vector<PaperCase>& cases, std::vector<Row>& rows) {
   for (ControllerKind kind :
        {ControllerKind::kAfppf, ControllerKind::kAfppfPrinted, ControllerKind::kAfppfFtc}) {
-    const PaperCase* off = Find(cases, kind, false);
-    const PaperCase* on = Find(cases, kind, true);
+    const PaperCase* off = FindPaperCase(cases, kind, false);
+    const PaperCase* on = FindPaperCase(cases, kind, true);
     if (off == nullptr || on == nullptr) continue;
     const std::size_t n_off = off->report.envelope_exits.size();
     const std::size_t n_on = on->report.envelope_exits.size();
@@ -81,7 +77,7 @@ void SafetyClaims(const std::vector<PaperCase>& cases, std::vector<Row>& rows) {
     double rsd = 0.0, rtf_sum = 0.0, rtf_wheel = 0.0;
     bool found = false;
     for (bool fault : {false, true}) {
-      const PaperCase* c = Find(cases, kind, fault);
+      const PaperCase* c = FindPaperCase(cases, kind, fault);
       if (c == nullptr) continue;
       found = true;
       const WindowMetrics& m = c->report.windows[WindowIndex(*c, 0.0, 15.0)];
@@ -107,13 +103,13 @@ void EffortClaims(const std::vector<PaperCase>& cases, std::vector<Row>& rows) {
     bool holds = true, found = false;
     std::string measured;
     for (bool fault : {false, true}) {
-      const PaperCase* c = Find(cases, kind, fault);
+      const PaperCase* c = FindPaperCase(cases, kind, fault);
       if (c == nullptr) continue;
       const std::size_t w = WindowIndex(*c, 0.0, 15.0);
       const WindowMetrics& m = c->report.windows[w];
       for (ControllerKind other :
            {ControllerKind::kBacksteppingPpf, ControllerKind::kBackstepping}) {
-        const PaperCase* o = Find(cases, other, fault);
+        const PaperCase* o = FindPaperCase(cases, other, fault);
         if (o == nullptr) continue;
         found = true;
         const WindowMetrics& n = o->report.windows[w];

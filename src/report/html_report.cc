@@ -16,6 +16,14 @@
 #include "suspsim/simulation/csv_writer.h"
 
 namespace suspsim {
+
+std::optional<double> WholeFieldNumber(const std::string& field) noexcept {
+  if (field.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(field.c_str(), &end);
+  if (end != field.c_str() + field.size()) return std::nullopt;
+  return v;
+}
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -80,19 +88,19 @@ const char* KindName(HtmlLine::Kind kind) {
 // Figures of one group share a time axis; each gets a grid over its own lines' time span,
 // stored once per distinct span in `grids`.
 struct Grids {
+  struct Span {
+    double begin, end;
+    std::size_t columns;
+    bool operator==(const Span&) const = default;
+  };
   Json arrays = Json::array();
-  std::vector<std::pair<std::pair<double, double>, std::size_t>> spans;  // (begin, end, columns)
-  std::vector<std::size_t> columns_of;
+  std::vector<Span> spans;  // of arrays[i]
 
   std::size_t Index(double begin, double end, std::size_t columns) {
-    for (std::size_t i = 0; i < spans.size(); ++i) {
-      if (spans[i].first.first == begin && spans[i].first.second == end &&
-          columns_of[i] == columns) {
-        return i;
-      }
-    }
-    spans.push_back({{begin, end}, columns});
-    columns_of.push_back(columns);
+    const Span span{begin, end, columns};
+    const auto it = std::find(spans.begin(), spans.end(), span);
+    if (it != spans.end()) return static_cast<std::size_t>(it - spans.begin());
+    spans.push_back(span);
     arrays.push_back(Numbers(FigureGrid(begin, end, columns).t_s, 7));
     return spans.size() - 1;
   }

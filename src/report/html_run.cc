@@ -39,10 +39,7 @@ std::vector<std::string> CsvFields(const std::string& line) {
 }
 
 HtmlCell CellOf(const std::string& field) {
-  if (field.empty()) return field;
-  char* end = nullptr;
-  const double v = std::strtod(field.c_str(), &end);
-  if (end == field.c_str() + field.size()) return v;
+  if (const std::optional<double> v = WholeFieldNumber(field)) return *v;
   return field;
 }
 

@@ -10,10 +10,6 @@
 namespace suspsim {
 namespace {
 
-const PaperCase* Find(const std::vector<PaperCase>& cases, ControllerKind kind, bool fault) {
-  return FindPaperCase(cases, kind, fault);
-}
-
 double ExitSeconds(const RunReport& r, const char* channel, double dt) {
   double total = 0.0;
   for (const EnvelopeEpisode& e : r.envelope_exits) {
@@ -94,8 +90,8 @@ std::string PaperSummaryCsv(const std::vector<PaperCase>& cases) {
                  "envelope_exits,envelope_exit_heave_s,envelope_exit_pitch_s,"
                  "envelope_worst_ratio,wall_time_s\n");
   for (const PaperCase& c : cases) {
-    const PaperCase* ppf = Find(cases, ControllerKind::kBacksteppingPpf, c.fault);
-    const PaperCase* passive = Find(cases, ControllerKind::kPassive, c.fault);
+    const PaperCase* ppf = FindPaperCase(cases, ControllerKind::kBacksteppingPpf, c.fault);
+    const PaperCase* passive = FindPaperCase(cases, ControllerKind::kPassive, c.fault);
     for (std::size_t i = 0; i < c.report.windows.size(); ++i) {
       const WindowMetrics& m = c.report.windows[i];
       fmt::format_to(out, "{},{},{},{},{},{}", ControllerName(c.controller), Fault(c.fault),
@@ -175,9 +171,9 @@ std::string PaperSummaryMarkdown(const std::vector<PaperCase>& cases, const Scen
     for (const PaperCase& c : cases) {
       const WindowMetrics& m = c.report.windows[i];
       const Reduction vs_ppf = AccelerationReduction(
-          m, Find(cases, ControllerKind::kBacksteppingPpf, c.fault)->report.windows[i]);
+          m, FindPaperCase(cases, ControllerKind::kBacksteppingPpf, c.fault)->report.windows[i]);
       const Reduction vs_passive = AccelerationReduction(
-          m, Find(cases, ControllerKind::kPassive, c.fault)->report.windows[i]);
+          m, FindPaperCase(cases, ControllerKind::kPassive, c.fault)->report.windows[i]);
       const bool proposed =
           c.controller == ControllerKind::kAfppf || c.controller == ControllerKind::kAfppfPrinted;
       fmt::format_to(out, "| {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {} |\n",
@@ -231,8 +227,8 @@ std::string PaperSummaryJson(const std::vector<PaperCase>& cases, const Scenario
     r.erase("provenance");  // once, at the top level
     auto& reductions = r["acceleration_reduction_percent"];
     reductions = nlohmann::ordered_json::array();
-    const PaperCase* ppf = Find(cases, ControllerKind::kBacksteppingPpf, c.fault);
-    const PaperCase* passive = Find(cases, ControllerKind::kPassive, c.fault);
+    const PaperCase* ppf = FindPaperCase(cases, ControllerKind::kBacksteppingPpf, c.fault);
+    const PaperCase* passive = FindPaperCase(cases, ControllerKind::kPassive, c.fault);
     for (std::size_t i = 0; i < c.report.windows.size(); ++i) {
       const Reduction a = AccelerationReduction(c.report.windows[i], ppf->report.windows[i]);
       const Reduction p = AccelerationReduction(c.report.windows[i], passive->report.windows[i]);

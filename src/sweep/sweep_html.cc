@@ -33,11 +33,7 @@ std::string IdPart(std::string_view text) {
   return id;
 }
 
-double Number(const std::string& field) {
-  char* end = nullptr;
-  const double v = std::strtod(field.c_str(), &end);
-  return end == field.c_str() + field.size() && !field.empty() ? v : std::nan("");
-}
+double Number(const std::string& field) { return WholeFieldNumber(field).value_or(std::nan("")); }
 
 HtmlTable SummaryTable(const Study& study, const std::vector<CaseSummary>& cases) {
   HtmlTable t;

@@ -147,8 +147,9 @@ class VehicleHookDamping {
         const double v_body = y.x[FullCar::kHeaveRate] -
                               model_.LongitudinalArm(i) * y.x[FullCar::kPitchRate] +
                               model_.LateralArm(i) * y.x[FullCar::kRollRate];
-        u[static_cast<std::size_t>(i)] =
-            -sky * v_body + ground * y.x[static_cast<std::size_t>(FullCar::kWheel0 + 2 * i + 1)];
+        const auto corner = static_cast<std::size_t>(i);
+        const std::size_t wheel_rate = static_cast<std::size_t>(FullCar::kWheel0) + 2 * corner + 1;
+        u[corner] = -sky * v_body + ground * y.x[wheel_rate];
       }
     }
     return u;

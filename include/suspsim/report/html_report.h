@@ -10,6 +10,7 @@
 /// textContent, and the JSON is escaped so that no `</script>` or `<!--` can end the data block.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -19,6 +20,10 @@ namespace suspsim {
 
 /// A table cell: text, or a number (sorted numerically; NaN shows as "–").
 using HtmlCell = std::variant<std::string, double>;
+
+/// The number a CSV field spells when the whole field is one (strtod's syntax), else none: what
+/// decides whether a table cell is a number.
+std::optional<double> WholeFieldNumber(const std::string& field) noexcept;
 
 struct HtmlTable {
   std::string id;  ///< unique in the report: [A-Za-z0-9_-]
