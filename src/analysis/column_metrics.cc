@@ -40,6 +40,7 @@ ColumnMetrics::ColumnMetrics(std::vector<TimeWindow> windows, std::vector<std::s
       weighted_.push_back({i, Iso2631Weighting::kWe, "we_rms_" + name, {}});
     }
   }
+  weighted_values_.assign(weighted_.size(), 0.0);
   acc_.resize(windows_.size());
   for (Accumulators& a : acc_) {
     a.columns.resize(stats_.size());
@@ -69,9 +70,9 @@ void ColumnMetrics::Process(std::span<const double> row, const double* next_t) {
       for (Weighted& w : weighted_) w.filter.emplace(w.weighting, dt_);
     }
   }
-  std::vector<double> weighted(weighted_.size(), 0.0);
+  std::vector<double>& weighted = weighted_values_;  // sized once: no allocation per row
   for (std::size_t k = 0; k < weighted_.size(); ++k) {
-    if (weighted_[k].filter) weighted[k] = weighted_[k].filter->Step(row[weighted_[k].column]);
+    weighted[k] = weighted_[k].filter ? weighted_[k].filter->Step(row[weighted_[k].column]) : 0.0;
   }
   for (std::size_t w = 0; w < windows_.size(); ++w) {
     if (!InWindow(windows_[w], t, next_t == nullptr)) continue;

@@ -51,7 +51,7 @@ class CheckedPlant : public VehicleRoadPlant<Model> {
         physics_.validity_deflection_factor * model.params().stroke_limit_m;
     std::array<double, detail::kNumActuators<typename Model::Forces>> deflection{};
     if constexpr (std::is_same_v<Model, QuarterCar>) {
-      deflection[0] = s.x[QuarterCar::kBody] - s.x[QuarterCar::kWheel];
+      deflection[0] = model.Outputs(s.x, s.road).deflection_m;
     } else {
       deflection = model.SuspensionOf(s.x).deflection_m;
     }

@@ -59,6 +59,7 @@ class ColumnMetrics {
   std::vector<std::size_t> rtf_;    // the rtf columns
   std::optional<std::size_t> saturated_;
   std::vector<Weighted> weighted_;
+  std::vector<double> weighted_values_;  // of the row being processed
   std::vector<Accumulators> acc_;
   std::vector<double> pending_;
   bool has_pending_{false};
