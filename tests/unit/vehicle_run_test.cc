@@ -317,7 +317,9 @@ TEST(QuarterCarRun, SkyhookDampsTheBodyOnTheBump) {
   const double a_sky = sky.report.model_windows.front().At("rms_z_s_ddot_m_per_s2");
   EXPECT_GT(a_passive, 0.0);
   EXPECT_LT(a_sky, 0.8 * a_passive);
-  EXPECT_TRUE(passive.report.model_windows.front().At("liftoff_time_s") >= 0.0);
+  // the wheel stays on the road (peak RTF < 1), so no lift-off time is counted
+  EXPECT_LT(passive.report.model_windows.front().At("peak_rtf"), 1.0);
+  EXPECT_EQ(passive.report.model_windows.front().At("liftoff_time_s"), 0.0);
 }
 
 }  // namespace
