@@ -84,8 +84,8 @@ class CheckedPlant : public VehicleRoadPlant<Model> {
   PlantPhysics physics_;
 };
 
-/// Every consumer of a run: the window metrics, the envelope exits (heave, and pitch for the
-/// full car), the CSV file and the kept rows, all from one visit of the columns per sample.
+/// Every consumer of a run: the window metrics, the envelope exits (heave, and pitch and roll
+/// for the full car), the CSV file and the kept rows, all from one visit of the columns per sample.
 template <class Model>
 class CaseConsumer {
  public:
@@ -96,7 +96,11 @@ class CaseConsumer {
         metrics_(s.metric_windows, names_),
         keep_(options.keep_trajectory) {
     trackers_.emplace_back("heave", s.heave_envelope);
-    if constexpr (std::is_same_v<Model, FullCar>) trackers_.emplace_back("pitch", s.pitch_envelope);
+    if constexpr (std::is_same_v<Model, FullCar>) {
+      // the PPF laws regulate roll in the pitch channel's envelope (vehicle_laws.h)
+      trackers_.emplace_back("pitch", s.pitch_envelope);
+      trackers_.emplace_back("roll", s.pitch_envelope);
+    }
     if (!options.trajectory_csv.empty()) csv_.emplace(options.trajectory_csv, columns_);
     row_.reserve(names_.size());
   }
@@ -107,8 +111,8 @@ class CaseConsumer {
     row_.clear();
     columns_.Visit(s, [this](std::string_view, double v) { row_.push_back(v); });
     metrics_.Add(row_);
-    trackers_[0].Add(s.t_s, s.x[0], exits_);
-    if (trackers_.size() > 1) trackers_[1].Add(s.t_s, s.x[2], exits_);
+    // tracker c follows body channel c, whose coordinate is state 2 c
+    for (std::size_t c = 0; c < trackers_.size(); ++c) trackers_[c].Add(s.t_s, s.x[2 * c], exits_);
     if (csv_) csv_->Consume(s);
     if (keep_) kept_.insert(kept_.end(), row_.begin(), row_.end());
   }
@@ -158,13 +162,27 @@ CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
     case ControllerKind::kPassive: run.status = simulate(VehiclePassive<Model>{}, false); break;
     case ControllerKind::kBackstepping:
       run.status = simulate(
-          VehicleBackstepping<Model>(BacksteppingAcceleration(c.backstepping), setup.nominal),
-          true);
+          VehicleBackstepping<Model>(BacksteppingChannel(c.backstepping), setup.nominal), true);
       break;
     case ControllerKind::kBacksteppingPpf:
       run.status = simulate(
-          VehicleBacksteppingPpf<Model>(BackPpfAcceleration(c.backstepping_ppf), setup.nominal),
-          true);
+          VehicleBacksteppingPpf<Model>(BackPpfChannel(c.backstepping_ppf), setup.nominal), true);
+      break;
+    case ControllerKind::kAfppfPrinted:
+      run.status =
+          simulate(VehicleAdaptiveFuzzyPpf<Model>(
+                       AdaptiveFuzzyPpfChannel(AfppfLaw::kPrinted, c.afppf), setup.nominal),
+                   true);
+      break;
+    case ControllerKind::kAfppf:
+      run.status =
+          simulate(VehicleAdaptiveFuzzyPpf<Model>(
+                       AdaptiveFuzzyPpfChannel(AfppfLaw::kConsistent, c.afppf), setup.nominal),
+                   true);
+      break;
+    case ControllerKind::kAfppfFtc:
+      run.status =
+          simulate(VehicleAfppfFtc<Model>(AfppfFtcChannel(c.afppf_ftc), setup.nominal), true);
       break;
     case ControllerKind::kSkyhook:
       run.status =

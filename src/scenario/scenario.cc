@@ -104,7 +104,13 @@ void ValidateOtherModelParts(const Scenario& s) {
         "controller.kind", "",
         fmt::format("{} is not available for plant.model = {} yet; allowed: {}",
                     detail::Quoted(ControllerName(s.controller.kind)), detail::Quoted(model),
-                    "passive, backstepping, back-ppf, skyhook, groundhook, hybrid"));
+                    "passive, backstepping, back-ppf, afppf-printed, afppf, afppf-ftc, skyhook, "
+                    "groundhook, hybrid"));
+  }
+  if (s.controller.kind == ControllerKind::kAfppfFtc &&
+      s.controller.afppf_ftc.actuator_bandwidth_Hz > 0.0) {
+    refuse("controller.afppf_ftc.actuator_bandwidth_Hz",
+           "afppf-ftc's deployed design (it models the half car's two actuators)");
   }
   if (s.model != VehicleModelKind::kFull) {
     // set by a program only: not keys of these models' files
@@ -144,6 +150,9 @@ bool IsAvailableFor(VehicleModelKind model, ControllerKind kind) noexcept {
     case ControllerKind::kPassive:
     case ControllerKind::kBackstepping:
     case ControllerKind::kBacksteppingPpf:
+    case ControllerKind::kAfppfPrinted:
+    case ControllerKind::kAfppf:
+    case ControllerKind::kAfppfFtc:
     case ControllerKind::kSkyhook:
     case ControllerKind::kGroundhook:
     case ControllerKind::kHybrid: return true;

@@ -311,5 +311,5 @@ suspsim_cli_test(vehicle_model_no_html 2 "--html: available for the half car onl
                  -- ${SUSPSIM_CLI} run ${PROJECT_SOURCE_DIR}/scenarios/quarter/bump.toml --html
                     --out ${CLI_WORK_DIR}/vehicle_no_html)
 suspsim_cli_test(vehicle_model_law_not_yet 2
-                 "controller.kind: \"afppf\" is not available for plant.model = \"full\" yet"
-                 -- ${SUSPSIM_CLI} run ${PROJECT_SOURCE_DIR}/scenarios/full/bump.toml --controller afppf)
+                 "controller.kind: \"lqr\" is not available for plant.model = \"full\" yet"
+                 -- ${SUSPSIM_CLI} run ${PROJECT_SOURCE_DIR}/scenarios/full/bump.toml --controller lqr)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -121,7 +122,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{ControllerKind::kBacksteppingPpf, "physical", MomentArms::kExactCos},
         Case{ControllerKind::kSkyhook, "none"}, Case{ControllerKind::kSkyhook, "virtual"},
         Case{ControllerKind::kGroundhook, "virtual"}, Case{ControllerKind::kHybrid, "none"},
-        Case{ControllerKind::kHybrid, "physical"}),
+        Case{ControllerKind::kHybrid, "physical"}, Case{ControllerKind::kAfppfPrinted, "none"},
+        Case{ControllerKind::kAfppfPrinted, "virtual"}, Case{ControllerKind::kAfppf, "none"},
+        Case{ControllerKind::kAfppf, "virtual"},
+        Case{ControllerKind::kAfppf, "physical", MomentArms::kExactCos},
+        Case{ControllerKind::kAfppfFtc, "none"}, Case{ControllerKind::kAfppfFtc, "virtual"},
+        Case{ControllerKind::kAfppfFtc, "physical"}),
     [](const ::testing::TestParamInfo<Case>& param) {
       std::string name(ControllerName(param.param.kind));
       std::replace(name.begin(), name.end(), '-', '_');  // gtest names are identifiers
@@ -217,6 +223,53 @@ TEST(FullCarRun, ABumpUnderOneSideRollsTheCarThatWay) {
   EXPECT_THROW(Validate(half), std::invalid_argument);
 }
 
+TEST(FullCarRun, RollOutsideItsEnvelopeIsReportedAsRoll) {
+  // the PPF laws regulate roll in the pitch channel's envelope, and the run reports roll's exits
+  // under its own name: a bump under the left wheels of the passive car leaves a narrow envelope,
+  // while on the same bump under both sides roll stays exactly 0 and never leaves it
+  Scenario s = PaperFullCar(ControllerKind::kPassive, 3.0);
+  s.road = BumpRoad{};
+  s.pitch_envelope.delta = {.delta_0 = 1e-3, .delta_inf = 1e-4, .rate_per_s = 1.2};
+  s.road_sides = RoadSides::kLeft;
+  const CaseRun one_side = RunCase(s);
+  ASSERT_TRUE(one_side.status.ok()) << one_side.status.message;
+  const auto rolls = [](const CaseRun& run) {
+    return std::count_if(run.report.envelope_exits.begin(), run.report.envelope_exits.end(),
+                         [](const EnvelopeEpisode& e) { return e.channel == "roll"; });
+  };
+  EXPECT_GE(rolls(one_side), 1);
+  s.road_sides = RoadSides::kBoth;
+  const CaseRun both = RunCase(s);
+  ASSERT_TRUE(both.status.ok()) << both.status.message;
+  EXPECT_EQ(rolls(both), 0);
+}
+
+// `s` with Back-PPF and with afppf-ftc.
+std::pair<CaseRun, CaseRun> BackPpfAndFtc(Scenario s) {
+  s.controller.kind = ControllerKind::kBacksteppingPpf;
+  CaseRun ppf = RunCase(s);
+  s.controller.kind = ControllerKind::kAfppfFtc;
+  return {std::move(ppf), RunCase(s)};
+}
+
+TEST(FullCarRun, AdaptiveLawsHoldRollUnderACornerFault) {
+  // the shipped one-sided case (a bump under the left wheels, the front-left actuator at mu 0.5
+  // with a 200 N bias from 0.4 s to 3 s): afppf-ftc's roll channel keeps roll inside its envelope
+  // and its RMS roll acceleration below Back-PPF's, channel by channel as on the half car
+  Scenario s = PaperFullCar(ControllerKind::kBacksteppingPpf, 5.0);
+  s.road = BumpRoad{};
+  s.road_sides = RoadSides::kLeft;
+  s.corner_faults.corners[kFrontLeft] = {FaultWindow{0.4, 3.0, 0.5, 200.0}};
+  const auto [ppf, ftc] = BackPpfAndFtc(s);
+  ASSERT_TRUE(ppf.status.ok()) << ppf.status.message;
+  ASSERT_TRUE(ftc.status.ok()) << ftc.status.message;
+  EXPECT_TRUE(ftc.report.envelope_exits.empty());
+  const double roll_ppf = ppf.report.model_windows.front().At("rms_phi_ddot_rad_per_s2");
+  const double roll_ftc = ftc.report.model_windows.front().At("rms_phi_ddot_rad_per_s2");
+  EXPECT_GT(roll_ftc, 0.0);
+  EXPECT_LT(roll_ftc, 0.5 * roll_ppf);
+}
+
 TEST(VehicleScenarioFiles, AKeyOfAnotherModelIsRefusedWithItsLineAndTheAllowedKeys) {
   const std::string text =
       "name = \"q\"\n"
@@ -281,16 +334,31 @@ TEST(VehicleScenarioFiles, SaveAndLoadGiveTheSameScenario) {
 TEST(VehicleScenarioFiles, ALawTheModelDoesNotHaveYetIsRefusedByName) {
   Scenario s = BuiltinScenario("paper");
   s.model = VehicleModelKind::kFull;
-  s.controller.kind = ControllerKind::kAfppfFtc;
+  s.controller.kind = ControllerKind::kLqr;
   try {
     Validate(s);
-    FAIL() << "afppf-ftc ran on the full car";
+    FAIL() << "lqr ran on the full car";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("controller.kind"), std::string::npos) << what;
-    EXPECT_NE(what.find("allowed: passive, backstepping, back-ppf, skyhook"), std::string::npos)
+    EXPECT_NE(what.find("allowed: passive, backstepping, back-ppf, afppf-printed, afppf, "
+                        "afppf-ftc, skyhook"),
+              std::string::npos)
         << what;
   }
+  // afppf-ftc's deployed design models the half car's two actuators: refused by its key
+  s.controller.kind = ControllerKind::kAfppfFtc;
+  EXPECT_NO_THROW(Validate(s));
+  s.controller.afppf_ftc.actuator_bandwidth_Hz = 30.0;
+  try {
+    Validate(s);
+    FAIL() << "the deployed afppf-ftc ran on the full car";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.afppf_ftc.actuator_bandwidth_Hz"),
+              std::string::npos)
+        << e.what();
+  }
+  s.controller.afppf_ftc.actuator_bandwidth_Hz = 0.0;
   s.controller.kind = ControllerKind::kSkyhook;
   s.model = VehicleModelKind::kQuarter;  // one actuator: no pitch channel to fault
   EXPECT_THROW(Validate(s), std::invalid_argument);
@@ -320,6 +388,27 @@ TEST(QuarterCarRun, SkyhookDampsTheBodyOnTheBump) {
   // the wheel stays on the road (peak RTF < 1), so no lift-off time is counted
   EXPECT_LT(passive.report.model_windows.front().At("peak_rtf"), 1.0);
   EXPECT_EQ(passive.report.model_windows.front().At("liftoff_time_s"), 0.0);
+}
+
+TEST(QuarterCarRun, AfppfFtcBeatsBackPpfUnderTheHeaveFault) {
+  // the shipped quarter-car paper case (its heave fault mu 0.6 from 5 s to 10 s, with the front
+  // axle's share of the bias): over the steady faulty window 5.5-10 s afppf-ftc's RMS body
+  // acceleration is below the paper's 0.319 of Back-PPF's (0.265 when written), without an
+  // envelope exit, on the one heave channel
+  Scenario s = LoadScenarioFile(std::string(SUSPSIM_SOURCE_DIR) + "/scenarios/quarter/paper.toml");
+  const auto [ppf, ftc] = BackPpfAndFtc(s);
+  ASSERT_TRUE(ppf.status.ok()) << ppf.status.message;
+  ASSERT_TRUE(ftc.status.ok()) << ftc.status.message;
+  EXPECT_TRUE(ftc.report.envelope_exits.empty());
+  const auto faulty = [](const CaseRun& run) {
+    for (const ModelWindowMetrics& w : run.report.model_windows) {
+      if (w.window.name == "5.5-10s") return w.At("rms_z_s_ddot_m_per_s2");
+    }
+    ADD_FAILURE() << "no 5.5-10s window";
+    return 0.0;
+  };
+  EXPECT_GT(faulty(ftc), 0.0);
+  EXPECT_LT(faulty(ftc), 0.319 * faulty(ppf));
 }
 
 }  // namespace

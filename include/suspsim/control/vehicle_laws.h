@@ -1,8 +1,10 @@
 #pragma once
 /// @file vehicle_laws.h
 /// The control laws that serve every vehicle model of vehicle_model.h beside the half car's
-/// own (controllers/): the classical backstepping of backstepping.h and Back-PPF of
-/// backstepping_ppf.h on each of the model's body channels (channel_allocation.h), and skyhook,
+/// own (controllers/): the classical backstepping of backstepping.h, Back-PPF of
+/// backstepping_ppf.h, the paper's adaptive fuzzy PPF law of adaptive_fuzzy_ppf.h (printed and
+/// consistent) and afppf-ftc of afppf_ftc.h on each of the model's body channels
+/// (channel_allocation.h), and skyhook,
 /// groundhook and hybrid damping of hook_damping.h at each corner. Each law is built from the
 /// NOMINAL model and returns one force per actuator (N, positive pushes the body up and the wheel
 /// down).
@@ -22,6 +24,8 @@
 
 #include "suspsim/actuation/channel_allocation.h"
 #include "suspsim/base/blocks.h"
+#include "suspsim/control/controllers/adaptive_fuzzy_ppf.h"
+#include "suspsim/control/controllers/afppf_ftc.h"
 #include "suspsim/control/controllers/backstepping.h"
 #include "suspsim/control/controllers/backstepping_ppf.h"
 #include "suspsim/control/controllers/hook_damping.h"
@@ -49,31 +53,35 @@ struct VehiclePassive {
   std::span<const std::string_view> StateNames() const noexcept { return {}; }
 };
 
-/// A law on every body channel c of the model (heave, pitch, roll: the body coordinates come
-/// first in every model's state, each with its rate): the error e = q_c and its rate give the
-/// commanded error acceleration e'' = accel(c, t, e, e'), and
-///   F_c = J_c e'' - Q_c(x),
-/// with J_c the body's inertia and Q_c the nominal suspension's generalised force on the
-/// channel, then the allocation of channel_allocation.h.
-template <class Model, class Acceleration>
+/// A law on every body channel of the model: each channel's force
+///   F_c = law(ChannelInput of c, its kStates adaptive states and their rates),
+/// then the allocation of channel_allocation.h. The law's state holds kStates values per channel,
+/// heave's first. The laws of backstepping.h and backstepping_ppf.h have none; the adaptive laws
+/// (AdaptiveFuzzyPpfChannel, AfppfFtcChannel) keep their weights and estimates there.
+template <class Model, class Law>
 class VehicleChannelLaw {
  public:
-  using State = std::array<double, 0>;
-  using Measurement = StateMeasurement<typename Model::State>;
   using Allocation = ChannelAllocation<Model>;
+  static constexpr std::size_t kChannelStates = Law::kStates;
+  using State = std::array<double, kChannelStates * Allocation::kChannels>;
+  using Measurement = StateMeasurement<typename Model::State>;
 
-  VehicleChannelLaw(Acceleration acceleration, const typename Model::Params& nominal)
-      : acceleration_(std::move(acceleration)),
-        model_(detail::DesignModel(nominal)),
-        allocation_(nominal) {}
+  VehicleChannelLaw(Law law, const typename Model::Params& nominal)
+      : law_(std::move(law)), model_(detail::DesignModel(nominal)), allocation_(nominal) {}
   State InitialState() const noexcept { return {}; }
-  typename Model::Forces Compute(const Measurement& y, const State&, State&) const noexcept {
+  typename Model::Forces Compute(const Measurement& y, const State& s,
+                                 State& s_dot) const noexcept {
     const typename Allocation::Channels loads = Allocation::BodyLoads(model_, y.x);
     const typename Allocation::Channels inertia = allocation_.Inertias();
     typename Allocation::Channels force{};
     for (std::size_t c = 0; c < force.size(); ++c) {
-      const double e_ddot = acceleration_(c, y.t_s, y.x[2 * c], y.x[2 * c + 1]);
-      force[c] = -loads[c] + inertia[c] * e_ddot;
+      const ChannelInput in{.channel = c,
+                            .t_s = y.t_s,
+                            .e = y.x[2 * c],
+                            .e_dot = y.x[2 * c + 1],
+                            .load = -loads[c],
+                            .inertia = inertia[c]};
+      force[c] = law_(in, s.data() + c * kChannelStates, s_dot.data() + c * kChannelStates);
     }
     return allocation_.Allocate(force);
   }
@@ -81,17 +89,19 @@ class VehicleChannelLaw {
   std::span<const std::string_view> StateNames() const noexcept { return {}; }
 
  private:
-  Acceleration acceleration_;
+  Law law_;
   Model model_;
   Allocation allocation_;
 };
 
-/// Backstepping (backstepping.h): s = e' + k1 e, e'' = -e - k1 e' - k2 s.
-struct BacksteppingAcceleration {
-  explicit BacksteppingAcceleration(const BacksteppingGains& g) : gains(g) { Validate(gains); }
-  double operator()(std::size_t, double, double e, double e_dot) const noexcept {
-    const double s = e_dot + gains.k1_per_s * e;
-    return -e - gains.k1_per_s * e_dot - gains.k2_per_s * s;
+/// Backstepping (backstepping.h): s = e' + k1 e, e'' = -e - k1 e' - k2 s, F = l + J e''.
+struct BacksteppingChannel {
+  static constexpr std::size_t kStates = 0;
+  explicit BacksteppingChannel(const BacksteppingGains& g) : gains(g) { Validate(gains); }
+  double operator()(const ChannelInput& in, const double*, double*) const noexcept {
+    const double s = in.e_dot + gains.k1_per_s * in.e;
+    const double e_ddot = -in.e - gains.k1_per_s * in.e_dot - gains.k2_per_s * s;
+    return in.load + in.inertia * e_ddot;
   }
   BacksteppingGains gains;
 };
@@ -99,26 +109,36 @@ struct BacksteppingAcceleration {
 /// Back-PPF (backstepping_ppf.h) on the transformed error of eq. (23) in the channel's envelope
 /// (heave: `heave`; pitch and roll: `pitch`, both in radians):
 ///   alpha = e delta'/delta - k1 z/zeta,  s = e' - alpha,  e'' = alpha' - zeta z - k2 s,
+///   F = l + J e'',
 /// each channel's arithmetic the half car's, operation for operation.
-struct BackPpfAcceleration {
-  explicit BackPpfAcceleration(const BacksteppingPpfGains& g) : gains(g) { Validate(gains); }
-  double operator()(std::size_t c, double t_s, double e, double e_dot) const noexcept {
+struct BackPpfChannel {
+  static constexpr std::size_t kStates = 0;
+  explicit BackPpfChannel(const BacksteppingPpfGains& g) : gains(g) { Validate(gains); }
+  double operator()(const ChannelInput& in, const double*, double*) const noexcept {
     const double k1 = gains.k1_per_s;
-    const PerformanceEnvelope& envelope = c == 0 ? gains.heave : gains.pitch;
-    const TransformedError te = TransformError(envelope, t_s, e, e_dot);
+    const PerformanceEnvelope& envelope = in.channel == 0 ? gains.heave : gains.pitch;
+    const TransformedError te = TransformError(envelope, in.t_s, in.e, in.e_dot);
     const double z_over_zeta = te.z * te.zeta_inverse;
     const double alpha = te.e * te.rate - k1 * z_over_zeta;
     const double s = te.e_dot - alpha;
     const double alpha_dot = te.r - k1 * (te.w - z_over_zeta * te.zeta_dot * te.zeta_inverse);
-    return alpha_dot - te.zeta * te.z - gains.k2_per_s * s;
+    const double e_ddot = alpha_dot - te.zeta * te.z - gains.k2_per_s * s;
+    return in.load + in.inertia * e_ddot;
   }
   BacksteppingPpfGains gains;
 };
 
 template <class Model>
-using VehicleBackstepping = VehicleChannelLaw<Model, BacksteppingAcceleration>;
+using VehicleBackstepping = VehicleChannelLaw<Model, BacksteppingChannel>;
 template <class Model>
-using VehicleBacksteppingPpf = VehicleChannelLaw<Model, BackPpfAcceleration>;
+using VehicleBacksteppingPpf = VehicleChannelLaw<Model, BackPpfChannel>;
+/// The paper's adaptive fuzzy PPF law (printed or consistent) on every channel; roll takes the
+/// pitch channel's gains and envelope.
+template <class Model>
+using VehicleAdaptiveFuzzyPpf = VehicleChannelLaw<Model, AdaptiveFuzzyPpfChannel>;
+/// afppf-ftc for the ideal actuator on every channel; roll takes the pitch channel's gains.
+template <class Model>
+using VehicleAfppfFtc = VehicleChannelLaw<Model, AfppfFtcChannel>;
 
 /// Skyhook, groundhook or hybrid damping at every corner i (hook_damping.h):
 ///   F_i = -c_sky,i v_body,i + c_ground,i v_wheel,i,

@@ -191,6 +191,46 @@ ControlOutput AdaptiveFuzzyPpf::Evaluate(const Measurement& y, const State& s, S
   return out;
 }
 
+AdaptiveFuzzyPpfChannel::AdaptiveFuzzyPpfChannel(AfppfLaw law, const AdaptiveFuzzyPpfGains& gains)
+    : law_(law), gains_(gains), rules_(PaperRuleBase(2)) {
+  if (law_ != AfppfLaw::kPrinted && law_ != AfppfLaw::kConsistent) {
+    throw ValidationError("law", fmt::format("{}", static_cast<int>(law_)),
+                          "must be kPrinted or kConsistent");
+  }
+  Validate(gains_);
+  const std::optional<DiagonalRuleBase> diagonal = MakeDiagonalRuleBase(rules_);
+  if (diagonal) five_ = MakeFiveRuleDiagonal(*diagonal);
+}
+
+double AdaptiveFuzzyPpfChannel::operator()(const ChannelInput& in, const double* theta,
+                                           double* theta_dot) const noexcept {
+  const bool heave = in.channel == 0;
+  const PerformanceEnvelope& envelope = heave ? gains_.heave : gains_.pitch;
+  const double k = heave ? gains_.k1 : gains_.k2;
+  const double kappa = heave ? gains_.kappa1_per_s : gains_.kappa2_per_s;
+  const double adapt_rate = heave ? gains_.zeta_v : gains_.zeta_psi;
+  const double sigma = heave ? gains_.rho_v : gains_.rho_psi;
+
+  const TransformedError te = TransformError(envelope, in.t_s, in.e, in.e_dot);
+  const std::array<double, 2> x{in.e, in.e_dot};
+  Basis basis;
+  if (five_) {
+    EvaluateBasis(*five_, x.data(), basis.data());
+  } else {
+    EvaluateBasis(rules_, x.data(), basis.data());
+  }
+  double fuzzy = 0.0;
+  for (std::size_t j = 0; j < kStates; ++j) fuzzy += theta[j] * basis[j];
+  // eqs. (25)/(34) with E3: h = kappa z + z_dot, z_dot = zeta w
+  const double h = kappa * te.z + te.zeta * te.w;
+  for (std::size_t j = 0; j < kStates; ++j) {
+    theta_dot[j] = adapt_rate * (h * basis[j] - sigma * theta[j]);
+  }
+  if (law_ == AfppfLaw::kPrinted) return (in.load - fuzzy - k * h) * te.zeta_inverse;
+  const double bracket = -(kappa * te.zeta + te.zeta_dot) * te.w + te.zeta * te.r - k * h - fuzzy;
+  return in.load + in.inertia * te.zeta_inverse * bracket;
+}
+
 std::span<const std::string_view> AdaptiveFuzzyPpf::SignalNames() const noexcept {
   return kSignalNames;
 }

@@ -444,6 +444,36 @@ ControlOutput AfppfFtc::ComputeDeployed(const Measurement& y, const State& s,
   return out;
 }
 
+AfppfFtcChannel::AfppfFtcChannel(const AfppfFtcGains& gains)
+    : rules_(FtcRuleBase()),
+      axis_(MakeFiveRule(
+          GridRuleBase(1, kCentres.data(), static_cast<int>(kCentres.size()), kWidthSq))),
+      heave_envelope_(gains.heave),
+      pitch_envelope_(gains.pitch) {
+  Validate(gains);
+  if (gains.actuator_bandwidth_Hz > 0.0) {
+    throw ValidationError("actuator_bandwidth_Hz", detail::ValueText(gains.actuator_bandwidth_Hz),
+                          "must be 0 here: the deployed design models the half car's two "
+                          "actuators and serves the half car only");
+  }
+  // the inertia 1 stands in until a call sets the channel's own
+  heave_ = MakeChannel(gains.heave, gains.barrier_rate_heave_per_s, gains.fuzzy_rate_heave_per_s2,
+                       gains.mu_rate_heave, gains.bias_rate_heave, 1.0, gains);
+  pitch_ = MakeChannel(gains.pitch, gains.barrier_rate_pitch_per_s, gains.fuzzy_rate_pitch_per_s2,
+                       gains.mu_rate_pitch, gains.bias_rate_pitch, 1.0, gains);
+}
+
+double AfppfFtcChannel::operator()(const ChannelInput& in, const double* x,
+                                   double* x_dot) const noexcept {
+  const bool heave = in.channel == 0;
+  FtcChannelConstants g = heave ? heave_ : pitch_;
+  g.inertia = in.inertia;
+  g.inv_inertia = 1.0 / in.inertia;
+  const TransformedError te =
+      TransformError(heave ? heave_envelope_ : pitch_envelope_, in.t_s, in.e, in.e_dot);
+  return FtcChannel(te, rules_, axis_, g, in.e_dot, in.load, x, x_dot).command;
+}
+
 std::span<const std::string_view> AfppfFtc::SignalNames() const noexcept { return kSignalNames; }
 
 std::span<const std::string_view> AfppfFtc::StateNames() const noexcept { return kStateNames; }

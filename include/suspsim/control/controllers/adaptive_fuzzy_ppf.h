@@ -15,6 +15,7 @@
 
 #include <optional>
 
+#include "suspsim/control/channel_input.h"
 #include "suspsim/control/controller.h"
 #include "suspsim/control/fuzzy_basis.h"
 #include "suspsim/control/prescribed_performance.h"
@@ -104,6 +105,29 @@ class AdaptiveFuzzyPpf {
   std::optional<DiagonalRuleBase> diagonal_;
   /// and in the 5-rule closed form (also always present): both channels' bases as one pair
   std::optional<FiveRuleDiagonal> five_;
+};
+
+/// One body channel of the law above, for the laws that act channel by channel on every vehicle
+/// model (vehicle_laws.h). Channel 0 (heave) takes the heave gains: k1, kappa1, zeta_v, rho_v
+/// and the `heave` envelope. Every other channel (pitch, and the full car's roll) takes the
+/// pitch gains: k2, kappa2, zeta_psi, rho_psi and the `pitch` envelope. The fuzzy inputs are
+/// the raw X = [e, e_dot] with PaperRuleBase(2), and kStates = kRules weights per channel. On
+/// the half car's two channels it is AdaptiveFuzzyPpf's arithmetic one channel at a time:
+///   h = kappa z + zeta w,  theta_dot = zeta_a (h S(X) - rho theta),
+///   F = (l - theta^T S - k h)/zeta                                  (kPrinted)
+///   F = l + (J/zeta) [-(kappa zeta + zeta_dot) w + zeta r - k h - theta^T S]   (kConsistent)
+class AdaptiveFuzzyPpfChannel {
+ public:
+  static constexpr std::size_t kStates = AdaptiveFuzzyPpf::kRules;
+  AdaptiveFuzzyPpfChannel(AfppfLaw law, const AdaptiveFuzzyPpfGains& gains);
+  /// The channel's force (N or N m); theta_dot gets the rates of its kStates weights.
+  double operator()(const ChannelInput& in, const double* theta, double* theta_dot) const noexcept;
+
+ private:
+  AfppfLaw law_;
+  AdaptiveFuzzyPpfGains gains_;
+  FuzzyRuleBase rules_;
+  std::optional<FiveRuleDiagonal> five_;  ///< rules_ in closed form (always present)
 };
 
 }  // namespace suspsim

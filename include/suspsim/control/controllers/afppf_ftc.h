@@ -38,6 +38,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "suspsim/control/channel_input.h"
 #include "suspsim/control/controller.h"
 #include "suspsim/control/fuzzy_basis.h"
 #include "suspsim/control/prescribed_performance.h"
@@ -169,6 +170,31 @@ class AfppfFtc {
 
   detail::FtcChannelConstants heave_;
   detail::FtcChannelConstants pitch_;
+};
+
+/// One body channel of AfppfFtc's law for the ideal actuator (Compute, sections 1-4 above), for
+/// the laws that act channel by channel on every vehicle model (vehicle_laws.h). Channel 0
+/// (heave) takes the heave gains (barrier rate, fuzzy, effectiveness and bias rates, `heave`
+/// envelope); every other channel (pitch, and the full car's roll) the pitch gains. The state
+/// is AfppfFtc's per channel: kStates = kChannelStates values (p, mu_hat - 1, phi_hat, theta).
+/// On the half car's two channels it is AfppfFtc::Compute's arithmetic channel by channel.
+/// The deployed design (actuator_bandwidth_Hz > 0) models the half car's two actuators and is
+/// refused here.
+class AfppfFtcChannel {
+ public:
+  static constexpr std::size_t kStates = AfppfFtc::kChannelStates;
+  /// Throws ValidationError for invalid gains or actuator_bandwidth_Hz > 0.
+  explicit AfppfFtcChannel(const AfppfFtcGains& gains);
+  /// The channel's force (N or N m); x_dot gets the rates of its kStates values.
+  double operator()(const ChannelInput& in, const double* x, double* x_dot) const noexcept;
+
+ private:
+  FuzzyRuleBase rules_;
+  std::optional<FiveRuleDiagonal> axis_;
+  detail::FtcChannelConstants heave_;  ///< the inertia is the channel's, set at each call
+  detail::FtcChannelConstants pitch_;
+  PerformanceEnvelope heave_envelope_;
+  PerformanceEnvelope pitch_envelope_;
 };
 
 }  // namespace suspsim
