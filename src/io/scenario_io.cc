@@ -484,13 +484,21 @@ void ValidateLoaded(const Scenario& s, const LoadContext& c) {
     Fail(c, 0, "", e.what());  // not a key's problem: at least the file is named
   }
   if (const auto* measured = std::get_if<MeasuredRoadConfig>(&s.road)) {
+    // the full car reads a second height column as its right track
+    const bool two_tracks = s.model == VehicleModelKind::kFull;
     try {
-      (void)LoadMeasuredRoad(measured->csv_path, measured->speed_m_per_s,
-                             s.truth.cg_to_front_axle_m + s.truth.cg_to_rear_axle_m,
-                             measured->spacing_m);
+      if (two_tracks) {
+        (void)LoadMeasuredTracks(measured->csv_path, measured->speed_m_per_s, WheelbaseOf(s),
+                                 measured->spacing_m);
+      } else {
+        (void)LoadMeasuredRoad(measured->csv_path, measured->speed_m_per_s, WheelbaseOf(s),
+                               measured->spacing_m);
+      }
     } catch (const std::exception& e) {
       Fail(c, LineFor(c, "road.csv_path"), "road.csv_path",
-           fmt::format("{}; allowed: a readable CSV file of distance_m,height_m rows", e.what()));
+           fmt::format("{}; allowed: a readable CSV file of {} rows", e.what(),
+                       two_tracks ? "distance_m,height_m or distance_m,left_height_m,right_height_m"
+                                  : "distance_m,height_m"));
     }
   }
 }

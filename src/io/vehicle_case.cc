@@ -2,6 +2,7 @@
 // vehicle_actuation.h in the one closed loop, every consumer fed from the model's columns.
 #include "vehicle_case.h"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -139,15 +140,30 @@ class CaseConsumer {
   std::vector<double> kept_;
 };
 
+/// The times where either track's input is not smooth, sorted, without duplicates.
+std::vector<double> Breakpoints(const TrackProfiles& tracks, double duration_s) {
+  std::vector<double> t = RoadBreakpoints(tracks.left, duration_s);
+  if (tracks.right) {
+    const std::vector<double> right = RoadBreakpoints(*tracks.right, duration_s);
+    t.insert(t.end(), right.begin(), right.end());
+    std::sort(t.begin(), t.end());
+    t.erase(std::unique(t.begin(), t.end()), t.end());
+  }
+  return t;
+}
+
 template <class Model>
 CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
   const Model* tag = nullptr;
   const VehicleSetup<Model>& setup = SetupOf(s, tag);
-  const RoadProfile profile = BuildRoad(s.road, WheelbaseOf(s), s.simulation.duration_s);
-  const PreparedRoad road(profile);
+  const TrackProfiles tracks = BuildTracks(s);
+  const PreparedRoad road(tracks.left);
+  std::optional<PreparedRoad> right;
+  if (tracks.right) right.emplace(*tracks.right);
   const CheckedPlant<Model> plant(
-      VehicleRoadPlant<Model>(TrueModel(s, tag), TrackRoad<Model>{&road, s.road_sides},
-                              RoadBreakpoints(profile, s.simulation.duration_s)),
+      VehicleRoadPlant<Model>(TrueModel(s, tag),
+                              TrackRoad<Model>{&road, s.road_sides, right ? &*right : nullptr},
+                              Breakpoints(tracks, s.simulation.duration_s)),
       s.physics);
   CaseConsumer<Model> consumer(s, options);
   CaseRun run;

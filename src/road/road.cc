@@ -5,18 +5,16 @@
 #include "suspsim/road/road.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstddef>
-#include <fstream>
 #include <limits>
 #include <memory>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -33,11 +31,6 @@ constexpr double kIsoN0_cycle_per_m = 0.1;
 // A streamed profile keeps two segments in memory whatever its length; 1e10 samples (500 000 km
 // at 5 cm) only keeps positions far inside double precision.
 constexpr double kMaxSamples = 1e10;
-// A measured road is resampled only to even out its spacing, so a grid far finer than its rows
-// is no information and only memory: 1e7 points (500 km at 5 cm, 240 MB with the spline) is
-// the ceiling. Found by fuzz_road: a 3-row file spanning 1310 km asked for 2.6e7 points and
-// ran into the fuzzer's timeout (tests/fuzz_regressions/road/).
-constexpr double kMaxResampledPoints = 1e7;
 constexpr int kMaxComponents = 1'000'000;
 // components x samples of one ISO 8608 synthesis: 1e10 is about 10 s (the default spec: 1.6e7)
 constexpr double kMaxSynthesisTerms = 1e10;
@@ -235,35 +228,6 @@ void ValidateStreamed(const StreamedRoad& road) {
 void AddIfInside(double t_s, double t_end_s, std::vector<double>* times) {
   if (std::isfinite(t_s) && t_s > 0.0 && t_s < t_end_s) times->push_back(t_s);
 }
-
-// ---- CSV parsing --------------------------------------------------------------------------
-
-std::string_view Trim(std::string_view s) {
-  constexpr std::string_view kSpace = " \t\r\n\v\f";
-  const std::size_t first = s.find_first_not_of(kSpace);
-  if (first == std::string_view::npos) return {};
-  const std::size_t last = s.find_last_not_of(kSpace);
-  return s.substr(first, last - first + 1);
-}
-
-// Parses the whole of `field` as a double (from_chars: locale-independent, no leading '+').
-bool ParseDouble(std::string_view field, double* value) {
-  if (!field.empty() && field.front() == '+') field.remove_prefix(1);
-  if (field.empty()) return false;
-  const char* end = field.data() + field.size();
-  const auto [ptr, ec] = std::from_chars(field.data(), end, *value);
-  return ec == std::errc() && ptr == end;
-}
-
-[[noreturn]] void ThrowAtLine(const std::string& file, std::size_t line, std::string_view what) {
-  throw std::runtime_error(fmt::format("{}:{}: {}", file, line, what));
-}
-
-struct CsvRow {
-  double distance_m;
-  double height_m;
-  std::size_t line;
-};
 
 }  // namespace
 
@@ -524,8 +488,8 @@ CosineSum MakeIso8608Cosines(const Iso8608Spec& spec) {
   return cosines;
 }
 
-SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
-  const CosineSum cosines = MakeIso8608Cosines(spec);
+SampledRoad MakeIso8608Road(const Iso8608Spec& spec, const CosineSum& cosines) {
+  Validate(spec);
   const std::size_t num_samples = Iso8608SampleCount(spec);
   SampledRoad road;
   road.start_m = -spec.wheelbase_m;
@@ -538,9 +502,14 @@ SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
   return road;
 }
 
-StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec) {
+SampledRoad MakeIso8608Road(const Iso8608Spec& spec) {
+  return MakeIso8608Road(spec, MakeIso8608Cosines(spec));
+}
+
+StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec, CosineSum cosines) {
+  Validate(spec);
   StreamedRoad road;
-  road.cosines = std::make_shared<const CosineSum>(MakeIso8608Cosines(spec));
+  road.cosines = std::make_shared<const CosineSum>(std::move(cosines));
   road.start_m = -spec.wheelbase_m;
   road.spacing_m = spec.spacing_m;
   road.speed_m_per_s = spec.speed_m_per_s;
@@ -549,193 +518,18 @@ StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec) {
   return road;
 }
 
-RoadProfile MakeIso8608Profile(const Iso8608Spec& spec) {
+StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec) {
+  return MakeStreamedIso8608Road(spec, MakeIso8608Cosines(spec));
+}
+
+RoadProfile MakeIso8608Profile(const Iso8608Spec& spec, CosineSum cosines) {
   // both builders validate the spec first
-  if (Iso8608SampleCount(spec) <= kMaxWholeRoadSamples) return MakeIso8608Road(spec);
-  return MakeStreamedIso8608Road(spec);
+  if (Iso8608SampleCount(spec) <= kMaxWholeRoadSamples) return MakeIso8608Road(spec, cosines);
+  return MakeStreamedIso8608Road(spec, std::move(cosines));
 }
 
-namespace {
-
-// A header line: its first field is not a number.
-bool IsHeader(std::string_view content) {
-  const std::size_t comma = content.find(',');
-  double ignored = 0.0;
-  return !ParseDouble(Trim(comma == std::string_view::npos ? content : content.substr(0, comma)),
-                      &ignored);
-}
-
-// One data line "distance_m,height_m" (trimmed, not a comment or the header); throws naming the
-// line unless it is two finite numbers.
-CsvRow ParseRoadRow(std::string_view content, const std::string& file, std::size_t line) {
-  const std::size_t comma = content.find(',');
-  if (comma == std::string_view::npos) {
-    ThrowAtLine(file, line,
-                fmt::format("expected 2 comma-separated fields distance_m,height_m, found 1 "
-                            "('{}')",
-                            content));
-  }
-  const std::string_view rest = content.substr(comma + 1);
-  if (rest.find(',') != std::string_view::npos) {
-    ThrowAtLine(file, line, "expected 2 comma-separated fields distance_m,height_m, found more");
-  }
-  const std::string_view first = Trim(content.substr(0, comma));
-  const std::string_view second = Trim(rest);
-  double distance_m = 0.0;
-  if (!ParseDouble(first, &distance_m)) {
-    ThrowAtLine(
-        file, line,
-        fmt::format("distance '{}' is not a number; allowed: a finite decimal number", first));
-  }
-  double height_m = 0.0;
-  if (!ParseDouble(second, &height_m)) {
-    ThrowAtLine(
-        file, line,
-        fmt::format("height '{}' is not a number; allowed: a finite decimal number", second));
-  }
-  if (!std::isfinite(distance_m)) {
-    ThrowAtLine(file, line, fmt::format("distance {} is not finite; allowed: finite", distance_m));
-  }
-  if (!std::isfinite(height_m)) {
-    ThrowAtLine(file, line, fmt::format("height {} is not finite; allowed: finite", height_m));
-  }
-  return {distance_m, height_m, line};
-}
-
-// The data rows of a measured-road CSV: blank lines and # comments are skipped, and so is a
-// first line that is a header. Throws naming the line unless the distances increase strictly
-// over at least 2 rows.
-std::vector<CsvRow> ReadRoadRows(std::istream& in, const std::string& file) {
-  std::vector<CsvRow> rows;
-  std::string text;
-  std::size_t line = 0;
-  bool header_possible = true;
-  while (std::getline(in, text)) {
-    ++line;
-    const std::string_view content = Trim(text);
-    if (content.empty() || content.front() == '#') continue;
-    if (header_possible) {
-      header_possible = false;
-      if (IsHeader(content)) continue;
-    }
-    const CsvRow row = ParseRoadRow(content, file, line);
-    if (!rows.empty() && !(row.distance_m > rows.back().distance_m)) {
-      ThrowAtLine(file, line,
-                  fmt::format("distance {} m is not greater than {} m on line {}; distances "
-                              "must be strictly increasing",
-                              row.distance_m, rows.back().distance_m, rows.back().line));
-    }
-    rows.push_back(row);
-  }
-  if (in.bad()) ThrowAtLine(file, line, "read error");
-  if (rows.empty()) {
-    ThrowAtLine(file, std::max<std::size_t>(line, 1),
-                "no data rows; at least 2 rows distance_m,height_m are required");
-  }
-  if (rows.size() < 2) {
-    ThrowAtLine(file, rows.front().line,
-                "only 1 data row; at least 2 rows distance_m,height_m are required");
-  }
-  return rows;
-}
-
-double MeanInterval_m(const std::vector<CsvRow>& rows) {
-  const double span_m = rows.back().distance_m - rows.front().distance_m;
-  return span_m / static_cast<double>(rows.size() - 1);
-}
-
-// Rows whose intervals all equal the mean one (to 1e-6 of it) are the samples themselves.
-bool EvenlySpaced(const std::vector<CsvRow>& rows) {
-  const double mean_interval_m = MeanInterval_m(rows);
-  bool uniform = true;
-  for (std::size_t k = 1; k < rows.size() && uniform; ++k) {
-    const double interval_m = rows[k].distance_m - rows[k - 1].distance_m;
-    uniform = std::abs(interval_m - mean_interval_m) <= 1e-6 * mean_interval_m;
-  }
-  return uniform;
-}
-
-// The heights interpolated linearly onto a grid of `spacing_m` from the first distance; throws
-// naming the last line when the grid would have fewer than 2 or more than 1e7 points.
-std::vector<double> ResampleRows(const std::vector<CsvRow>& rows, double spacing_m,
-                                 const std::string& file) {
-  const double start_m = rows.front().distance_m;
-  const double span_m = rows.back().distance_m - start_m;
-  if (!(span_m / spacing_m <= kMaxResampledPoints)) {
-    ThrowAtLine(file, rows.back().line,
-                fmt::format("distances span {} m, more than 1e7 resampled points at spacing_m = "
-                            "{} m",
-                            span_m, spacing_m));
-  }
-  const auto num_samples =
-      static_cast<std::size_t>(std::floor(span_m / spacing_m * (1.0 + 1e-12))) + 1;
-  if (num_samples < 2) {
-    ThrowAtLine(file, rows.back().line,
-                fmt::format("distances span {} m, less than spacing_m = {} m; at least 2 "
-                            "resampled points are required",
-                            span_m, spacing_m));
-  }
-  // Walking the rows once: rows[j].distance_m <= x < rows[j + 1].distance_m.
-  std::vector<double> height_m(num_samples);
-  std::size_t j = 0;
-  for (std::size_t k = 0; k < num_samples; ++k) {
-    const double x_m = start_m + static_cast<double>(k) * spacing_m;
-    while (j + 2 < rows.size() && rows[j + 1].distance_m <= x_m) ++j;
-    const CsvRow& a = rows[j];
-    const CsvRow& b = rows[j + 1];
-    const double w = std::clamp((x_m - a.distance_m) / (b.distance_m - a.distance_m), 0.0, 1.0);
-    height_m[k] = a.height_m + w * (b.height_m - a.height_m);
-  }
-  return height_m;
-}
-
-// The CSV reader behind LoadMeasuredRoad and ParseMeasuredRoad; `file` names the source in
-// messages. The parameters are checked by the callers.
-SampledRoad ReadMeasuredRoad(std::istream& in, const std::string& file, double speed_m_per_s,
-                             double wheelbase_m, double spacing_m) {
-  const std::vector<CsvRow> rows = ReadRoadRows(in, file);
-  SampledRoad road;
-  road.start_m = rows.front().distance_m;
-  road.speed_m_per_s = speed_m_per_s;
-  road.wheelbase_m = wheelbase_m;
-  if (EvenlySpaced(rows)) {
-    road.spacing_m = MeanInterval_m(rows);
-    road.height_m.reserve(rows.size());
-    for (const CsvRow& row : rows) road.height_m.push_back(row.height_m);
-  } else {
-    road.spacing_m = spacing_m;
-    road.height_m = ResampleRows(rows, spacing_m, file);
-  }
-  PrepareSpline(road);
-  return road;
-}
-
-void CheckMeasuredRoadParameters(double speed_m_per_s, double wheelbase_m, double spacing_m) {
-  RequireNonNegative("LoadMeasuredRoad", "speed_m_per_s", speed_m_per_s);
-  RequireNonNegative("LoadMeasuredRoad", "wheelbase_m", wheelbase_m);
-  RequirePositive("LoadMeasuredRoad", "spacing_m", spacing_m);
-}
-
-}  // namespace
-
-void ValidateMeasuredRoadParameters(double speed_m_per_s, double wheelbase_m, double spacing_m) {
-  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
-}
-
-SampledRoad LoadMeasuredRoad(const std::filesystem::path& csv_path, double speed_m_per_s,
-                             double wheelbase_m, double spacing_m) {
-  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
-  const std::string file = csv_path.string();
-  std::ifstream in(csv_path);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", file));
-  return ReadMeasuredRoad(in, file, speed_m_per_s, wheelbase_m, spacing_m);
-}
-
-SampledRoad ParseMeasuredRoad(std::string_view csv_text, std::string_view source_name,
-                              double speed_m_per_s, double wheelbase_m, double spacing_m) {
-  CheckMeasuredRoadParameters(speed_m_per_s, wheelbase_m, spacing_m);
-  std::istringstream in{std::string(csv_text)};
-  return ReadMeasuredRoad(in, std::string(source_name), speed_m_per_s, wheelbase_m, spacing_m);
+RoadProfile MakeIso8608Profile(const Iso8608Spec& spec) {
+  return MakeIso8608Profile(spec, MakeIso8608Cosines(spec));
 }
 
 void PrepareSpline(SampledRoad& road) {

@@ -89,6 +89,24 @@ void ValidateWindows(const std::vector<TimeWindow>& windows) {
   }
 }
 
+/// The full car's road.coherence and road.track_width_m.
+void ValidateTracks(const Scenario& s) {
+  const RoadTracks& t = s.road_tracks;
+  if (!(std::isfinite(t.track_width_m) && t.track_width_m >= 0.0)) {
+    throw ValidationError({.key = "road.track_width_m",
+                           .value = fmt::format("{}", t.track_width_m),
+                           .problem = "is invalid; allowed: finite and >= 0 (0: the true front "
+                                      "track width)",
+                           .form = ValidationError::Form::kClause});
+  }
+  if (t.coherence != TrackCoherence::kIdentical && !std::holds_alternative<Iso8608Spec>(s.road)) {
+    throw ValidationError("road.coherence", "",
+                          "a coherence between two synthesised tracks needs road.type = "
+                          "\"iso8608\"; allowed: \"identical\" for this road (a measured "
+                          "road's second track is its file's third column)");
+  }
+}
+
 /// What the quarter and the full car do not have yet (the half car has all of it), refused by
 /// name so that a file never runs with a part silently ignored.
 void ValidateOtherModelParts(const Scenario& s) {
@@ -116,6 +134,9 @@ void ValidateOtherModelParts(const Scenario& s) {
     // set by a program only: not keys of these models' files
     if (!s.corner_faults.empty()) refuse("faults.front_left", "a fault of one corner");
     if (s.road_sides != RoadSides::kBoth) refuse("road.sides", "a road on one side");
+    if (!(s.road_tracks == RoadTracks{})) refuse("road.coherence", "a road of two tracks");
+  } else {
+    ValidateTracks(s);
   }
   if (s.model == VehicleModelKind::kQuarter) {
     // one actuator: the heave channel is the actuator
@@ -218,6 +239,11 @@ void Validate(const Scenario& s) {
                             "a road on one side is the full car's; allowed: plant.model = "
                             "\"full\"");
     }
+    if (!(s.road_tracks == RoadTracks{})) {
+      throw ValidationError("road.coherence", "",
+                            "a road of two tracks is the full car's; allowed: plant.model = "
+                            "\"full\"");
+    }
   } else {
     ValidateOtherModelParts(s);
   }
@@ -257,6 +283,29 @@ RoadProfile BuildRoad(const RoadConfig& road, double wheelbase, double duration_
     }
   };
   return std::visit(Builder{wheelbase, duration_s}, road);
+}
+
+TrackProfiles BuildTracks(const Scenario& s) {
+  const double wheelbase = WheelbaseOf(s);
+  const double duration_s = s.simulation.duration_s;
+  if (const auto* m = std::get_if<MeasuredRoadConfig>(&s.road)) {
+    MeasuredTracks tracks =
+        LoadMeasuredTracks(m->csv_path, m->speed_m_per_s, wheelbase, m->spacing_m);
+    TrackProfiles out{.left = std::move(tracks.left), .right = std::nullopt};
+    if (tracks.right) out.right = std::move(*tracks.right);
+    return out;
+  }
+  const auto* iso = std::get_if<Iso8608Spec>(&s.road);
+  if (iso == nullptr || s.road_tracks.coherence == TrackCoherence::kIdentical) {
+    return {.left = BuildRoad(s.road, wheelbase, duration_s), .right = std::nullopt};
+  }
+  const Iso8608Spec spec = BuiltIso8608Spec(*iso, wheelbase, duration_s);
+  CosineSum left = MakeIso8608Cosines(spec);
+  const double width =
+      s.road_tracks.track_width_m > 0.0 ? s.road_tracks.track_width_m : s.full.truth.track_front_m;
+  CosineSum right = MakeRightTrackCosines(spec, left, s.road_tracks.coherence, width);
+  return {.left = MakeIso8608Profile(spec, std::move(left)),
+          .right = MakeIso8608Profile(spec, std::move(right))};
 }
 
 Plant BuildPlant(const Scenario& s) {

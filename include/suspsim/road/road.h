@@ -215,6 +215,12 @@ StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec);
 /// samples, streamed beyond.
 RoadProfile MakeIso8608Profile(const Iso8608Spec& spec);
 
+/// The three builders above for other cosines on the spec's grid and geometry (the second track
+/// of two_track.h): the spec gives the samples' spacing, the length, the speed and the wheelbase.
+SampledRoad MakeIso8608Road(const Iso8608Spec& spec, const CosineSum& cosines);
+StreamedRoad MakeStreamedIso8608Road(const Iso8608Spec& spec, CosineSum cosines);
+RoadProfile MakeIso8608Profile(const Iso8608Spec& spec, CosineSum cosines);
+
 /// Reads a measured road from a CSV file of `distance_m,height_m` rows (comma separated, spaces
 /// around fields allowed). Blank lines and lines starting with '#' are ignored; the first other
 /// line is a header, and skipped, if its first field is not a number. At least 2 rows are

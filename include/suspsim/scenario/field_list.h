@@ -115,6 +115,12 @@ inline constexpr std::array<NamedValue<RoadSides>, 3> kRoadSidesNames{{
     {RoadSides::kRight, "right"},
 }};
 
+inline constexpr std::array<NamedValue<TrackCoherence>, 3> kTrackCoherenceNames{{
+    {TrackCoherence::kIdentical, "identical"},
+    {TrackCoherence::kIndependent, "independent"},
+    {TrackCoherence::kIsotropic, "isotropic"},
+}};
+
 /// Whether a visitor writes a file (the saver), which leaves out `plant.model` for the half car
 /// so that a half car's file reads as it did before the key existed.
 template <class V>
@@ -485,6 +491,9 @@ void VisitFields(Scenario& s, V& v) {
                  FieldNeed::kRequired);
     if (s.model == VehicleModelKind::kFull) {
       road.Choice("sides", s.road_sides, std::span<const NamedValue<RoadSides>>(kRoadSidesNames));
+      road.Choice("coherence", s.road_tracks.coherence,
+                  std::span<const NamedValue<TrackCoherence>>(kTrackCoherenceNames));
+      road.Number("track_width_m", s.road_tracks.track_width_m);
     }
   });
   v.Table("faults", [&s](auto& faults) {

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -18,6 +19,7 @@
 #include "suspsim/control/controller_config.h"
 #include "suspsim/control/prescribed_performance.h"
 #include "suspsim/road/road.h"
+#include "suspsim/road/two_track.h"
 #include "suspsim/simulation/simulator.h"
 #include "suspsim/vehicle/full_car.h"
 #include "suspsim/vehicle/half_car.h"
@@ -73,6 +75,7 @@ struct Scenario {
   VehicleSetup<QuarterCar> quarter;        ///< model = quarter
   VehicleSetup<FullCar> full;              ///< model = full
   RoadSides road_sides{RoadSides::kBoth};  ///< the full car's: which side drives on the road
+  RoadTracks road_tracks;                  ///< the full car's: the right track to the left one
   CornerFaults corner_faults;              ///< the full car's single-actuator faults
   PerformanceEnvelope heave_envelope;      ///< the performance requirement checked on every run (m)
   PerformanceEnvelope pitch_envelope;      ///< (rad)
@@ -93,6 +96,16 @@ void Validate(const Scenario& scenario);
 RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double duration_s);
 /// The same for a wheelbase (m): the rear track's delay is wheelbase / speed.
 RoadProfile BuildRoad(const RoadConfig& road, double wheelbase_m, double duration_s);
+
+/// The full car's two tracks: `left` is BuildRoad's profile; `right` is absent when it is the
+/// left one (a road of one track, or road_tracks.coherence = identical), else the right track of
+/// an ISO 8608 road with road_tracks' coherence (two_track.h; the track width 0 stands for the
+/// true front track) or a measured file's second height column. The wheelbase is the full car's.
+struct TrackProfiles {
+  RoadProfile left;
+  std::optional<RoadProfile> right;
+};
+TrackProfiles BuildTracks(const Scenario& scenario);
 
 /// Whether a scenario has any fault (its schedule or, for the full car, a corner's).
 bool HasFaults(const Scenario& scenario) noexcept;

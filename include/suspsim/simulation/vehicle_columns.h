@@ -25,22 +25,28 @@
 
 namespace suspsim {
 
-/// The road under each wheel of a model, from a prepared profile (which must outlive it). The
-/// full car's sides: both on the profile, or one of them with the other on a flat road.
+/// The road under each wheel of a model, from prepared profiles (which must outlive it): the
+/// quarter car's wheel on `road`'s front track; the full car's left wheels on `road` and its
+/// right wheels on `right` (on `road` too when it is null: a road of one track), the rear wheels
+/// on their side's rear track. The full car's sides: both on their tracks, or one of them with
+/// the other on a flat road.
 template <class Model>
 struct TrackRoad {
   const PreparedRoad* road;
   RoadSides sides{RoadSides::kBoth};
+  const PreparedRoad* right{nullptr};
   typename Model::Road operator()(double t_s) const noexcept {
     const RoadInput r = road->Evaluate(t_s);
     if constexpr (std::is_same_v<Model, QuarterCar>) {
       return {r.z_front_m, r.zdot_front_m_per_s};
     } else {
+      const RoadInput rr = right != nullptr ? right->Evaluate(t_s) : r;
       const double left = sides == RoadSides::kRight ? 0.0 : 1.0;
-      const double right = sides == RoadSides::kLeft ? 0.0 : 1.0;
-      return {{left * r.z_front_m, right * r.z_front_m, left * r.z_rear_m, right * r.z_rear_m},
-              {left * r.zdot_front_m_per_s, right * r.zdot_front_m_per_s,
-               left * r.zdot_rear_m_per_s, right * r.zdot_rear_m_per_s}};
+      const double on_right = sides == RoadSides::kLeft ? 0.0 : 1.0;
+      return {
+          {left * r.z_front_m, on_right * rr.z_front_m, left * r.z_rear_m, on_right * rr.z_rear_m},
+          {left * r.zdot_front_m_per_s, on_right * rr.zdot_front_m_per_s,
+           left * r.zdot_rear_m_per_s, on_right * rr.zdot_rear_m_per_s}};
     }
   }
 };
