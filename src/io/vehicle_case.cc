@@ -27,19 +27,23 @@ namespace {
 const VehicleSetup<QuarterCar>& SetupOf(const Scenario& s, const QuarterCar*) { return s.quarter; }
 const VehicleSetup<FullCar>& SetupOf(const Scenario& s, const FullCar*) { return s.full; }
 
-QuarterCar TrueModel(const Scenario& s, const QuarterCar*) { return QuarterCar(s.quarter.truth); }
-FullCar TrueModel(const Scenario& s, const FullCar*) { return FullCar(s.full.truth, s.arms); }
+QuarterCar TrueModel(const Scenario& s, const QuarterCar*) {
+  return QuarterCar(s.quarter.truth, s.physics);
+}
+FullCar TrueModel(const Scenario& s, const FullCar*) {
+  return FullCar(s.full.truth, s.arms, s.physics);
+}
 
 VehicleColumns<QuarterCar> ColumnsOf(const Scenario& s, const QuarterCar*) {
-  return {s.quarter.truth, s.heave_envelope};
+  return {s.quarter.truth, s.heave_envelope, s.physics};
 }
 VehicleColumns<FullCar> ColumnsOf(const Scenario& s, const FullCar*) {
-  return {s.full.truth, s.arms, s.heave_envelope, s.pitch_envelope};
+  return {s.full.truth, s.arms, s.heave_envelope, s.pitch_envelope, s.physics};
 }
 
-/// The plant with the validity limits of plant_physics.h (the half car's, per corner): a
-/// deflection beyond validity_deflection_factor z_M (these models have no end stop) or an
-/// actuator force beyond validity_force_N stops the run as physically invalid.
+/// The plant with the validity limits of plant_physics.h (the half car's, per corner): without
+/// end stops a deflection beyond validity_deflection_factor z_M, and an actuator force beyond
+/// validity_force_N, stop the run as physically invalid.
 template <class Model>
 class CheckedPlant : public VehicleRoadPlant<Model> {
  public:
@@ -48,8 +52,11 @@ class CheckedPlant : public VehicleRoadPlant<Model> {
 
   std::string PhysicalViolation(const VehicleSample<Model>& s) const {
     const Model& model = this->model();
+    // with end stops the stroke is the stops' to limit
     const double deflection_limit =
-        physics_.validity_deflection_factor * model.params().stroke_limit_m;
+        physics_.end_stops == EndStops::kNone
+            ? physics_.validity_deflection_factor * model.params().stroke_limit_m
+            : 0.0;
     std::array<double, detail::kNumActuators<typename Model::Forces>> deflection{};
     if constexpr (std::is_same_v<Model, QuarterCar>) {
       deflection[0] = model.Outputs(s.x, s.road).deflection_m;
@@ -60,7 +67,7 @@ class CheckedPlant : public VehicleRoadPlant<Model> {
       if (deflection_limit > 0.0 && std::abs(deflection[i]) > deflection_limit) {
         return fmt::format(
             "the {} suspension deflection {:.4g} m exceeds {} z_M = {:.4g} m "
-            "(plant.validity_deflection_factor; the model has no end stop)",
+            "(plant.validity_deflection_factor, without end stops)",
             CornerName(i), deflection[i], physics_.validity_deflection_factor, deflection_limit);
       }
       const double force = detail::ForceOf(s.forces, static_cast<int>(i));

@@ -148,10 +148,6 @@ void ValidateOtherModelParts(const Scenario& s) {
     refuse("actuators.natural_frequency_Hz", "the second-order servo");
   }
   if (!(s.sensors == SensorConfig{})) refuse("sensors", "a sensor model");
-  // not keys of these models' files, but a program may set them
-  const PlantPhysics ideal{.validity_deflection_factor = s.physics.validity_deflection_factor,
-                           .validity_force_N = s.physics.validity_force_N};
-  if (!(s.physics == ideal)) refuse("plant.tire_contact", "a tire or end-stop model");
 }
 
 }  // namespace

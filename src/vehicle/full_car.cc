@@ -65,20 +65,46 @@ FullCarParams SymmetricFullCar(const HalfCarParams& a, double roll_inertia_kg_m2
   return p;
 }
 
-FullCar::FullCar(const FullCarParams& params, MomentArms arms) : p_(params), arms_(arms) {
+FullCar::FullCar(const FullCarParams& params, MomentArms arms, const PlantPhysics& physics)
+    : p_(params), arms_(arms), physics_(physics) {
   Validate(params);
+  Validate(physics);
+  const double wheelbase = p_.cg_to_front_axle_m + p_.cg_to_rear_axle_m;
+  const double front_share = p_.cg_to_rear_axle_m / wheelbase;  // of the sprung mass
   for (int i = 0; i < 4; ++i) {
     x_[i] = IsFront(i) ? p_.cg_to_front_axle_m : -p_.cg_to_rear_axle_m;
     const double track = IsFront(i) ? p_.track_front_m : p_.track_rear_m;
     y_[i] = IsLeft(i) ? 0.5 * track : -0.5 * track;
+    const double share = IsFront(i) ? front_share : 1.0 - front_share;
+    static_load_N_[i] =
+        (0.5 * share * p_.sprung_mass_kg + p_.unsprung_mass_kg[i]) * p_.gravity_m_per_s2;
   }
+}
+
+double FullCar::DynamicTireForce(const State& x, const Road& road, int i) const noexcept {
+  const int w = kWheel0 + 2 * i;
+  return p_.tire_stiffness_N_per_m[i] * (x[w] - road.z_m[i]) +
+         p_.tire_damping_Ns_per_m[i] * (x[w + 1] - road.zdot_m_per_s[i]);
+}
+
+PerCorner FullCar::TireForcesOf(const State& x, const Road& road) const noexcept {
+  PerCorner f{};
+  for (int i = 0; i < 4; ++i) {
+    f[i] = ContactTireForce(physics_, DynamicTireForce(x, road, i), static_load_N_[i]);
+  }
+  return f;
+}
+
+bool FullCar::Airborne(const State& x, const Road& road, int i) const noexcept {
+  return physics_.tire == TireContact::kUnilateral &&
+         DynamicTireForce(x, road, i) >= static_load_N_[i];
 }
 
 FullCar::Suspension FullCar::SuspensionOf(const State& x) const noexcept {
   const detail::SinCosValue pitch = detail::SinCos(x[kPitchAngle]);
   const detail::SinCosValue roll = detail::SinCos(x[kRollAngle]);
   Suspension s;
-  PerCorner rate{};
+  PerCorner& rate = s.rate_m_per_s;
   for (int i = 0; i < 4; ++i) {
     const int w = kWheel0 + 2 * i;
     s.deflection_m[i] = x[kHeave] - x_[i] * pitch.sin + y_[i] * roll.sin - x[w];
@@ -89,6 +115,13 @@ FullCar::Suspension FullCar::SuspensionOf(const State& x) const noexcept {
     const double bar = IsFront(i) ? p_.anti_roll_front_N_per_m : p_.anti_roll_rear_N_per_m;
     s.force_N[i] = p_.spring_N_per_m[i] * s.deflection_m[i] + p_.damper_Ns_per_m[i] * rate[i] +
                    bar * (s.deflection_m[i] - s.deflection_m[Partner(i)]);
+  }
+  if (physics_.end_stops != EndStops::kNone) {
+    for (int i = 0; i < 4; ++i) {
+      // the stop's values are an axle's (as the half car's): each corner has half of it
+      s.stop_N[i] = 0.5 * EndStopForce(physics_, s.deflection_m[i], rate[i], p_.stroke_limit_m);
+      s.force_N[i] += s.stop_N[i];
+    }
   }
   return s;
 }
@@ -104,8 +137,7 @@ FullCar::State FullCar::Derivatives(const State& x, const Road& road,
     pitch -= x_[i] * net;
     roll += y_[i] * net;
     const int w = kWheel0 + 2 * i;
-    const double tire = p_.tire_stiffness_N_per_m[i] * (x[w] - road.z_m[i]) +
-                        p_.tire_damping_Ns_per_m[i] * (x[w + 1] - road.zdot_m_per_s[i]);
+    const double tire = ContactTireForce(physics_, DynamicTireForce(x, road, i), static_load_N_[i]);
     dx[w] = x[w + 1];
     dx[w + 1] = (s.force_N[i] - u[i] - tire) / p_.unsprung_mass_kg[i];
   }

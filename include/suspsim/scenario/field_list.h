@@ -468,12 +468,11 @@ void VisitFields(Scenario& s, V& v) {
                    std::span<const NamedValue<VehicleModelKind>>(kVehicleModelNames));
     }
     if (s.model != VehicleModelKind::kHalf) {
-      // the quarter and the full car: no tire or end-stop model yet, the validity limits
+      // the quarter and the full car: the half car's tires, end stops and validity limits
       if (s.model == VehicleModelKind::kFull) {
         plant.Choice("arms", s.arms, std::span<const NamedValue<MomentArms>>(kMomentArmsNames));
       }
-      plant.Number("validity_deflection_factor", s.physics.validity_deflection_factor);
-      plant.Number("validity_force_N", s.physics.validity_force_N);
+      VisitFields(s.physics, plant);
       if (s.model == VehicleModelKind::kQuarter) VisitSetup(s.quarter, plant);
       if (s.model == VehicleModelKind::kFull) VisitSetup(s.full, plant);
       return;

@@ -61,12 +61,15 @@ class VehicleColumns;
 
 /// t_s, the state, z_s'' and z_u'', the force asked and delivered, the road, the deflection, its
 /// ratio to the stroke (RSD), the dynamic tire force and its ratio to the static wheel load
-/// (RTF), the heave envelope's upper bound, and 1 while the command exceeds the force limit.
+/// (RTF), the heave envelope's upper bound, and 1 while the command exceeds the force limit;
+/// with real-car physics (PlantPhysics) the end stop's force and 1 while the wheel is off the
+/// road.
 template <>
 class VehicleColumns<QuarterCar> {
  public:
-  VehicleColumns(const QuarterCarParams& truth, const PerformanceEnvelope& heave)
-      : model_(truth), heave_(heave) {}
+  VehicleColumns(const QuarterCarParams& truth, const PerformanceEnvelope& heave,
+                 const PlantPhysics& physics = {})
+      : model_(truth, physics), heave_(heave) {}
   void Begin(const StreamInfo&) noexcept {}
   template <class V>
   void Visit(const VehicleSample<QuarterCar>& s, V&& v) const {
@@ -85,6 +88,10 @@ class VehicleColumns<QuarterCar> {
     v("rtf", out.rtf);
     v("bound_heave_m", heave_.beta_upper * Evaluate(heave_.delta, s.t_s).delta);
     v("saturated", s.saturated ? 1.0 : 0.0);
+    if (model_.physics().changes_dynamics()) {
+      v("stop_N", out.stop_N);
+      v("airborne", out.airborne ? 1.0 : 0.0);
+    }
   }
 
  private:
@@ -96,12 +103,13 @@ class VehicleColumns<QuarterCar> {
 /// fr, rl, rr) the force asked and delivered, the road height, the deflection, RSD, the dynamic
 /// tire force and RTF (against the corner's static load: its share of the sprung mass by the
 /// axle distances, halved, plus its unsprung mass, times g), the envelopes' upper bounds, and
-/// the saturation flag.
+/// the saturation flag; with real-car physics, per corner the end stop's force and 1 while the
+/// wheel is off the road.
 template <>
 class VehicleColumns<FullCar> {
  public:
   VehicleColumns(const FullCarParams& truth, MomentArms arms, const PerformanceEnvelope& heave,
-                 const PerformanceEnvelope& pitch);
+                 const PerformanceEnvelope& pitch, const PlantPhysics& physics = {});
   void Begin(const StreamInfo&) noexcept {}
   template <class V>
   void Visit(const VehicleSample<FullCar>& s, V&& v) const {
@@ -112,30 +120,33 @@ class VehicleColumns<FullCar> {
     v("phi_ddot_rad_per_s2", s.x_dot[FullCar::kRollRate]);
     const FullCar::Suspension susp = model_.SuspensionOf(s.x);
     const FullCarParams& p = model_.params();
+    const PerCorner tire = model_.TireForcesOf(s.x, s.road);
     for (std::size_t i = 0; i < 4; ++i) {
-      const std::array<std::string, 7>& n = names_[i];
-      const std::size_t w = static_cast<std::size_t>(FullCar::kWheel0) + 2 * i;
-      const double tire = p.tire_stiffness_N_per_m[i] * (s.x[w] - s.road.z_m[i]) +
-                          p.tire_damping_Ns_per_m[i] * (s.x[w + 1] - s.road.zdot_m_per_s[i]);
+      const std::array<std::string, 9>& n = names_[i];
       v(n[0], s.commanded[i]);
       v(n[1], s.forces[i]);
       v(n[2], s.road.z_m[i]);
       v(n[3], susp.deflection_m[i]);
       v(n[4], susp.deflection_m[i] / p.stroke_limit_m);
-      v(n[5], tire);
-      v(n[6], tire / static_load_N_[i]);
+      v(n[5], tire[i]);
+      v(n[6], tire[i] / model_.StaticLoads()[i]);
     }
     v("bound_heave_m", heave_.beta_upper * Evaluate(heave_.delta, s.t_s).delta);
     v("bound_pitch_rad", pitch_.beta_upper * Evaluate(pitch_.delta, s.t_s).delta);
     v("saturated", s.saturated ? 1.0 : 0.0);
+    if (model_.physics().changes_dynamics()) {
+      for (std::size_t i = 0; i < 4; ++i) {
+        v(names_[i][7], susp.stop_N[i]);
+        v(names_[i][8], model_.Airborne(s.x, s.road, static_cast<int>(i)) ? 1.0 : 0.0);
+      }
+    }
   }
 
  private:
   FullCar model_;
   PerformanceEnvelope heave_;
   PerformanceEnvelope pitch_;
-  std::array<double, 4> static_load_N_{};
-  std::array<std::array<std::string, 7>, 4> names_;  // per corner, in Visit's order
+  std::array<std::array<std::string, 9>, 4> names_;  // per corner, in Visit's order
 };
 
 /// The names of a model's columns, in order.

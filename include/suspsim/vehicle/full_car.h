@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 
 #include "suspsim/vehicle/half_car.h"
+#include "suspsim/vehicle/plant_physics.h"
 
 namespace suspsim {
 
@@ -96,18 +97,32 @@ class FullCar {
   using Forces = PerCorner;  ///< actuator forces per corner, N, positive pushes the body up
   using Matrix = Eigen::Matrix<double, 7, 7>;
 
-  /// Throws what Validate(FullCarParams) throws.
-  FullCar(const FullCarParams& params, MomentArms arms);
+  /// Throws what Validate(FullCarParams) and Validate(PlantPhysics) throw. With `physics`, each
+  /// corner has an end stop beside its suspension and its tire's unilateral contact against the
+  /// corner's static load (plant_physics.h, StaticLoads). The stop's stiffness and damping are
+  /// an axle's, as the half car's, so each corner's stop gives half of EndStopForce.
+  FullCar(const FullCarParams& params, MomentArms arms, const PlantPhysics& physics = {});
 
   State Derivatives(const State& x, const Road& road, const Forces& u) const noexcept;
 
-  /// Deflections delta_i (m) and suspension forces (N, positive pulls the body down: spring,
-  /// damper and anti-roll bar) per corner.
+  /// Deflections delta_i (m), their rates (m/s) and suspension forces (N, positive pulls the
+  /// body down: spring, damper, anti-roll bar and, with end stops, the stop) per corner.
   struct Suspension {
     PerCorner deflection_m{};
+    PerCorner rate_m_per_s{};
     PerCorner force_N{};
+    PerCorner stop_N{};  ///< the end stop's part of force_N
   };
   Suspension SuspensionOf(const State& x) const noexcept;
+  /// The tire forces per corner (N, positive = load taken off the tire): k_t (z_u - z_r) +
+  /// c_t (z_u' - z_r'), with a unilateral tire at most the corner's static load.
+  PerCorner TireForcesOf(const State& x, const Road& road) const noexcept;
+  /// Each corner's static wheel load: its axle's share of the sprung mass by the axle
+  /// distances, halved, plus its unsprung mass, times g (N).
+  const PerCorner& StaticLoads() const noexcept { return static_load_N_; }
+  /// Whether corner i's unilateral tire is off the road at (x, road).
+  bool Airborne(const State& x, const Road& road, int corner) const noexcept;
+  const PlantPhysics& physics() const noexcept { return physics_; }
 
   /// M, C, K of the small-angle motion.
   Matrix MassMatrix() const;
@@ -122,10 +137,15 @@ class FullCar {
   const FullCarParams& params() const noexcept { return p_; }
 
  private:
+  /// corner i's tire force without the contact's limit
+  double DynamicTireForce(const State& x, const Road& road, int corner) const noexcept;
+
   FullCarParams p_;
   MomentArms arms_;
+  PlantPhysics physics_;
   PerCorner x_{};  // ahead of the centre of gravity
   PerCorner y_{};  // to its left
+  PerCorner static_load_N_{};
 };
 
 }  // namespace suspsim

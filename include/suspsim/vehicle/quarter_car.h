@@ -7,12 +7,17 @@
 /// static equilibrium, z up:
 ///   m_s z_s'' = -k_s (z_s - z_u) - c_s (z_s' - z_u') + F
 ///   m_u z_u'' =  k_s (z_s - z_u) + c_s (z_s' - z_u') - k_t (z_u - z_r) - c_t (z_u' - z_r') - F
-/// with F the actuator force, positive pushing the body up and the wheel down.
+/// with F the actuator force, positive pushing the body up and the wheel down. With a
+/// PlantPhysics (plant_physics.h) the end stop's force joins the suspension's beyond the stroke
+/// limit z_M, and a unilateral tire takes at most the static wheel load (m_s + m_u) g off the
+/// road: the wheel leaves it.
 
 #include <array>
 #include <string_view>
 
 #include <Eigen/Core>
+
+#include "suspsim/vehicle/plant_physics.h"
 
 namespace suspsim {
 
@@ -44,8 +49,12 @@ struct QuarterCarRoad {
 struct QuarterCarOutputs {
   double deflection_m{};  ///< z_s - z_u
   double rsd{};           ///< deflection / z_M
-  double tire_force_N{};  ///< k_t (z_u - z_r) + c_t (z_u' - z_r'), positive = load taken off
-  double rtf{};           ///< tire force / static wheel load (m_s + m_u) g
+  /// k_t (z_u - z_r) + c_t (z_u' - z_r'), positive = load taken off; with a unilateral tire at
+  /// most the static wheel load (the road does not pull)
+  double tire_force_N{};
+  double rtf{};          ///< tire force / static wheel load (m_s + m_u) g
+  double stop_N{};       ///< the end stop's force (N, positive pulls the body down), 0 within z_M
+  bool airborne{false};  ///< a unilateral tire off the road (the tire force is the static load)
 };
 
 class QuarterCar {
@@ -64,13 +73,19 @@ class QuarterCar {
   using Forces = double;  ///< the actuator force F, N
   using Matrix = Eigen::Matrix<double, 2, 2>;
 
-  explicit QuarterCar(const QuarterCarParams& params) : p_(params) { Validate(params); }
+  /// Throws std::invalid_argument for invalid parameters or physics.
+  explicit QuarterCar(const QuarterCarParams& params, const PlantPhysics& physics = {});
 
   State Derivatives(const State& x, const Road& road, double force_N) const noexcept {
-    const double suspension = p_.spring_N_per_m * (x[kBody] - x[kWheel]) +
-                              p_.damper_Ns_per_m * (x[kBodyRate] - x[kWheelRate]);
-    const double tire = p_.tire_stiffness_N_per_m * (x[kWheel] - road.z_m) +
-                        p_.tire_damping_Ns_per_m * (x[kWheelRate] - road.zdot_m_per_s);
+    const double deflection = x[kBody] - x[kWheel];
+    const double rate = x[kBodyRate] - x[kWheelRate];
+    double suspension = p_.spring_N_per_m * deflection + p_.damper_Ns_per_m * rate;
+    double tire = p_.tire_stiffness_N_per_m * (x[kWheel] - road.z_m) +
+                  p_.tire_damping_Ns_per_m * (x[kWheelRate] - road.zdot_m_per_s);
+    if (physical_) {
+      suspension += EndStopForce(physics_, deflection, rate, p_.stroke_limit_m);
+      tire = ContactTireForce(physics_, tire, static_load_N_);
+    }
     return {x[kBodyRate], (-suspension + force_N) / p_.sprung_mass_kg, x[kWheelRate],
             (suspension - tire - force_N) / p_.unsprung_mass_kg};
   }
@@ -86,9 +101,15 @@ class QuarterCar {
   double MechanicalEnergy(const State& x) const noexcept;
 
   const QuarterCarParams& params() const noexcept { return p_; }
+  const PlantPhysics& physics() const noexcept { return physics_; }
+  /// (m_s + m_u) g, N.
+  double StaticLoad() const noexcept { return static_load_N_; }
 
  private:
   QuarterCarParams p_;
+  PlantPhysics physics_;
+  bool physical_{false};  ///< physics_ changes the right-hand side
+  double static_load_N_{};
 };
 
 }  // namespace suspsim
