@@ -81,7 +81,8 @@ FullCar::FullCar(const FullCarParams& params, MomentArms arms, const PlantPhysic
   }
 }
 
-double FullCar::DynamicTireForce(const State& x, const Road& road, int i) const noexcept {
+double FullCar::DynamicTireForce(const State& x, const Road& road, int corner) const noexcept {
+  const int i = corner;
   const int w = kWheel0 + 2 * i;
   return p_.tire_stiffness_N_per_m[i] * (x[w] - road.z_m[i]) +
          p_.tire_damping_Ns_per_m[i] * (x[w + 1] - road.zdot_m_per_s[i]);
@@ -95,7 +96,8 @@ PerCorner FullCar::TireForcesOf(const State& x, const Road& road) const noexcept
   return f;
 }
 
-bool FullCar::Airborne(const State& x, const Road& road, int i) const noexcept {
+bool FullCar::Airborne(const State& x, const Road& road, int corner) const noexcept {
+  const int i = corner;
   return physics_.tire == TireContact::kUnilateral &&
          DynamicTireForce(x, road, i) >= static_load_N_[i];
 }
