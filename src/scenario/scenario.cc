@@ -141,6 +141,11 @@ void ValidateOtherModelParts(const Scenario& s) {
   if (s.model == VehicleModelKind::kQuarter) {
     // one actuator: the heave channel is the actuator
     if (!s.faults.pitch.empty()) refuse("faults.pitch", "a pitch channel");
+    // set by a program only (`suspsim run --arms`): the quarter car has no pitch or roll arm
+    if (s.arms != MomentArms::kConstant) {
+      throw ValidationError("plant.arms", "exact",
+                            "the quarter car has no pitch or roll arm; allowed: constant");
+    }
     if (!s.faults.front.empty()) refuse("faults.front", "a front actuator (use faults.heave)");
     if (!s.faults.rear.empty()) refuse("faults.rear", "a rear actuator (use faults.heave)");
   }

@@ -364,6 +364,8 @@ TEST(VehicleScenarioFiles, ALawTheModelDoesNotHaveYetIsRefusedByName) {
   EXPECT_THROW(Validate(s), std::invalid_argument);
   s.faults.pitch.clear();
   EXPECT_NO_THROW(Validate(s));
+  s.arms = MomentArms::kExactCos;  // nor a pitch arm (`suspsim run --arms exact`)
+  EXPECT_THROW(Validate(s), std::invalid_argument);
 }
 
 TEST(QuarterCarRun, SkyhookDampsTheBodyOnTheBump) {
