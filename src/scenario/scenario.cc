@@ -289,6 +289,10 @@ RoadProfile BuildRoad(const RoadConfig& road, double wheelbase, double duration_
 TrackProfiles BuildTracks(const Scenario& s) {
   const double wheelbase = WheelbaseOf(s);
   const double duration_s = s.simulation.duration_s;
+  // one track for the cars of one track per axle (a measured file's third column is refused)
+  if (s.model != VehicleModelKind::kFull) {
+    return {.left = BuildRoad(s.road, wheelbase, duration_s), .right = std::nullopt};
+  }
   if (const auto* m = std::get_if<MeasuredRoadConfig>(&s.road)) {
     MeasuredTracks tracks =
         LoadMeasuredTracks(m->csv_path, m->speed_m_per_s, wheelbase, m->spacing_m);

@@ -98,7 +98,8 @@ RoadProfile BuildRoad(const RoadConfig& road, const HalfCarParams& truth, double
 RoadProfile BuildRoad(const RoadConfig& road, double wheelbase_m, double duration_s);
 
 /// The full car's two tracks: `left` is BuildRoad's profile; `right` is absent when it is the
-/// left one (a road of one track, or road_tracks.coherence = identical), else the right track of
+/// left one (a road of one track, road_tracks.coherence = identical, or another model: the
+/// quarter car's one track), else the right track of
 /// an ISO 8608 road with road_tracks' coherence (two_track.h; the track width 0 stands for the
 /// true front track) or a measured file's second height column. The wheelbase is the full car's.
 struct TrackProfiles {
