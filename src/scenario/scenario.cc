@@ -99,6 +99,13 @@ void ValidateTracks(const Scenario& s) {
                                       "track width)",
                            .form = ValidationError::Form::kClause});
   }
+  if (t.coherence == TrackCoherence::kIdentical && t.track_width_m != 0.0) {
+    throw ValidationError({.key = "road.track_width_m",
+                           .value = fmt::format("{}", t.track_width_m),
+                           .problem = "has no effect on identical tracks; allowed: 0 unless "
+                                      "road.coherence is \"independent\" or \"isotropic\"",
+                           .form = ValidationError::Form::kClause});
+  }
   if (t.coherence != TrackCoherence::kIdentical && !std::holds_alternative<Iso8608Spec>(s.road)) {
     throw ValidationError("road.coherence", "",
                           "a coherence between two synthesised tracks needs road.type = "
@@ -134,7 +141,11 @@ void ValidateOtherModelParts(const Scenario& s) {
     // set by a program only: not keys of these models' files
     if (!s.corner_faults.empty()) refuse("faults.front_left", "a fault of one corner");
     if (s.road_sides != RoadSides::kBoth) refuse("road.sides", "a road on one side");
-    if (!(s.road_tracks == RoadTracks{})) refuse("road.coherence", "a road of two tracks");
+    if (!(s.road_tracks == RoadTracks{})) {
+      refuse(s.road_tracks.coherence != TrackCoherence::kIdentical ? "road.coherence"
+                                                                   : "road.track_width_m",
+             "a road of two tracks");
+    }
   } else {
     ValidateTracks(s);
   }
@@ -241,7 +252,10 @@ void Validate(const Scenario& s) {
                             "\"full\"");
     }
     if (!(s.road_tracks == RoadTracks{})) {
-      throw ValidationError("road.coherence", "",
+      throw ValidationError(s.road_tracks.coherence != TrackCoherence::kIdentical
+                                ? "road.coherence"
+                                : "road.track_width_m",
+                            "",
                             "a road of two tracks is the full car's; allowed: plant.model = "
                             "\"full\"");
     }

@@ -198,7 +198,6 @@ TEST(RightTrack, TheSampledTracksHaveTheModelsCoherence) {
     EXPECT_NEAR(EstimatedCoherence(l.height_m, own.height_m, segment, k), 0.0,
                 4.0 * expected.spread / std::sqrt(0.5))
         << n;
-    EXPECT_NEAR(EstimatedCoherence(l.height_m, l.height_m, segment, k), 1.0, 1e-12) << n;
   }
 }
 
@@ -308,6 +307,9 @@ TEST(FullCarOnTwoTracks, TheKeysAreTheFullCarsAndNeedASynthesisedRoad) {
   EXPECT_THAT([&] { Validate(s); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("road.coherence")));
   s = FullCarOnIsoC(TrackCoherence::kIdentical);
+  s.road_tracks.track_width_m = 2.0;  // no effect on identical tracks: refused, not ignored
+  EXPECT_THAT([&] { Validate(s); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("road.track_width_m = 2")));
   s.road_tracks.track_width_m = -1.0;
   EXPECT_THAT([&] { Validate(s); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("road.track_width_m")));

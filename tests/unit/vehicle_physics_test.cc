@@ -14,6 +14,7 @@
 #include "suspsim/io/run_case.h"
 #include "suspsim/scenario/scenario.h"
 #include "suspsim/vehicle/half_car.h"
+#include "suspsim/vehicle/quarter_car.h"
 
 namespace suspsim {
 namespace {
@@ -53,7 +54,7 @@ class FullCarPhysicsIsTheHalfCars : public ::testing::TestWithParam<ControllerKi
 // car's heave, front wheel, front stop force and airborne flag), at a relative tolerance.
 struct PairRun {
   CaseRun half, full;
-  std::vector<double> zs, zuf, stop_f, airborne_f;
+  std::vector<double> zs, pitch, zuf, zur, stop_f, airborne_f;
 };
 PairRun RunPair(ControllerKind kind, double rtol) {
   Scenario half = PaperWithPhysics(kind);
@@ -64,10 +65,12 @@ PairRun RunPair(ControllerKind kind, double rtol) {
   full.full.truth = SymmetricFullCar(half.truth, 400.0, 1.5, 1.5);
   CaseOptions keep;
   keep.keep_trajectory = true;
-  PairRun r{RunCase(half, keep), RunCase(full, keep), {}, {}, {}, {}};
+  PairRun r{RunCase(half, keep), RunCase(full, keep), {}, {}, {}, {}, {}, {}};
   for (const Sample& s : r.half.trajectory.samples) {
     r.zs.push_back(s.x[kZs]);
+    r.pitch.push_back(s.x[kPitch]);
     r.zuf.push_back(s.x[kZuf]);
+    r.zur.push_back(s.x[kZur]);
     r.stop_f.push_back(s.stop_front_N);
     r.airborne_f.push_back(s.airborne_front ? 1.0 : 0.0);
   }
@@ -93,6 +96,8 @@ TEST_P(FullCarPhysicsIsTheHalfCars, WheelsLeaveTheRoadAndMeetTheStopsAlike) {
   EXPECT_LT(RelativeError(t.Column("z_s_m"), r.zs), 1e-6);
   EXPECT_LT(RelativeError(t.Column("z_u_fl_m"), r.zuf), 1e-6);
   EXPECT_LT(RelativeError(t.Column("z_u_fr_m"), r.zuf), 1e-6);
+  EXPECT_LT(RelativeError(t.Column("theta_rad"), r.pitch), 1e-6);
+  EXPECT_LT(RelativeError(t.Column("z_u_rl_m"), r.zur), 1e-6);
   // each corner's stop takes half the axle's force, and is off the road when the axle is
   std::vector<double> stop_fl = t.Column("stop_fl_N");
   for (double& x : stop_fl) x *= 2.0;
@@ -150,6 +155,23 @@ TEST(QuarterCarPhysics, AUnilateralTireNeverPullsTheWheelDown) {
   }
   EXPECT_GT(flying, 100);
   EXPECT_NEAR(contact.report.model_windows.front().At("liftoff_time_s"), 1e-3 * flying, 1e-9);
+}
+
+TEST(QuarterCarPhysics, AUnilateralTireAloneAddsNoStop) {
+  // beyond the stroke, with the tire pressed onto the road, a unilateral tire without end stops
+  // is the linear car: no stop force appears that was not asked for
+  const QuarterCarParams p;
+  const QuarterCar linear(p);
+  PlantPhysics physics;
+  physics.tire = TireContact::kUnilateral;
+  const QuarterCar contact(p, physics);
+  const QuarterCar::State x{0.5, 0.3, 0.01, -0.2};  // deflection 0.49 m > z_M = 0.3 m
+  const QuarterCarRoad road{0.05, 0.0};             // the tire compressed
+  EXPECT_EQ(contact.Derivatives(x, road, 100.0), linear.Derivatives(x, road, 100.0));
+  physics.end_stops = EndStops::kProgressive;
+  const QuarterCar stopped(p, physics);
+  EXPECT_LT(stopped.Derivatives(x, road, 100.0)[QuarterCar::kBodyRate],
+            linear.Derivatives(x, road, 100.0)[QuarterCar::kBodyRate]);
 }
 
 TEST(QuarterCarPhysics, EndStopsHoldTheStroke) {

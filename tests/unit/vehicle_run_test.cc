@@ -253,8 +253,9 @@ std::pair<CaseRun, CaseRun> BackPpfAndFtc(Scenario s) {
 }
 
 TEST(FullCarRun, AdaptiveLawsHoldRollUnderACornerFault) {
-  // the shipped one-sided case (a bump under the left wheels, the front-left actuator at mu 0.5
-  // with a 200 N bias from 0.4 s to 3 s): afppf-ftc's roll channel keeps roll inside its envelope
+  // the case of scenarios/full/one_sided_bump_corner_fault.toml on the paper's symmetric full car
+  // (a bump under the left wheels, the front-left actuator at mu 0.5 with a 200 N bias from
+  // 0.4 s to 3 s): afppf-ftc's roll channel keeps roll inside its envelope
   // and its RMS roll acceleration below Back-PPF's, channel by channel as on the half car
   Scenario s = PaperFullCar(ControllerKind::kBacksteppingPpf, 5.0);
   s.road = BumpRoad{};

@@ -16,7 +16,8 @@ namespace suspsim {
 
 /// How an ISO 8608 right track relates to the left one, through the coherence gamma(n) between
 /// the two tracks' heights at spatial frequency n (the cross-spectrum over the auto-spectrum,
-/// which is real for tracks with the same statistics):
+/// both tracks having the same; real for a surface symmetric in the lateral frequency, and in
+/// MakeRightTrackCosines, whose common part keeps the left's phase):
 ///  - kIdentical: gamma = 1, the right track is the left track (the road of one track);
 ///  - kIndependent: gamma = 0, two independent profiles of the same class;
 ///  - kIsotropic: the road surface is an isotropic random field with the ISO profile spectrum

@@ -83,7 +83,9 @@ class QuarterCar {
     double tire = p_.tire_stiffness_N_per_m * (x[kWheel] - road.z_m) +
                   p_.tire_damping_Ns_per_m * (x[kWheelRate] - road.zdot_m_per_s);
     if (physical_) {
-      suspension += EndStopForce(physics_, deflection, rate, p_.stroke_limit_m);
+      if (physics_.end_stops != EndStops::kNone) {
+        suspension += EndStopForce(physics_, deflection, rate, p_.stroke_limit_m);
+      }
       tire = ContactTireForce(physics_, tire, static_load_N_);
     }
     return {x[kBodyRate], (-suspension + force_N) / p_.sprung_mass_kg, x[kWheelRate],
