@@ -192,17 +192,14 @@ CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
           VehicleBacksteppingPpf<Model>(BackPpfChannel(c.backstepping_ppf), setup.nominal), true);
       break;
     case ControllerKind::kAfppfPrinted:
-      run.status =
-          simulate(VehicleAdaptiveFuzzyPpf<Model>(
-                       AdaptiveFuzzyPpfChannel(AfppfLaw::kPrinted, c.afppf), setup.nominal),
-                   true);
+    case ControllerKind::kAfppf: {
+      const AfppfLaw law =
+          c.kind == ControllerKind::kAfppfPrinted ? AfppfLaw::kPrinted : AfppfLaw::kConsistent;
+      run.status = simulate(
+          VehicleAdaptiveFuzzyPpf<Model>(AdaptiveFuzzyPpfChannel(law, c.afppf), setup.nominal),
+          true);
       break;
-    case ControllerKind::kAfppf:
-      run.status =
-          simulate(VehicleAdaptiveFuzzyPpf<Model>(
-                       AdaptiveFuzzyPpfChannel(AfppfLaw::kConsistent, c.afppf), setup.nominal),
-                   true);
-      break;
+    }
     case ControllerKind::kAfppfFtc:
       run.status =
           simulate(VehicleAfppfFtc<Model>(AfppfFtcChannel(c.afppf_ftc), setup.nominal), true);

@@ -89,6 +89,11 @@ void ValidateWindows(const std::vector<TimeWindow>& windows) {
   }
 }
 
+/// The key of a road of two tracks that was set (for the models that have one track).
+std::string_view TwoTrackKey(const RoadTracks& t) {
+  return t.coherence != TrackCoherence::kIdentical ? "road.coherence" : "road.track_width_m";
+}
+
 /// The full car's road.coherence and road.track_width_m.
 void ValidateTracks(const Scenario& s) {
   const RoadTracks& t = s.road_tracks;
@@ -142,9 +147,7 @@ void ValidateOtherModelParts(const Scenario& s) {
     if (!s.corner_faults.empty()) refuse("faults.front_left", "a fault of one corner");
     if (s.road_sides != RoadSides::kBoth) refuse("road.sides", "a road on one side");
     if (!(s.road_tracks == RoadTracks{})) {
-      refuse(s.road_tracks.coherence != TrackCoherence::kIdentical ? "road.coherence"
-                                                                   : "road.track_width_m",
-             "a road of two tracks");
+      refuse(std::string(TwoTrackKey(s.road_tracks)), "a road of two tracks");
     }
   } else {
     ValidateTracks(s);
@@ -252,10 +255,7 @@ void Validate(const Scenario& s) {
                             "\"full\"");
     }
     if (!(s.road_tracks == RoadTracks{})) {
-      throw ValidationError(s.road_tracks.coherence != TrackCoherence::kIdentical
-                                ? "road.coherence"
-                                : "road.track_width_m",
-                            "",
+      throw ValidationError(std::string(TwoTrackKey(s.road_tracks)), "",
                             "a road of two tracks is the full car's; allowed: plant.model = "
                             "\"full\"");
     }

@@ -98,8 +98,7 @@ PerCorner FullCar::TireForcesOf(const State& x, const Road& road) const noexcept
 
 bool FullCar::Airborne(const State& x, const Road& road, int corner) const noexcept {
   const int i = corner;
-  return physics_.tire == TireContact::kUnilateral &&
-         DynamicTireForce(x, road, i) >= static_load_N_[i];
+  return IsAirborne(physics_, DynamicTireForce(x, road, i), static_load_N_[i]);
 }
 
 FullCar::Suspension FullCar::SuspensionOf(const State& x) const noexcept {

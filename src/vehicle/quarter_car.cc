@@ -20,7 +20,6 @@ void Validate(const QuarterCarParams& p) {
 QuarterCar::QuarterCar(const QuarterCarParams& params, const PlantPhysics& physics)
     : p_(params),
       physics_(physics),
-      physical_(physics.changes_dynamics()),
       static_load_N_((params.sprung_mass_kg + params.unsprung_mass_kg) * params.gravity_m_per_s2) {
   Validate(params);
   Validate(physics);
@@ -34,7 +33,7 @@ QuarterCarOutputs QuarterCar::Outputs(const State& x, const Road& road) const no
                          p_.tire_damping_Ns_per_m * (x[kWheelRate] - road.zdot_m_per_s);
   out.tire_force_N = ContactTireForce(physics_, dynamic, static_load_N_);
   out.rtf = out.tire_force_N / static_load_N_;
-  out.airborne = physics_.tire == TireContact::kUnilateral && dynamic >= static_load_N_;
+  out.airborne = IsAirborne(physics_, dynamic, static_load_N_);
   if (physics_.end_stops != EndStops::kNone) {
     out.stop_N =
         EndStopForce(physics_, out.deflection_m, x[kBodyRate] - x[kWheelRate], p_.stroke_limit_m);

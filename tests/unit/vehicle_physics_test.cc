@@ -118,6 +118,12 @@ INSTANTIATE_TEST_SUITE_P(Controllers, FullCarPhysicsIsTheHalfCars,
                            return std::string(ControllerName(p.param));
                          });
 
+CaseRun RunKept(const Scenario& s) {
+  CaseOptions keep;
+  keep.keep_trajectory = true;
+  return RunCase(s, keep);
+}
+
 Scenario QuarterOnThePapersRoad() {
   Scenario s = BuiltinScenario("paper");
   s.model = VehicleModelKind::kQuarter;
@@ -134,11 +140,9 @@ TEST(QuarterCarPhysics, AUnilateralTireNeverPullsTheWheelDown) {
   // it leave the road, with the tire force exactly the static load (RTF 1) while it flies
   Scenario s = QuarterOnThePapersRoad();
   s.road = SineRoad{.amplitude_m = 0.05, .frequency_Hz = 8.0, .rear_phase_rad = 3.141592653589793};
-  CaseOptions keep;
-  keep.keep_trajectory = true;
-  const CaseRun linear = RunCase(s, keep);
+  const CaseRun linear = RunKept(s);
   s.physics.tire = TireContact::kUnilateral;
-  const CaseRun contact = RunCase(s, keep);
+  const CaseRun contact = RunKept(s);
   ASSERT_TRUE(linear.status.ok()) << linear.status.message;
   ASSERT_TRUE(contact.status.ok()) << contact.status.message;
   const std::vector<double> linear_rtf = linear.model_trajectory.Column("rtf");
@@ -181,11 +185,9 @@ TEST(QuarterCarPhysics, EndStopsHoldTheStroke) {
   Scenario s = QuarterOnThePapersRoad();
   s.quarter.nominal.stroke_limit_m = s.quarter.truth.stroke_limit_m = 0.15;
   s.physics.validity_deflection_factor = 0.0;  // let the free stroke run
-  CaseOptions keep;
-  keep.keep_trajectory = true;
-  const CaseRun free = RunCase(s, keep);
+  const CaseRun free = RunKept(s);
   s.physics.end_stops = EndStops::kProgressive;
-  const CaseRun stopped = RunCase(s, keep);
+  const CaseRun stopped = RunKept(s);
   ASSERT_TRUE(free.status.ok()) << free.status.message;
   ASSERT_TRUE(stopped.status.ok()) << stopped.status.message;
   const double free_peak = PeakAbs(free.model_trajectory.Column("defl_m"));

@@ -17,7 +17,8 @@ struct ChannelInput {
   /// l_c = -Q_c: the force (N) or moment (N m) that cancels the nominal suspension's
   /// generalised force Q_c on the channel (the half car's SF for heave, -M_s for pitch)
   double load{};
-  double inertia{};  ///< the nominal body's J_c (kg or kg m^2)
+  double inertia{};          ///< the nominal body's J_c (kg or kg m^2)
+  double inverse_inertia{};  ///< 1/J_c, computed once by the law's owner
 };
 
 }  // namespace suspsim

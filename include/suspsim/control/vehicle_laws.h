@@ -67,12 +67,16 @@ class VehicleChannelLaw {
   using Measurement = StateMeasurement<typename Model::State>;
 
   VehicleChannelLaw(Law law, const typename Model::Params& nominal)
-      : law_(std::move(law)), model_(detail::DesignModel(nominal)), allocation_(nominal) {}
+      : law_(std::move(law)),
+        model_(detail::DesignModel(nominal)),
+        allocation_(nominal),
+        inertia_(allocation_.Inertias()) {
+    for (std::size_t c = 0; c < inertia_.size(); ++c) inverse_inertia_[c] = 1.0 / inertia_[c];
+  }
   State InitialState() const noexcept { return {}; }
   typename Model::Forces Compute(const Measurement& y, const State& s,
                                  State& s_dot) const noexcept {
     const typename Allocation::Channels loads = Allocation::BodyLoads(model_, y.x);
-    const typename Allocation::Channels inertia = allocation_.Inertias();
     typename Allocation::Channels force{};
     for (std::size_t c = 0; c < force.size(); ++c) {
       const ChannelInput in{.channel = c,
@@ -80,7 +84,8 @@ class VehicleChannelLaw {
                             .e = y.x[2 * c],
                             .e_dot = y.x[2 * c + 1],
                             .load = -loads[c],
-                            .inertia = inertia[c]};
+                            .inertia = inertia_[c],
+                            .inverse_inertia = inverse_inertia_[c]};
       force[c] = law_(in, s.data() + c * kChannelStates, s_dot.data() + c * kChannelStates);
     }
     return allocation_.Allocate(force);
@@ -92,6 +97,8 @@ class VehicleChannelLaw {
   Law law_;
   Model model_;
   Allocation allocation_;
+  typename Allocation::Channels inertia_;  ///< J_c of the nominal body
+  typename Allocation::Channels inverse_inertia_{};
 };
 
 /// Backstepping (backstepping.h): s = e' + k1 e, e'' = -e - k1 e' - k2 s, F = l + J e''.

@@ -66,4 +66,11 @@ void Validate(const PlantPhysics& physics);
   return p.tire == TireContact::kUnilateral ? std::fmin(dynamic_N, static_load_N) : dynamic_N;
 }
 
+/// Whether a tire is off the road: with unilateral contact, a dynamic force (N, positive = load
+/// taken off) that reaches the static load; a bilateral tire never leaves it.
+[[gnu::always_inline]] inline bool IsAirborne(const PlantPhysics& p, double dynamic_N,
+                                              double static_load_N) noexcept {
+  return p.tire == TireContact::kUnilateral && dynamic_N >= static_load_N;
+}
+
 }  // namespace suspsim

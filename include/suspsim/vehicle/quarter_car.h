@@ -80,14 +80,15 @@ class QuarterCar {
     const double deflection = x[kBody] - x[kWheel];
     const double rate = x[kBodyRate] - x[kWheelRate];
     double suspension = p_.spring_N_per_m * deflection + p_.damper_Ns_per_m * rate;
-    double tire = p_.tire_stiffness_N_per_m * (x[kWheel] - road.z_m) +
-                  p_.tire_damping_Ns_per_m * (x[kWheelRate] - road.zdot_m_per_s);
-    if (physical_) {
-      if (physics_.end_stops != EndStops::kNone) {
-        suspension += EndStopForce(physics_, deflection, rate, p_.stroke_limit_m);
-      }
-      tire = ContactTireForce(physics_, tire, static_load_N_);
+    if (physics_.end_stops != EndStops::kNone) {
+      suspension += EndStopForce(physics_, deflection, rate, p_.stroke_limit_m);
     }
+    // a linear (bilateral) tire's force passes as it is
+    const double tire =
+        ContactTireForce(physics_,
+                         p_.tire_stiffness_N_per_m * (x[kWheel] - road.z_m) +
+                             p_.tire_damping_Ns_per_m * (x[kWheelRate] - road.zdot_m_per_s),
+                         static_load_N_);
     return {x[kBodyRate], (-suspension + force_N) / p_.sprung_mass_kg, x[kWheelRate],
             (suspension - tire - force_N) / p_.unsprung_mass_kg};
   }
@@ -110,7 +111,6 @@ class QuarterCar {
  private:
   QuarterCarParams p_;
   PlantPhysics physics_;
-  bool physical_{false};  ///< physics_ changes the right-hand side
   double static_load_N_{};
 };
 

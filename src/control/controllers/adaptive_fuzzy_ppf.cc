@@ -91,6 +91,13 @@ ChannelLaws AfppfChannels(AfppfLaw law, const detail::TransformedLanes& te, cons
           .fuzzy = fuzzy};
 }
 
+void ValidateLaw(AfppfLaw law) {
+  if (law != AfppfLaw::kPrinted && law != AfppfLaw::kConsistent) {
+    throw ValidationError("law", fmt::format("{}", static_cast<int>(law)),
+                          "must be kPrinted or kConsistent");
+  }
+}
+
 }  // namespace
 
 void Validate(const AdaptiveFuzzyPpfGains& gains) {
@@ -114,10 +121,7 @@ AdaptiveFuzzyPpf::AdaptiveFuzzyPpf(AfppfLaw law, const AdaptiveFuzzyPpfGains& ga
       rules_(PaperRuleBase(2)),
       diagonal_(MakeDiagonalRuleBase(rules_)),
       five_(diagonal_ ? MakeFiveRuleDiagonal(*diagonal_) : std::nullopt) {
-  if (law_ != AfppfLaw::kPrinted && law_ != AfppfLaw::kConsistent) {
-    throw ValidationError("law", fmt::format("{}", static_cast<int>(law_)),
-                          "must be kPrinted or kConsistent");
-  }
+  ValidateLaw(law_);
   Validate(gains_);
   Validate(nominal_);
 }
@@ -193,10 +197,7 @@ ControlOutput AdaptiveFuzzyPpf::Evaluate(const Measurement& y, const State& s, S
 
 AdaptiveFuzzyPpfChannel::AdaptiveFuzzyPpfChannel(AfppfLaw law, const AdaptiveFuzzyPpfGains& gains)
     : law_(law), gains_(gains), rules_(PaperRuleBase(2)) {
-  if (law_ != AfppfLaw::kPrinted && law_ != AfppfLaw::kConsistent) {
-    throw ValidationError("law", fmt::format("{}", static_cast<int>(law_)),
-                          "must be kPrinted or kConsistent");
-  }
+  ValidateLaw(law_);
   Validate(gains_);
   const std::optional<DiagonalRuleBase> diagonal = MakeDiagonalRuleBase(rules_);
   if (diagonal) five_ = MakeFiveRuleDiagonal(*diagonal);

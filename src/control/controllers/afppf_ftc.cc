@@ -468,7 +468,7 @@ double AfppfFtcChannel::operator()(const ChannelInput& in, const double* x,
   const bool heave = in.channel == 0;
   FtcChannelConstants g = heave ? heave_ : pitch_;
   g.inertia = in.inertia;
-  g.inv_inertia = 1.0 / in.inertia;
+  g.inv_inertia = in.inverse_inertia;
   const TransformedError te =
       TransformError(heave ? heave_envelope_ : pitch_envelope_, in.t_s, in.e, in.e_dot);
   return FtcChannel(te, rules_, axis_, g, in.e_dot, in.load, x, x_dot).command;
