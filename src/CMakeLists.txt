@@ -43,7 +43,7 @@ suspsim_layer(suspsim_core
     control/controllers/lqr.cc control/controllers/plugin_law.cc
     simulation/closed_loop_messages.cc analysis/comfort.cc simulation/csv_writer.cc
     simulation/half_car_blocks.cc analysis/metrics.cc scenario/scenario.cc
-    analysis/column_metrics.cc simulation/vehicle_columns.cc
+    analysis/column_metrics.cc analysis/saturation_episodes.cc simulation/vehicle_columns.cc
     simulation/simulation_validate.cc simulation/simulator.cc
     c_api/c_api_convert.cc c_api/c_api_error.cc c_api/controller_c.cc
   PUBLIC Boost::headers Eigen3::Eigen

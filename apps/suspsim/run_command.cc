@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "suspsim/analysis/saturation_episodes.h"
 #include "suspsim/io/output.h"
 #include "suspsim/io/run_case.h"
 #include "suspsim/io/scenario_io.h"
@@ -150,15 +151,20 @@ void PrintModelReport(const RunReport& r) {
   }
 }
 
-/// The first envelope episodes on stderr; all of them are in summary.json.
-void PrintEnvelopeExits(const std::vector<EnvelopeEpisode>& exits) {
+/// The first envelope episodes on stderr, each marked when an actuator was saturated at the
+/// time, and the saturation episodes counted; all of them are in summary.json.
+void PrintEnvelopeExits(const RunReport& report) {
   constexpr std::size_t kEpisodesShown = 5;
+  const std::vector<EnvelopeEpisode>& exits = report.envelope_exits;
   for (std::size_t i = 0; i < exits.size() && i < kEpisodesShown; ++i) {
     const EnvelopeEpisode& e = exits[i];
+    const bool saturated =
+        report.saturation_episodes && DuringSaturation(e, *report.saturation_episodes);
     fmt::print(stderr,
                "suspsim run: {} error left the performance envelope from t = {:.3f} s to "
-               "{:.3f} s (worst |e| - bound = {:.4g}, |e|/bound = {:.3f})\n",
-               e.channel, e.start_s, e.end_s, e.worst_excess, e.worst_ratio);
+               "{:.3f} s (worst |e| - bound = {:.4g}, |e|/bound = {:.3f}){}\n",
+               e.channel, e.start_s, e.end_s, e.worst_excess, e.worst_ratio,
+               saturated ? ", while an actuator was saturated" : "");
   }
   if (exits.size() > kEpisodesShown) {
     double worst = 0.0;
@@ -167,6 +173,15 @@ void PrintEnvelopeExits(const std::vector<EnvelopeEpisode>& exits) {
                "suspsim run: ... {} envelope exits in all, worst |e|/bound = {:.3f} (--out lists "
                "every episode in summary.json)\n",
                exits.size(), worst);
+  }
+  if (report.saturation_episodes && !report.saturation_episodes->empty()) {
+    const std::vector<SaturationEpisode>& episodes = *report.saturation_episodes;
+    fmt::print(stderr,
+               "suspsim run: an actuator was asked beyond its force limit in {} episodes, the "
+               "first from t = {:.3f} s; {} of {} envelope exits lie outside them (--out lists "
+               "the episodes in summary.json)\n",
+               episodes.size(), episodes.front().start_s, ExitsOutsideSaturation(exits, episodes),
+               exits.size());
   }
 }
 
@@ -218,7 +233,7 @@ int Run(const RunOptions& o) {
     return kExitBadInput;
   }
   const RunReport& report = result.report;
-  PrintEnvelopeExits(report.envelope_exits);
+  PrintEnvelopeExits(report);
   if (!result.status.ok()) {
     fmt::print(stderr, "suspsim run: simulation stopped early: {}\n", result.status.message);
   }

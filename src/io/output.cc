@@ -117,11 +117,26 @@ std::string RunSummaryJson(const RunReport& r) {
   auto& exits = j["envelope_exits"];
   exits = nlohmann::ordered_json::array();
   for (const EnvelopeEpisode& e : r.envelope_exits) {
-    exits.push_back({{"channel", e.channel},
-                     {"start_s", e.start_s},
-                     {"end_s", e.end_s},
-                     {"worst_excess", e.worst_excess},
-                     {"worst_ratio", e.worst_ratio}});
+    nlohmann::ordered_json exit = {{"channel", e.channel},
+                                   {"start_s", e.start_s},
+                                   {"end_s", e.end_s},
+                                   {"worst_excess", e.worst_excess},
+                                   {"worst_ratio", e.worst_ratio}};
+    // with a force limit, whether an actuator was short of the force at the time
+    if (r.saturation_episodes) {
+      exit["during_saturation"] = DuringSaturation(e, *r.saturation_episodes);
+    }
+    exits.push_back(exit);
+  }
+  if (r.saturation_episodes) {
+    auto& episodes = j["saturation_episodes"];
+    episodes = nlohmann::ordered_json::array();
+    for (const SaturationEpisode& e : *r.saturation_episodes) {
+      episodes.push_back({{"actuator", e.actuator},
+                          {"start_s", e.start_s},
+                          {"end_s", e.end_s},
+                          {"peak_command_N", e.peak_command_N}});
+    }
   }
   if (!r.provenance.empty()) {
     auto& prov = j["provenance"];

@@ -46,6 +46,8 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   WindowMetricsSink metrics(scenario.metric_windows);
   EnvelopeExitSink exits(scenario.heave_envelope, scenario.pitch_envelope);
   PlantEventSink plant_events;
+  SaturationEpisodeSink saturation;
+  const bool force_limited = scenario.actuators.max_force_N > 0.0;
   EstimationErrorSink estimation;
   ExtraColumns extra = ExtraColumnsOf(scenario);
   // the scenario's kind may be passive, but an outside law is actuated: with output feedback
@@ -53,6 +55,7 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   if (external) extra.estimate = scenario.sensors.feedback == Feedback::kEstimated;
   std::vector<SampleSink*> sinks{&metrics, &exits};
   if (extra.physics) sinks.push_back(&plant_events);
+  if (force_limited) sinks.push_back(&saturation);
   if (extra.estimate) sinks.push_back(&estimation);
   std::optional<TrajectoryCsvWriter> csv;
   if (!options.trajectory_csv.empty()) {
@@ -83,6 +86,7 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   r.status = result.status;
   r.windows = metrics.Finish();
   r.envelope_exits = exits.Finish();
+  if (force_limited) r.saturation_episodes = saturation.Finish();
   r.scenario = scenario.name;
   r.controller = controller_name;
   r.fault_enabled = !scenario.faults.empty();

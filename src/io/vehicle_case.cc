@@ -15,6 +15,7 @@
 #include "suspsim/actuation/ideal_actuation.h"
 #include "suspsim/actuation/vehicle_actuation.h"
 #include "suspsim/analysis/column_metrics.h"
+#include "suspsim/analysis/saturation_episodes.h"
 #include "suspsim/control/vehicle_laws.h"
 #include "suspsim/io/scenario_io.h"
 #include "suspsim/simulation/closed_loop.h"
@@ -102,7 +103,8 @@ class CaseConsumer {
       : columns_(ColumnsOf(s, static_cast<const Model*>(nullptr))),
         names_(ColumnNames<Model>(columns_)),
         metrics_(s.metric_windows, names_),
-        keep_(options.keep_trajectory) {
+        keep_(options.keep_trajectory),
+        force_limit_N_(s.actuators.max_force_N) {
     trackers_.emplace_back("heave", s.heave_envelope);
     if constexpr (std::is_same_v<Model, FullCar>) {
       // the PPF laws regulate roll in the pitch channel's envelope (vehicle_laws.h)
@@ -111,6 +113,15 @@ class CaseConsumer {
     }
     if (!options.trajectory_csv.empty()) csv_.emplace(options.trajectory_csv, columns_);
     row_.reserve(names_.size());
+    if (force_limit_N_ > 0.0) {
+      for (std::size_t i = 0; i < kActuators; ++i) {
+        if constexpr (std::is_same_v<Model, QuarterCar>) {
+          saturation_.emplace_back("actuator");
+        } else {
+          saturation_.emplace_back(std::string(kCornerSuffixes[i]));
+        }
+      }
+    }
   }
   void Begin(const StreamInfo& info) {
     if (csv_) csv_->Begin(info);
@@ -121,6 +132,11 @@ class CaseConsumer {
     metrics_.Add(row_);
     // tracker c follows body channel c, whose coordinate is state 2 c
     for (std::size_t c = 0; c < trackers_.size(); ++c) trackers_[c].Add(s.t_s, s.x[2 * c], exits_);
+    // the actuation's rule (vehicle_actuation.h): a command beyond the limit saturates
+    for (std::size_t i = 0; i < saturation_.size(); ++i) {
+      const double asked = detail::ForceOf(s.commanded, static_cast<int>(i));
+      saturation_[i].Add(s.t_s, std::abs(asked) > force_limit_N_, asked, saturated_);
+    }
     if (csv_) csv_->Consume(s);
     if (keep_) kept_.insert(kept_.end(), row_.begin(), row_.end());
   }
@@ -132,6 +148,11 @@ class CaseConsumer {
       return a.start_s < b.start_s;
     });
     run.report.envelope_exits = std::move(exits_);
+    if (force_limit_N_ > 0.0) {
+      for (SaturationTracker& t : saturation_) t.Close(saturated_);
+      SortByStart(saturated_);
+      run.report.saturation_episodes = std::move(saturated_);
+    }
     if (keep_) run.model_trajectory = {names_, std::move(kept_)};
   }
 
@@ -141,8 +162,13 @@ class CaseConsumer {
   ColumnMetrics metrics_;
   std::vector<EnvelopeTracker> trackers_;
   std::vector<EnvelopeEpisode> exits_;
+  static constexpr std::size_t kActuators =
+      static_cast<std::size_t>(detail::kNumActuators<typename Model::Forces>);
+  std::vector<SaturationTracker> saturation_;
+  std::vector<SaturationEpisode> saturated_;
   std::optional<CsvWriter<Sample, VehicleColumns<Model>>> csv_;
   bool keep_;
+  double force_limit_N_;  ///< the actuators' |F| limit; 0: unlimited, no episodes
   std::vector<double> row_;
   std::vector<double> kept_;
 };

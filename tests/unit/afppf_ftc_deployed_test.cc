@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "suspsim/analysis/saturation_episodes.h"
 #include "suspsim/control/controllers/afppf_ftc.h"
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/run_case.h"
@@ -248,9 +249,10 @@ namespace {
 struct Ride {
   std::vector<WindowMetrics> windows;
   std::vector<EnvelopeEpisode> exits;
-  int airborne_after_2s{0};  ///< samples with a wheel off the road after 2 s
-  int on_stop{0};            ///< samples with an end stop in contact
-  double peak_rsd{0.0};      ///< max |RSD| of both axles over the run
+  std::vector<SaturationEpisode> saturation;  ///< the chain's actuators have a force limit
+  int airborne_after_2s{0};                   ///< samples with a wheel off the road after 2 s
+  int on_stop{0};                             ///< samples with an end stop in contact
+  double peak_rsd{0.0};                       ///< max |RSD| of both axles over the run
   double peak_rtf_after_2s{0.0};
 };
 
@@ -270,7 +272,10 @@ Ride RideOf(Scenario s, ControllerKind kind, bool fault) {
   keep.keep_trajectory = true;
   const CaseRun run = RunCase(s, keep);
   EXPECT_TRUE(run.status.ok()) << run.status.message;
-  Ride r{.windows = run.report.windows, .exits = run.report.envelope_exits};
+  EXPECT_TRUE(run.report.saturation_episodes.has_value());
+  Ride r{.windows = run.report.windows,
+         .exits = run.report.envelope_exits,
+         .saturation = run.report.saturation_episodes.value_or(std::vector<SaturationEpisode>{})};
   for (const Sample& sample : run.trajectory.samples) {
     r.peak_rsd =
         std::max({r.peak_rsd, std::abs(sample.out.rsd_front), std::abs(sample.out.rsd_rear)});
@@ -350,8 +355,11 @@ TEST_P(DeployedEstimated, NoWorseThanTheBestBaselineAndThePapersTargetOnItsCase)
       EXPECT_EQ(ftc.on_stop, 0);
       EXPECT_LT(ftc.peak_rsd, 1.0);
       EXPECT_LT(ftc.peak_rtf_after_2s, 1.0);
-      // Not met: slow drifts of the absolute heave, which the sensors cannot see (measured 1 to
-      // 5 episodes, worst 1.4 to 8.7 times the bound); bounded so that a change is seen.
+      // The target is no exit outside the saturation episodes. Not met: slow drifts of the
+      // absolute heave, which the sensors cannot see (measured 1 to 5 episodes, worst 1.4 to
+      // 8.7 times the bound, none of them begun in or just after a saturation episode);
+      // bounded so that a change is seen.
+      EXPECT_LE(ExitsOutsideSaturation(ftc.exits, ftc.saturation), 6u);
       EXPECT_LE(ftc.exits.size(), 6u);
       for (const EnvelopeEpisode& e : ftc.exits) {
         EXPECT_EQ(e.channel, "heave");

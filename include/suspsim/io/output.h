@@ -15,6 +15,7 @@
 
 #include "suspsim/analysis/column_metrics.h"
 #include "suspsim/analysis/metrics.h"
+#include "suspsim/analysis/saturation_episodes.h"
 #include "suspsim/control/prescribed_performance.h"
 #include "suspsim/scenario/scenario.h"
 #include "suspsim/simulation/csv_writer.h"
@@ -73,6 +74,8 @@ struct RunReport {
   VehicleModelKind model{VehicleModelKind::kHalf};
   std::vector<ModelWindowMetrics> model_windows;
   std::vector<EnvelopeEpisode> envelope_exits;
+  /// The actuators' saturation episodes, when they have a force limit (actuators.max_force_N).
+  std::optional<std::vector<SaturationEpisode>> saturation_episodes;
   double wall_time_s{0.0};
   std::string scenario_toml;  ///< the resolved scenario, when available
   /// Where each value comes from (dotted key -> paper | assumed | measured), repeated from the
