@@ -20,7 +20,9 @@ void Validate(const QuarterCarParams& p) {
 QuarterCar::QuarterCar(const QuarterCarParams& params, const PlantPhysics& physics)
     : p_(params),
       physics_(physics),
-      static_load_N_((params.sprung_mass_kg + params.unsprung_mass_kg) * params.gravity_m_per_s2) {
+      static_load_N_((params.sprung_mass_kg + params.unsprung_mass_kg) * params.gravity_m_per_s2),
+      inverse_sprung_mass_(1.0 / params.sprung_mass_kg),
+      inverse_unsprung_mass_(1.0 / params.unsprung_mass_kg) {
   Validate(params);
   Validate(physics);
 }
