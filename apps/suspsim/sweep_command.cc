@@ -90,6 +90,16 @@ int LoadStudy(const SweepOptions& o, bool root, sweep::Study* study) {
     if (root) fmt::print(stderr, "suspsim sweep: {}\n", e.what());
     return kExitBadInput;
   }
+  if (study->base.model != VehicleModelKind::kHalf && (o.html || o.keep_trajectories)) {
+    if (root) {
+      fmt::print(stderr,
+                 "suspsim sweep: {}: available for the half car only; study '{}' runs "
+                 "plant.model = \"{}\" (runs.csv, summary.md and summary.json have its metrics)\n",
+                 o.html ? "--html" : "--keep-trajectories", o.study_file,
+                 ModelName(study->base.model));
+    }
+    return kExitBadInput;
+  }
   return kExitOk;
 }
 
@@ -190,7 +200,8 @@ int WriteSummaries(const SweepOptions& o, sweep::SweepOutput& output) {
     fmt::print(stderr, "suspsim sweep: {}\n", e.what());
     return kExitCannotWrite;
   }
-  if (!o.quiet) PrintOutcome(output, !o.no_figures, o.keep_trajectories, o.html);
+  const bool figures = !o.no_figures && output.DrawsFigures();
+  if (!o.quiet) PrintOutcome(output, figures, o.keep_trajectories, o.html);
   return kExitOk;
 }
 

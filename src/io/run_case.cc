@@ -11,6 +11,7 @@
 
 #include "suspsim/analysis/metrics.h"
 #include "suspsim/io/hdf5_trajectory.h"
+#include "suspsim/io/output.h"
 #include "suspsim/io/scenario_io.h"
 #include "vehicle_case.h"
 
@@ -105,6 +106,13 @@ CaseRun RunCase(const Scenario& scenario, const CaseOptions& options) {
   }
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+std::vector<std::string> WindowMetricNames(const Scenario& scenario) {
+  if (scenario.model != VehicleModelKind::kHalf) return detail::VehicleMetricNames(scenario);
+  std::vector<std::string> names;
+  for (const auto& [name, value] : MetricFields(WindowMetrics{})) names.emplace_back(name);
+  return names;
 }
 
 }  // namespace suspsim

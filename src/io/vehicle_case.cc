@@ -252,7 +252,24 @@ CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
   return run;
 }
 
+/// The metric names of the model's columns: a ColumnMetrics fed no row still names every metric.
+template <class Model>
+std::vector<std::string> MetricNamesOf(const Scenario& s) {
+  const std::vector<std::string> columns =
+      ColumnNames<Model>(ColumnsOf(s, static_cast<const Model*>(nullptr)));
+  ColumnMetrics metrics({TimeWindow{"names", 0.0, 0.0}}, columns);
+  std::vector<ModelWindowMetrics> windows = metrics.Finish();  // kept: the loop reads into it
+  std::vector<std::string> names;
+  for (auto& [name, value] : windows.front().values) names.push_back(std::move(name));
+  return names;
+}
+
 }  // namespace
+
+std::vector<std::string> VehicleMetricNames(const Scenario& scenario) {
+  return scenario.model == VehicleModelKind::kQuarter ? MetricNamesOf<QuarterCar>(scenario)
+                                                      : MetricNamesOf<FullCar>(scenario);
+}
 
 CaseRun RunVehicleCase(const Scenario& scenario, const CaseOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -145,7 +145,7 @@ Scenario BuildRunScenario(const Study& study, const RunPoint& point) {
 Scenario CaseScenario(const Scenario& scenario, const StudyCase& c) {
   Scenario s = scenario;
   s.controller.kind = c.controller;
-  if (!c.fault) s.faults = FaultSchedule{};
+  if (!c.fault) RemoveFaults(s);  // the schedule and the full car's corner faults
   return s;
 }
 

@@ -65,7 +65,7 @@ RunResult ExecuteRun(const Study& study, long run, Trajectories trajectories) {
       CaseOptions options = OptionsOfCase(study, c);
       options.keep_trajectory = trajectories == Trajectories::kKeep;
       suspsim::CaseRun simulated = RunCase(s, options);
-      if (options.keep_trajectory) {
+      if (options.keep_trajectory && s.model == VehicleModelKind::kHalf) {
         r.trajectory = std::move(simulated.trajectory);
         r.columns.emplace(s.heave_envelope, s.pitch_envelope, ExtraColumnsOf(s));
       }
@@ -78,8 +78,9 @@ RunResult ExecuteRun(const Study& study, long run, Trajectories trajectories) {
       r.t_end_s = status.t_s;
       const double dt = s.simulation.log_period_s;
       for (const EnvelopeEpisode& e : r.report.envelope_exits) {
-        (e.channel == "heave" ? r.envelope_exit_heave_s : r.envelope_exit_pitch_s) +=
-            e.end_s - e.start_s + dt;
+        // the full car's roll exits count among the exits and in the worst ratio only
+        if (e.channel == "heave") r.envelope_exit_heave_s += e.end_s - e.start_s + dt;
+        if (e.channel == "pitch") r.envelope_exit_pitch_s += e.end_s - e.start_s + dt;
         r.envelope_worst_ratio = std::max(r.envelope_worst_ratio, e.worst_ratio);
       }
       r.status = std::string(TerminationName(status.reason));

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "suspsim/io/run_case.h"
+
 namespace suspsim::sweep {
 namespace {
 
@@ -40,16 +42,36 @@ std::string Serialize(const std::vector<std::string>& row) {
   return line;
 }
 
+/// ",v1,v2,..." of `window` in the order of `names`, empty where it has no such metric.
+std::string ModelWindowFields(const std::vector<std::string>& names,
+                              const ModelWindowMetrics& window) {
+  std::string out;
+  std::size_t next = 0;  // the values come in the names' order unless the columns differ
+  for (const std::string& name : names) {
+    out += ',';
+    const auto& values = window.values;
+    if (next < values.size() && values[next].first == name) {
+      out += Number(values[next++].second);
+      continue;
+    }
+    const auto it =
+        std::find_if(values.begin(), values.end(), [&](const auto& v) { return v.first == name; });
+    if (it != values.end()) {
+      out += Number(it->second);
+      next = static_cast<std::size_t>(it - values.begin()) + 1;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> RunsCsvColumns(const Study& study) {
   std::vector<std::string> columns(std::begin(kFixedColumns), std::end(kFixedColumns));
   for (const std::string& key : study.VariedKeys()) columns.push_back(key);
-  const WindowMetrics empty;
+  const std::vector<std::string> metrics = WindowMetricNames(study.base);
   for (const TimeWindow& w : study.base.metric_windows) {
-    for (const auto& [name, value] : MetricFields(empty)) {
-      columns.push_back(fmt::format("{}@{}", name, w.name));
-    }
+    for (const std::string& name : metrics) columns.push_back(fmt::format("{}@{}", name, w.name));
   }
   for (std::string_view c : kEnvelopeColumns) columns.emplace_back(c);
   return columns;
@@ -70,7 +92,8 @@ std::string CsvField(std::string_view text) {
 
 std::string RunsCsvRows(const Study& study, const RunResult& result) {
   const std::size_t num_windows = study.base.metric_windows.size();
-  const std::size_t num_metrics = MetricFields(WindowMetrics{}).size();
+  const std::vector<std::string> names = WindowMetricNames(study.base);
+  const std::size_t num_metrics = names.size();
   std::string out;
   for (const CaseResult& c : result.cases) {
     out +=
@@ -85,6 +108,10 @@ std::string RunsCsvRows(const Study& study, const RunResult& result) {
         for (const auto& [name, value] : MetricFields(c.report.windows[w])) {
           out += ',' + Number(value);
         }
+      } else if (c.has_report && w < c.report.model_windows.size()) {
+        // by name: a draw that changes the model's columns (its physics) leaves a metric of
+        // the header empty, and one the header lacks out
+        out += ModelWindowFields(names, c.report.model_windows[w]);
       } else {
         out += std::string(num_metrics, ',');
       }

@@ -195,13 +195,6 @@ class StudyLoader {
     } catch (const std::exception& e) {
       Fail(line, "scenario", fmt::format("the scenario is bad: {}", e.what()));
     }
-    if (study.base.model != VehicleModelKind::kHalf) {
-      // the sweep's tables and figures are the half car's metrics
-      Fail(line, "scenario",
-           fmt::format("\"{}\" has plant.model = \"{}\"; allowed: a half-car scenario (sweeps of "
-                       "the quarter and the full car are not available yet)",
-                       study.scenario_ref, ModelName(study.base.model)));
-    }
   }
 
   /// Flattens `[set]` (dotted keys quoted or as nested tables) in file order.
@@ -248,11 +241,6 @@ class StudyLoader {
       Fail(LineOf(*node), "set", fmt::format("the scenario rejects these values: {}", e.what()));
     } catch (const std::exception& e) {
       Fail(LineOf(*node), "set", fmt::format("the scenario rejects these values: {}", e.what()));
-    }
-    if (study.base.model != VehicleModelKind::kHalf) {
-      Fail(LineOf(*node), "set",
-           "plant.model: allowed: \"half\" (sweeps of the quarter and the full car are not "
-           "available yet)");
     }
   }
 
@@ -325,7 +313,7 @@ class StudyLoader {
           Fail(LineOf(element), "faults",
                fmt::format("\"{}\" is listed twice; allowed: each once", text));
         }
-        if (on && study.base.faults.empty()) {
+        if (on && !HasFaults(study.base)) {
           Fail(LineOf(element), "faults",
                fmt::format("\"on\" but scenario \"{}\" has no fault schedule; allowed: \"off\", "
                            "or a scenario with [[faults.*]] windows",

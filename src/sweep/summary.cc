@@ -86,10 +86,13 @@ std::vector<CaseSummary> SummarizeRuns(const RunsTable& table) {
     const std::string& name = table.columns[i];
     if (!IsMetricColumn(name)) continue;
     metric_cols.push_back(i);
-    if (name.starts_with("peak_abs_rsd_front@") || name.starts_with("peak_abs_rsd_rear@")) {
+    // the half car's peak_abs_rsd_front, the quarter car's peak_rsd, the full car's peak_rsd_fl
+    if (name.starts_with("peak_abs_rsd_front@") || name.starts_with("peak_abs_rsd_rear@") ||
+        name.starts_with("peak_rsd@") || name.starts_with("peak_rsd_")) {
       rsd_cols.push_back(i);
     }
-    if (name.starts_with("peak_abs_rtf_front@") || name.starts_with("peak_abs_rtf_rear@")) {
+    if (name.starts_with("peak_abs_rtf_front@") || name.starts_with("peak_abs_rtf_rear@") ||
+        name.starts_with("peak_rtf@") || name.starts_with("peak_rtf_")) {
       rtf_cols.push_back(i);
     }
   }

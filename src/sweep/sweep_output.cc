@@ -101,6 +101,10 @@ void SweepOutput::Append(std::string_view rows) {
   }
 }
 
+bool SweepOutput::DrawsFigures() const noexcept {
+  return study_.base.model == VehicleModelKind::kHalf;
+}
+
 std::vector<std::string> SweepOutput::Finish(bool figures, bool html) {
   std::vector<std::string> notices;
   if (runs_ != nullptr) {
@@ -120,7 +124,13 @@ std::vector<std::string> SweepOutput::Finish(bool figures, bool html) {
     WriteHtmlReport(dir_ / "report.html",
                     SweepHtmlReport(study_, table, cases, ReadFile(dir_ / "scenario.toml")));
   }
-  if (figures) {
+  if (figures && !DrawsFigures()) {
+    // the figures are of the half car's metrics (rms_zs_ddot_m_per_s2, peak_abs_rsd_front, ...)
+    notices.push_back(fmt::format(
+        "figures skipped: the sweep figures are drawn for the half car only; this study's "
+        "scenario has plant.model = \"{}\" (runs.csv and the summaries have its metrics)",
+        ModelName(study_.base.model)));
+  } else if (figures) {
     if (!GnuplotAvailable()) {
       notices.emplace_back(
           "figures skipped: no gnuplot with the pngcairo and svg terminals on PATH");

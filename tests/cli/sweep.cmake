@@ -203,3 +203,44 @@ foreach(study IN LISTS SUSPSIM_BAD_STUDIES)
     ]=] _ ${SUSPSIM_CLI} ${study} ${CLI_WORK_DIR}/sweep_bad_${stem})
   set_tests_properties(cli.sweep.bad.${stem} PROPERTIES TIMEOUT 60 LABELS "cli;sweep")
 endforeach()
+
+# A study of the full car: runs.csv with the model's per-corner metrics, the summaries, the
+# figures skipped with a notice (they are the half car's); --html and --keep-trajectories are
+# refused with exit 2 and no output folder.
+add_test(NAME cli.sweep.full_car
+  COMMAND ${SUSPSIM_BASH} -c [=[
+    set -u
+    cli="$1"; src="$2"; work="$3/sweep_full"
+    rm -rf "$work"; mkdir -p "$work"
+    cat > "$work/study.toml" <<TOML
+name = "full-car"
+scenario = "$src/scenarios/full/one_sided_bump_corner_fault.toml"
+controllers = ["passive", "back-ppf"]
+faults = ["on"]
+draws = 2
+[set]
+"simulation.duration_s" = 1.0
+[[vary]]
+key = "plant.truth.sprung_mass_kg"
+apply = "scale"
+uniform = { min = 0.9, max = 1.1 }
+TOML
+    "$cli" sweep "$work/study.toml" --out "$work/out" --threads 2 2> "$work/err" \
+      || { echo "sweep exited $?"; cat "$work/err"; exit 1; }
+    rows=$(($(wc -l < "$work/out/runs.csv") - 1))
+    [ "$rows" -eq 4 ] || { echo "runs.csv has $rows rows, expected 2 runs x 2 cases"; exit 1; }
+    head -n 1 "$work/out/runs.csv" | grep -q ',peak_rsd_fl@' || { echo "no per-corner RSD"; exit 1; }
+    head -n 1 "$work/out/runs.csv" | grep -q ',rms_phi_ddot_rad_per_s2@' || { echo "no roll"; exit 1; }
+    grep -q '| back-ppf | on |' "$work/out/summary.md" || { echo "no back-ppf row"; exit 1; }
+    grep -q 'figures skipped: the sweep figures are drawn for the half car only' "$work/err" \
+      || { echo "no figures notice"; cat "$work/err"; exit 1; }
+    test ! -e "$work/out/figures/boxplots.png" || { echo "figures drawn"; exit 1; }
+    for flag in --html --keep-trajectories; do
+      "$cli" sweep "$work/study.toml" --out "$work/refused" $flag 2> "$work/err"
+      status=$?
+      [ "$status" -eq 2 ] || { echo "$flag: exit $status, expected 2"; exit 1; }
+      grep -q -e "$flag: available for the half car only" "$work/err" \
+        || { echo "$flag: message"; cat "$work/err"; exit 1; }
+      test ! -e "$work/refused" || { echo "$flag: output written"; exit 1; }
+    done
+  ]=] bash ${SUSPSIM_CLI} ${PROJECT_SOURCE_DIR} ${CLI_WORK_DIR})

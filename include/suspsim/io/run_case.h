@@ -65,4 +65,10 @@ struct CaseRun {
 /// CSV trajectory only (not HDF5).
 CaseRun RunCase(const Scenario& scenario, const CaseOptions& options = {});
 
+/// The names of the metrics a run of `scenario` reports per window, in the order of its report:
+/// the half car's WindowMetrics fields (MetricFields), or the quarter or full car's
+/// ModelWindowMetrics (column_metrics.h: from the model's columns, so they depend on the
+/// scenario's physics). For tables that need the names before the runs (a sweep's runs.csv).
+std::vector<std::string> WindowMetricNames(const Scenario& scenario);
+
 }  // namespace suspsim

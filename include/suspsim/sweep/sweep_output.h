@@ -36,7 +36,11 @@ class SweepOutput {
   /// Sorts runs.csv, writes summary.md and summary.json, when `figures` the figures and when
   /// `html` report.html (sweep_html.h). Returns notices for the user (e.g. figures skipped
   /// because gnuplot is missing). Throws std::runtime_error when a file cannot be written.
+  /// The figures are the half car's: for the quarter and the full car they are skipped, with a
+  /// notice.
   std::vector<std::string> Finish(bool figures, bool html = false);
+  /// Whether Finish(true) draws the figures of this study's model (the half car's only).
+  bool DrawsFigures() const noexcept;
 
   const std::filesystem::path& dir() const noexcept { return dir_; }
 
