@@ -196,11 +196,12 @@ int Run(const RunOptions& o) {
     fmt::print(stderr, "suspsim run: {}\n", e.what());
     return kExitBadInput;
   }
-  if (scenario.model != VehicleModelKind::kHalf && (o.html || o.format == "hdf5")) {
+  if (scenario.model != VehicleModelKind::kHalf && o.html) {
     fmt::print(stderr,
-               "suspsim run: {}: available for the half car only; scenario '{}' has plant.model = "
-               "\"{}\" (its trajectory is written as CSV)\n",
-               o.html ? "--html" : "--format hdf5", scenario.name, ModelName(scenario.model));
+               "suspsim run: --html: available for the half car only; scenario '{}' has "
+               "plant.model = \"{}\" (its trajectory is in trajectory.csv or, with --format "
+               "hdf5, trajectory.h5)\n",
+               scenario.name, ModelName(scenario.model));
     return kExitBadInput;
   }
   if (o.html && !HtmlReportAvailable()) {

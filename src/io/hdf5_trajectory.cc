@@ -340,7 +340,7 @@ void WriteSamples(const Hdf5File& file, hid_t group, const Trajectory& trajector
 Hdf5Attributes CaseAttributes(const Scenario& scenario) {
   return {{"scenario", scenario.name},
           {"controller", std::string(ControllerName(scenario.controller.kind))},
-          {"fault", std::string(scenario.faults.empty() ? "off" : "on")}};
+          {"fault", std::string(HasFaults(scenario) ? "on" : "off")}};
 }
 
 // ---- the streaming writer ---------------------------------------------------------------------
@@ -378,6 +378,48 @@ void Hdf5TrajectoryWriter::Consume(const Sample& s) {
 void Hdf5TrajectoryWriter::Commit() {
   const std::lock_guard lock(detail::Hdf5Mutex());
   if (!group_ || !file_) throw std::logic_error("Hdf5TrajectoryWriter: Commit without Begin");
+  group_->Close();
+  group_.reset();
+  file_->Commit();
+  file_.reset();
+}
+
+Hdf5RowWriter::Hdf5RowWriter(const std::filesystem::path& path, std::vector<std::string> columns,
+                             const Hdf5Attributes& attributes)
+    : columns_(std::move(columns)) {
+  const std::lock_guard lock(detail::Hdf5Mutex());
+  file_ = detail::OpenFile(path, true, attributes);
+}
+
+Hdf5RowWriter::~Hdf5RowWriter() {
+  const std::lock_guard lock(detail::Hdf5Mutex());
+  group_.reset();
+  file_.reset();
+}
+
+void Hdf5RowWriter::Begin(long long num_samples) {
+  const std::lock_guard lock(detail::Hdf5Mutex());
+  if (!file_) throw std::logic_error("Hdf5RowWriter: Begin after Commit");
+  group_ = std::make_unique<detail::Hdf5ColumnGroup>(*file_, file_->id(), columns_,
+                                                     detail::ChunkRowsFor(num_samples));
+}
+
+void Hdf5RowWriter::Add(std::span<const double> row) {
+  if (!group_) throw std::logic_error("Hdf5RowWriter: Add before Begin");
+  if (row.size() != columns_.size()) {
+    throw std::logic_error(fmt::format("Hdf5RowWriter: a row of {} values for {} columns",
+                                       row.size(), columns_.size()));
+  }
+  for (std::size_t c = 0; c < row.size(); ++c) group_->Set(c, row[c]);
+  if (group_->EndRow()) {
+    const std::lock_guard lock(detail::Hdf5Mutex());
+    group_->Flush();
+  }
+}
+
+void Hdf5RowWriter::Commit() {
+  const std::lock_guard lock(detail::Hdf5Mutex());
+  if (!group_ || !file_) throw std::logic_error("Hdf5RowWriter: Commit without Begin");
   group_->Close();
   group_.reset();
   file_->Commit();

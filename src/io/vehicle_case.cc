@@ -17,6 +17,7 @@
 #include "suspsim/analysis/column_metrics.h"
 #include "suspsim/analysis/saturation_episodes.h"
 #include "suspsim/control/vehicle_laws.h"
+#include "suspsim/io/hdf5_trajectory.h"
 #include "suspsim/io/scenario_io.h"
 #include "suspsim/simulation/closed_loop.h"
 #include "suspsim/simulation/csv_writer.h"
@@ -112,6 +113,9 @@ class CaseConsumer {
       trackers_.emplace_back("roll", s.pitch_envelope);
     }
     if (!options.trajectory_csv.empty()) csv_.emplace(options.trajectory_csv, columns_);
+    if (!options.trajectory_hdf5.empty()) {
+      hdf5_.emplace(options.trajectory_hdf5, names_, CaseAttributes(s));
+    }
     row_.reserve(names_.size());
     if (force_limit_N_ > 0.0) {
       for (std::size_t i = 0; i < kActuators; ++i) {
@@ -125,6 +129,7 @@ class CaseConsumer {
   }
   void Begin(const StreamInfo& info) {
     if (csv_) csv_->Begin(info);
+    if (hdf5_) hdf5_->Begin(info.num_samples);
   }
   void Consume(const Sample& s) {
     row_.clear();
@@ -138,10 +143,12 @@ class CaseConsumer {
       saturation_[i].Add(s.t_s, std::abs(asked) > force_limit_N_, asked, saturated_);
     }
     if (csv_) csv_->Consume(s);
+    if (hdf5_) hdf5_->Add(row_);
     if (keep_) kept_.insert(kept_.end(), row_.begin(), row_.end());
   }
   void Finish(CaseRun& run) {
     if (csv_) csv_->Commit();
+    if (hdf5_) hdf5_->Commit();
     run.report.model_windows = metrics_.Finish();
     for (EnvelopeTracker& t : trackers_) t.Close(exits_);
     std::sort(exits_.begin(), exits_.end(), [](const EnvelopeEpisode& a, const EnvelopeEpisode& b) {
@@ -167,6 +174,7 @@ class CaseConsumer {
   std::vector<SaturationTracker> saturation_;
   std::vector<SaturationEpisode> saturated_;
   std::optional<CsvWriter<Sample, VehicleColumns<Model>>> csv_;
+  std::optional<Hdf5RowWriter> hdf5_;  ///< the same rows as the CSV
   bool keep_;
   double force_limit_N_;  ///< the actuators' |F| limit; 0: unlimited, no episodes
   std::vector<double> row_;
@@ -278,12 +286,6 @@ CaseRun RunVehicleCase(const Scenario& scenario, const CaseOptions& options) {
     throw std::invalid_argument(
         fmt::format("an external law runs on the half car only; scenario '{}' has plant.model = {}",
                     scenario.name, ModelName(scenario.model)));
-  }
-  if (!options.trajectory_hdf5.empty()) {
-    throw std::invalid_argument(fmt::format(
-        "HDF5 trajectories are written for the half car only; scenario '{}' has plant.model = {} "
-        "(write CSV)",
-        scenario.name, ModelName(scenario.model)));
   }
   if (options.keep_trajectory) ValidateKeptTrajectory(scenario.simulation);
   CaseRun run = scenario.model == VehicleModelKind::kQuarter

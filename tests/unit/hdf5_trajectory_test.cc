@@ -24,6 +24,7 @@
 #include "suspsim/io/builtin_scenarios.h"
 #include "suspsim/io/column_units.h"
 #include "suspsim/io/run_case.h"
+#include "suspsim/io/scenario_io.h"
 #include "suspsim/simulation/csv_writer.h"
 
 namespace suspsim {
@@ -286,6 +287,56 @@ TEST_F(Hdf5TrajectoryTest, AnArchiveWithoutCommitLeavesNothing) {
   }
   EXPECT_EQ(Listing(), "");
 }
+
+}  // namespace
+}  // namespace suspsim
+
+namespace suspsim {
+namespace {
+
+// The quarter and the full car's HDF5 trajectory (Hdf5RowWriter): the CSV's columns in order,
+// each the kept run's values exactly (the same rows feed both), with its units; the root
+// names the case, the full car's corner fault included. With lift-off, end stops and a force
+// limit on, so that every column a model can write is there.
+class Hdf5VehicleTrajectoryTest : public testing::TempFolderTest,
+                                  public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(Hdf5VehicleTrajectoryTest, ReadsBackAsTheKeptColumns) {
+  const std::string file = GetParam();
+  Scenario s = LoadScenarioFile(std::string(SUSPSIM_SOURCE_DIR) + "/scenarios/" + file);
+  s.controller.kind = ControllerKind::kBacksteppingPpf;
+  s.physics.tire = TireContact::kUnilateral;
+  s.physics.end_stops = EndStops::kProgressive;
+  s.actuators.max_force_N = 3000.0;
+  s.simulation.duration_s = 5.0;  // 5001 rows: more than one chunk
+  CaseOptions options;
+  options.trajectory_csv = dir_ / "trajectory.csv";
+  options.trajectory_hdf5 = dir_ / "trajectory.h5";
+  options.keep_trajectory = true;
+  const CaseRun run = RunCase(s, options);
+  ASSERT_TRUE(run.status.ok()) << run.status.message;
+  EXPECT_EQ(Listing(), "trajectory.csv;trajectory.h5;");
+
+  const CsvText csv = ParseCsv(ReadAll(options.trajectory_csv));
+  const Hdf5Reader h5(options.trajectory_hdf5);
+  ASSERT_EQ(h5.Members("/"), csv.names);
+  ASSERT_EQ(csv.names, run.model_trajectory.columns);
+  ASSERT_EQ(csv.rows.size(), 5001U);
+  for (const std::string& name : csv.names) {
+    EXPECT_EQ(h5.Doubles("/" + name), run.model_trajectory.Column(name)) << name;
+    EXPECT_EQ(h5.TextAttribute("/" + name, "units"), ColumnUnit(name).value_or("no rule")) << name;
+  }
+  EXPECT_EQ(h5.TextAttribute("/", "scenario"), s.name);
+  EXPECT_EQ(h5.TextAttribute("/", "controller"), "back-ppf");
+  EXPECT_EQ(h5.TextAttribute("/", "fault"), HasFaults(s) ? "on" : "off");
+}
+
+INSTANTIATE_TEST_SUITE_P(QuarterAndFull, Hdf5VehicleTrajectoryTest,
+                         ::testing::Values("quarter/paper.toml",
+                                           "full/one_sided_bump_corner_fault.toml"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           return std::string(p.param).starts_with("quarter") ? "quarter" : "full";
+                         });
 
 }  // namespace
 }  // namespace suspsim

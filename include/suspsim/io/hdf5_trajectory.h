@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -41,7 +42,7 @@ struct Hdf5Attribute {
 using Hdf5Attributes = std::vector<Hdf5Attribute>;
 
 /// The attributes that name one case: `scenario`, `controller` and `fault` ("on" when the
-/// scenario has a fault schedule, else "off").
+/// scenario has a fault, a window of the schedule or of a full-car corner, else "off").
 Hdf5Attributes CaseAttributes(const Scenario& scenario);
 
 namespace detail {
@@ -69,6 +70,32 @@ class Hdf5TrajectoryWriter final : public SampleSink {
 
  private:
   HalfCarColumns columns_;
+  std::unique_ptr<detail::Hdf5File> file_;
+  std::unique_ptr<detail::Hdf5ColumnGroup> group_;
+};
+
+/// Streams rows of named columns into PATH, as Hdf5TrajectoryWriter streams the half car's
+/// samples: the quarter and the full car's trajectories (their columns, vehicle_columns.h, the
+/// same names as their CSV), one dataset per column with its `units`.
+class Hdf5RowWriter {
+ public:
+  /// Creates the temporary file and writes the attributes. Throws OutputError, and
+  /// std::logic_error for a column without a unit rule (column_units.h).
+  Hdf5RowWriter(const std::filesystem::path& path, std::vector<std::string> columns,
+                const Hdf5Attributes& attributes);
+  ~Hdf5RowWriter();
+  Hdf5RowWriter(const Hdf5RowWriter&) = delete;
+  Hdf5RowWriter& operator=(const Hdf5RowWriter&) = delete;
+
+  /// Creates the datasets, chunked for `num_samples` rows (0: unknown).
+  void Begin(long long num_samples);
+  /// One row, a value per column in the constructor's order.
+  void Add(std::span<const double> row);
+  /// Writes what is buffered, closes the file and renames it into place.
+  void Commit();
+
+ private:
+  std::vector<std::string> columns_;
   std::unique_ptr<detail::Hdf5File> file_;
   std::unique_ptr<detail::Hdf5ColumnGroup> group_;
 };

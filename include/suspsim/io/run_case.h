@@ -61,8 +61,8 @@ struct CaseRun {
 /// validate or whose parts cannot be built (a gain a controller rejects, a road file that does
 /// not load), and OutputError (csv_writer.h) when a trajectory file cannot be written.
 /// The scenario's plant.model decides the vehicle; the quarter and the full car run the laws
-/// of vehicle_laws.h (not an external law: options.external_law must be empty) and write the
-/// CSV trajectory only (not HDF5).
+/// of vehicle_laws.h (not an external law: options.external_law must be empty); their CSV and
+/// HDF5 trajectories have their columns (vehicle_columns.h).
 CaseRun RunCase(const Scenario& scenario, const CaseOptions& options = {});
 
 /// The names of the metrics a run of `scenario` reports per window, in the order of its report:
