@@ -345,45 +345,6 @@ Hdf5Attributes CaseAttributes(const Scenario& scenario) {
 
 // ---- the streaming writer ---------------------------------------------------------------------
 
-Hdf5TrajectoryWriter::Hdf5TrajectoryWriter(const std::filesystem::path& path,
-                                           HalfCarColumns columns, const Hdf5Attributes& attributes)
-    : columns_(std::move(columns)) {
-  const std::lock_guard lock(detail::Hdf5Mutex());
-  file_ = detail::OpenFile(path, true, attributes);
-}
-
-Hdf5TrajectoryWriter::~Hdf5TrajectoryWriter() {
-  const std::lock_guard lock(detail::Hdf5Mutex());
-  group_.reset();
-  file_.reset();
-}
-
-void Hdf5TrajectoryWriter::Begin(const StreamInfo& info) {
-  columns_.Begin(info);
-  const std::lock_guard lock(detail::Hdf5Mutex());
-  if (!file_) throw std::logic_error("Hdf5TrajectoryWriter: Begin after Commit");
-  group_ = std::make_unique<detail::Hdf5ColumnGroup>(
-      *file_, file_->id(), detail::ColumnNames(columns_), detail::ChunkRowsFor(info.num_samples));
-}
-
-void Hdf5TrajectoryWriter::Consume(const Sample& s) {
-  if (!group_) throw std::logic_error("Hdf5TrajectoryWriter: Consume before Begin");
-  detail::SetRow(*group_, columns_, s);
-  if (group_->EndRow()) {
-    const std::lock_guard lock(detail::Hdf5Mutex());
-    group_->Flush();
-  }
-}
-
-void Hdf5TrajectoryWriter::Commit() {
-  const std::lock_guard lock(detail::Hdf5Mutex());
-  if (!group_ || !file_) throw std::logic_error("Hdf5TrajectoryWriter: Commit without Begin");
-  group_->Close();
-  group_.reset();
-  file_->Commit();
-  file_.reset();
-}
-
 Hdf5RowWriter::Hdf5RowWriter(const std::filesystem::path& path, std::vector<std::string> columns,
                              const Hdf5Attributes& attributes)
     : columns_(std::move(columns)) {
@@ -395,6 +356,11 @@ Hdf5RowWriter::~Hdf5RowWriter() {
   const std::lock_guard lock(detail::Hdf5Mutex());
   group_.reset();
   file_.reset();
+}
+
+void Hdf5RowWriter::Begin(std::vector<std::string> columns, long long num_samples) {
+  columns_ = std::move(columns);
+  Begin(num_samples);
 }
 
 void Hdf5RowWriter::Begin(long long num_samples) {
@@ -425,6 +391,28 @@ void Hdf5RowWriter::Commit() {
   file_->Commit();
   file_.reset();
 }
+
+Hdf5TrajectoryWriter::Hdf5TrajectoryWriter(const std::filesystem::path& path,
+                                           HalfCarColumns columns, const Hdf5Attributes& attributes)
+    : columns_(std::move(columns)), rows_(path, {}, attributes) {}
+
+Hdf5TrajectoryWriter::~Hdf5TrajectoryWriter() = default;
+
+void Hdf5TrajectoryWriter::Begin(const StreamInfo& info) {
+  columns_.Begin(info);
+  std::vector<std::string> names = detail::ColumnNames(columns_);
+  row_.assign(names.size(), 0.0);
+  rows_.Begin(std::move(names), info.num_samples);
+}
+
+void Hdf5TrajectoryWriter::Consume(const Sample& s) {
+  if (row_.empty()) throw std::logic_error("Hdf5TrajectoryWriter: Consume before Begin");
+  std::size_t c = 0;
+  columns_.Visit(s, [&](std::string_view, double value) { row_[c++] = value; });
+  rows_.Add(row_);
+}
+
+void Hdf5TrajectoryWriter::Commit() { rows_.Commit(); }
 
 void WriteTrajectoryHdf5(const std::filesystem::path& path, const Trajectory& trajectory,
                          HalfCarColumns columns, const Hdf5Attributes& attributes) {

@@ -50,6 +50,34 @@ class Hdf5File;
 class Hdf5ColumnGroup;
 }  // namespace detail
 
+/// Streams rows of named columns into PATH, as Hdf5TrajectoryWriter streams the half car's
+/// samples: the quarter and the full car's trajectories (their columns, vehicle_columns.h, the
+/// same names as their CSV), one dataset per column with its `units`.
+class Hdf5RowWriter {
+ public:
+  /// Creates the temporary file and writes the attributes. Throws OutputError, and
+  /// std::logic_error for a column without a unit rule (column_units.h).
+  Hdf5RowWriter(const std::filesystem::path& path, std::vector<std::string> columns,
+                const Hdf5Attributes& attributes);
+  ~Hdf5RowWriter();
+  Hdf5RowWriter(const Hdf5RowWriter&) = delete;
+  Hdf5RowWriter& operator=(const Hdf5RowWriter&) = delete;
+
+  /// Creates the datasets, chunked for `num_samples` rows (0: unknown).
+  void Begin(long long num_samples);
+  /// Begin with these columns in place of the constructor's (names known only at the start).
+  void Begin(std::vector<std::string> columns, long long num_samples);
+  /// One row, a value per column in the constructor's order.
+  void Add(std::span<const double> row);
+  /// Writes what is buffered, closes the file and renames it into place.
+  void Commit();
+
+ private:
+  std::vector<std::string> columns_;
+  std::unique_ptr<detail::Hdf5File> file_;
+  std::unique_ptr<detail::Hdf5ColumnGroup> group_;
+};
+
 /// Streams samples into PATH: the root group holds `attributes` and `suspsim_version`, and one
 /// dataset per column. A sample consumer like TrajectoryCsvWriter: Begin, Consume per sample,
 /// then Commit() puts the file in place.
@@ -70,34 +98,8 @@ class Hdf5TrajectoryWriter final : public SampleSink {
 
  private:
   HalfCarColumns columns_;
-  std::unique_ptr<detail::Hdf5File> file_;
-  std::unique_ptr<detail::Hdf5ColumnGroup> group_;
-};
-
-/// Streams rows of named columns into PATH, as Hdf5TrajectoryWriter streams the half car's
-/// samples: the quarter and the full car's trajectories (their columns, vehicle_columns.h, the
-/// same names as their CSV), one dataset per column with its `units`.
-class Hdf5RowWriter {
- public:
-  /// Creates the temporary file and writes the attributes. Throws OutputError, and
-  /// std::logic_error for a column without a unit rule (column_units.h).
-  Hdf5RowWriter(const std::filesystem::path& path, std::vector<std::string> columns,
-                const Hdf5Attributes& attributes);
-  ~Hdf5RowWriter();
-  Hdf5RowWriter(const Hdf5RowWriter&) = delete;
-  Hdf5RowWriter& operator=(const Hdf5RowWriter&) = delete;
-
-  /// Creates the datasets, chunked for `num_samples` rows (0: unknown).
-  void Begin(long long num_samples);
-  /// One row, a value per column in the constructor's order.
-  void Add(std::span<const double> row);
-  /// Writes what is buffered, closes the file and renames it into place.
-  void Commit();
-
- private:
-  std::vector<std::string> columns_;
-  std::unique_ptr<detail::Hdf5File> file_;
-  std::unique_ptr<detail::Hdf5ColumnGroup> group_;
+  Hdf5RowWriter rows_;
+  std::vector<double> row_;  ///< one sample's values, reused
 };
 
 /// A stored trajectory as an HDF5 file at `path`: what an Hdf5TrajectoryWriter given its
