@@ -21,8 +21,8 @@
 int main(int argc, char** argv) {
   suspsim::cli::HandOverToMpiBuild(argv);
   CLI::App app{
-      "suspsim: half-car active suspension simulator (adaptive fuzzy PPF fault-tolerant control "
-      "and its comparison laws).\n"
+      "suspsim: active suspension simulator of the quarter, half and full car (adaptive fuzzy "
+      "PPF fault-tolerant control and its comparison laws).\n"
       "Exit codes: 0 ok, 1 usage, 2 bad input, 3 simulation stopped early, 4 cannot write "
       "output."};
   app.require_subcommand(1);

@@ -164,7 +164,7 @@ void PrintEnvelopeExits(const RunReport& report) {
                "suspsim run: {} error left the performance envelope from t = {:.3f} s to "
                "{:.3f} s (worst |e| - bound = {:.4g}, |e|/bound = {:.3f}){}\n",
                e.channel, e.start_s, e.end_s, e.worst_excess, e.worst_ratio,
-               saturated ? ", while an actuator was saturated" : "");
+               saturated ? ", begun while an actuator was saturated or just after" : "");
   }
   if (exits.size() > kEpisodesShown) {
     double worst = 0.0;
@@ -176,12 +176,14 @@ void PrintEnvelopeExits(const RunReport& report) {
   }
   if (report.saturation_episodes && !report.saturation_episodes->empty()) {
     const std::vector<SaturationEpisode>& episodes = *report.saturation_episodes;
+    const std::string exits_outside =
+        exits.empty() ? std::string("no envelope exit")
+                      : fmt::format("{} of {} envelope exits lie outside them",
+                                    ExitsOutsideSaturation(exits, episodes), exits.size());
     fmt::print(stderr,
                "suspsim run: an actuator was asked beyond its force limit in {} episodes, the "
-               "first from t = {:.3f} s; {} of {} envelope exits lie outside them (--out lists "
-               "the episodes in summary.json)\n",
-               episodes.size(), episodes.front().start_s, ExitsOutsideSaturation(exits, episodes),
-               exits.size());
+               "first from t = {:.3f} s; {} (summary.json lists the episodes)\n",
+               episodes.size(), episodes.front().start_s, exits_outside);
   }
 }
 

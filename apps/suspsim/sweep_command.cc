@@ -38,11 +38,12 @@ void AddSweepOptions(CLI::App& cmd, SweepOptions& o) {
                "Continue the study in --out: do only the runs missing from its runs.csv");
   cmd.add_flag("--keep-trajectories", o.keep_trajectories,
                "Write every case of every run to OUT/trajectories.h5 (HDF5, a group per run "
-               "and case; not with --resume or several MPI ranks)");
+               "and case; half-car studies only, not with --resume or several MPI ranks)");
   cmd.add_flag("--no-figures", o.no_figures, "Skip the gnuplot figures");
   cmd.add_flag("--html", o.html,
                "Also write OUT/report.html: one self-contained interactive page (the summary, "
-               "box plots per case and window, the failed and worst runs, the study)");
+               "box plots per case and window, the failed and worst runs, the study; half-car "
+               "studies only)");
   cmd.add_flag("--quiet,-q", o.quiet, "No progress output");
   // For tests of --resume: stop (exit 3) after this many runs, as if killed.
   cmd.add_option("--stop-after", o.stop_after, "")->group("")->check(CLI::PositiveNumber);
@@ -218,13 +219,13 @@ int Sweep(const SweepOptions& o) {
   }
   const bool root = mpi.root();
   if (const int status = CheckKeepTrajectories(o, mpi); status != kExitOk) return status;
+  sweep::Study study;
+  // the study first: a model without an HTML report is refused before a missing HTML asset
+  if (const int status = LoadStudy(o, root, &study); status != kExitOk) return status;
   if (o.html && !HtmlReportAvailable()) {
     if (root) fmt::print(stderr, "suspsim sweep: --html: {}\n", HtmlUnavailableMessage());
     return kExitCannotWrite;
   }
-
-  sweep::Study study;
-  if (const int status = LoadStudy(o, root, &study); status != kExitOk) return status;
   std::unique_ptr<sweep::SweepOutput> output;  // rank 0 only
   std::vector<long> missing;
   if (const int status = OpenOutput(o, mpi, study, &output, &missing); status != kExitOk) {

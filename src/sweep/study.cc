@@ -260,8 +260,11 @@ class StudyLoader {
     const toml::node* node = root.get("controllers");
     if (node == nullptr || (node->is_string() && node->as_string()->get() == "all")) {
       // every built-in law; a plugin only when named (it needs the scenario's [controller.plugin])
+      // (of those the base scenario's vehicle model has: lqr is the half car's)
       for (const ControllerInfo& info : ControllerCatalogue()) {
-        if (info.kind != ControllerKind::kPlugin) controllers.push_back(info.kind);
+        if (info.kind != ControllerKind::kPlugin && IsAvailableFor(study.base.model, info.kind)) {
+          controllers.push_back(info.kind);
+        }
       }
     } else {
       const toml::array* array = node->as_array();
@@ -285,6 +288,17 @@ class StudyLoader {
           Fail(LineOf(element), "controllers",
                fmt::format("\"{}\" is listed twice; allowed: each controller once", text));
         }
+        if (!IsAvailableFor(study.base.model, kind)) {
+          std::vector<std::string_view> available;
+          for (const ControllerInfo& info : ControllerCatalogue()) {
+            if (IsAvailableFor(study.base.model, info.kind)) available.push_back(info.name);
+          }
+          Fail(LineOf(element), "controllers",
+               fmt::format("\"{}\" is not available for plant.model = \"{}\" of scenario "
+                           "\"{}\"; allowed: {}",
+                           text, ModelName(study.base.model), study.base.name,
+                           fmt::join(available, ", ")));
+        }
         controllers.push_back(kind);
       }
     }
@@ -294,7 +308,7 @@ class StudyLoader {
     constexpr std::string_view kFaultAllowed =
         "a list of \"on\" (the scenario's fault schedule) and \"off\" (no fault)";
     if (fnode == nullptr) {
-      faults.push_back(!study.base.faults.empty());
+      faults.push_back(HasFaults(study.base));  // a window of the schedule or of a corner
     } else {
       const toml::array* array = fnode->as_array();
       if (array == nullptr || array->empty()) {
@@ -426,6 +440,12 @@ class StudyLoader {
       }
       if (k == "controller.kind") {
         Fail(kline, k, "the controller is chosen by the study; allowed: controllers = [...]");
+      }
+      if (k == "plant.model") {
+        // runs.csv's columns are the base model's metrics
+        Fail(kline, k,
+             "the vehicle model is not varied; allowed: one study per model (plant.model in the "
+             "scenario or in [set])");
       }
       if (!used_keys_.insert(k).second) {
         Fail(kline, k, "varied or set twice; allowed: each key in one [[vary]] or [set] only");
@@ -785,6 +805,13 @@ void AddExternalContender(Study& study, ExternalContender contender) {
   }
   if (!contender.make) {
     throw std::invalid_argument(fmt::format("outside law '{}': no factory", contender.name));
+  }
+  if (study.base.model != VehicleModelKind::kHalf) {
+    // refused here, once, rather than as an invalid case in every run
+    throw std::invalid_argument(fmt::format(
+        "outside law '{}': outside laws run on the half car only; study '{}' runs plant.model = "
+        "\"{}\"",
+        contender.name, study.name, ModelName(study.base.model)));
   }
   for (const ControllerInfo& info : ControllerCatalogue()) {
     if (contender.name == info.name) {

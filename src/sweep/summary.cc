@@ -226,7 +226,8 @@ std::string SweepSummaryMarkdown(const Study& study, const std::vector<CaseSumma
   }
   fmt::format_to(out,
                  "## Outcomes\n\nShares of all runs of a case. Left the envelope: the heave or "
-                 "pitch error reached beta delta(t) of `[envelope.*]`; RSD > 1: a peak "
+                 "pitch (or the full car's roll) error reached beta delta(t) of `[envelope.*]`; "
+                 "RSD > 1: a peak "
                  "|relative suspension deflection| above 1 in some window; RTF > 1: a per-wheel "
                  "relative tire force above 1 (the wheel would lift off, errata E7); failed: the "
                  "simulation stopped early (its cause is in runs.csv); invalid: the scenario "

@@ -357,9 +357,10 @@ TEST_P(DeployedEstimated, NoWorseThanTheBestBaselineAndThePapersTargetOnItsCase)
       EXPECT_LT(ftc.peak_rtf_after_2s, 1.0);
       // The target is no exit outside the saturation episodes. Not met: slow drifts of the
       // absolute heave, which the sensors cannot see (measured 1 to 5 episodes, worst 1.4 to
-      // 8.7 times the bound, none of them begun in or just after a saturation episode);
-      // bounded so that a change is seen.
-      EXPECT_LE(ExitsOutsideSaturation(ftc.exits, ftc.saturation), 6u);
+      // 8.7 times the bound), and none of them begun in or just after a saturation episode: the
+      // exits are all outside (a change that moved one into an episode is seen here); bounded
+      // so that a change is seen.
+      EXPECT_EQ(ExitsOutsideSaturation(ftc.exits, ftc.saturation), ftc.exits.size());
       EXPECT_LE(ftc.exits.size(), 6u);
       for (const EnvelopeEpisode& e : ftc.exits) {
         EXPECT_EQ(e.channel, "heave");

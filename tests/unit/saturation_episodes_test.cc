@@ -2,6 +2,7 @@
 // limit, per actuator, checked against the samples' own flags and commands on every model, and
 // the rule that attributes an envelope exit to one.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -118,12 +119,25 @@ TEST(SaturationEpisodes, HalfCarEpisodesAreTheSamplesFlags) {
   ExpectEpisodesMatchTheSamples(t, front, front_N, episodes, "front", 2500.0);
   ExpectEpisodesMatchTheSamples(t, rear, rear_N, episodes, "rear", 2500.0);
 
-  // summary.json lists them and marks each exit
-  const std::string json = RunSummaryJson(run.report);
-  EXPECT_NE(json.find("\"saturation_episodes\""), std::string::npos);
-  if (!run.report.envelope_exits.empty()) {
-    EXPECT_NE(json.find("\"during_saturation\""), std::string::npos);
+  // summary.json lists them and marks each exit by the rule
+  const nlohmann::json json = nlohmann::json::parse(RunSummaryJson(run.report));
+  ASSERT_EQ(json.at("saturation_episodes").size(), episodes.size());
+  for (std::size_t i = 0; i < episodes.size(); ++i) {
+    const nlohmann::json& e = json["saturation_episodes"][i];
+    EXPECT_EQ(e.at("actuator"), episodes[i].actuator);
+    EXPECT_EQ(e.at("start_s").get<double>(), episodes[i].start_s);
+    EXPECT_EQ(e.at("peak_command_N").get<double>(), episodes[i].peak_command_N);
   }
+  const std::vector<EnvelopeEpisode>& exits = run.report.envelope_exits;
+  ASSERT_FALSE(exits.empty()) << "the case is meant to leave the envelope while saturated";
+  ASSERT_EQ(json.at("envelope_exits").size(), exits.size());
+  std::size_t during = 0;
+  for (std::size_t i = 0; i < exits.size(); ++i) {
+    const bool expected = DuringSaturation(exits[i], episodes);
+    EXPECT_EQ(json["envelope_exits"][i].at("during_saturation").get<bool>(), expected) << i;
+    during += expected ? 1 : 0;
+  }
+  EXPECT_GT(during, 0u) << "no exit begins in an episode: the flag is not exercised";
 }
 
 // Without a force limit there is nothing to saturate: the report and its JSON are as before

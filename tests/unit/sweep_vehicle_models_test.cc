@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -150,6 +152,47 @@ faults = ["on", "off"]
   for (const StudyCase& c : study.cases) {
     EXPECT_EQ(HasFaults(CaseScenario(study.base, c)), c.fault);
   }
+}
+
+// What a model lacks is refused when the study loads, not in every run: lqr (the half car's) is
+// not among "all" and is refused by name, an outside law is refused, and the model is not a key
+// to vary.
+TEST(SweepOfModel, WhatTheModelLacksIsRefusedBeforeAnyRun) {
+  const Study all =
+      LoadStudyString(fmt::format("name = \"q\"\nscenario = \"{}/scenarios/quarter/paper.toml\"\n",
+                                  SUSPSIM_SOURCE_DIR),
+                      "q.toml");
+  ASSERT_FALSE(all.cases.empty());
+  for (const StudyCase& c : all.cases) {
+    EXPECT_NE(c.controller, ControllerKind::kLqr);
+    EXPECT_TRUE(c.fault);  // the scenario's fault is the default
+  }
+  const auto load = [](const std::string& extra) {
+    return LoadStudyString(
+        fmt::format("name = \"q\"\nscenario = \"{}/scenarios/quarter/paper.toml\"\n{}",
+                    SUSPSIM_SOURCE_DIR, extra),
+        "q.toml");
+  };
+  try {
+    load("controllers = [\"passive\", \"lqr\"]\n");
+    ADD_FAILURE() << "lqr on a quarter car was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("q.toml:3: controllers: \"lqr\" is not available for "
+                                         "plant.model = \"quarter\""),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    load("[[vary]]\nkey = \"plant.model\"\nvalues = [\"quarter\", \"full\"]\n");
+    ADD_FAILURE() << "plant.model was varied";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.model: the vehicle model is not varied"),
+              std::string::npos)
+        << e.what();
+  }
+  Study study = all;
+  EXPECT_THROW(AddExternalContender(study, {"mine", [] { return std::shared_ptr<ExternalLaw>(); }}),
+               std::invalid_argument);
 }
 
 }  // namespace

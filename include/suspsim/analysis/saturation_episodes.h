@@ -16,9 +16,9 @@ namespace suspsim {
 
 /// One stretch of samples with |command| > the actuator's force limit.
 struct SaturationEpisode {
-  std::string actuator;        ///< "front", "rear" (half car); "body" (quarter car); "fl" ... "rr"
-  double start_s{};            ///< first sample saturated
-  double end_s{};              ///< last sample saturated
+  std::string actuator;  ///< "front", "rear" (half car); "actuator" (quarter car); "fl" ... "rr"
+  double start_s{};      ///< first sample saturated
+  double end_s{};        ///< last sample saturated
   double peak_command_N{0.0};  ///< max |force asked| over the episode
 };
 

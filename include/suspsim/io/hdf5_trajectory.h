@@ -55,19 +55,20 @@ class Hdf5ColumnGroup;
 /// same names as their CSV), one dataset per column with its `units`.
 class Hdf5RowWriter {
  public:
-  /// Creates the temporary file and writes the attributes. Throws OutputError, and
-  /// std::logic_error for a column without a unit rule (column_units.h).
+  /// Creates the temporary file and writes the attributes. Throws OutputError.
   Hdf5RowWriter(const std::filesystem::path& path, std::vector<std::string> columns,
                 const Hdf5Attributes& attributes);
   ~Hdf5RowWriter();
   Hdf5RowWriter(const Hdf5RowWriter&) = delete;
   Hdf5RowWriter& operator=(const Hdf5RowWriter&) = delete;
 
-  /// Creates the datasets, chunked for `num_samples` rows (0: unknown).
+  /// Creates the datasets, chunked for `num_samples` rows (0: unknown). Throws OutputError, and
+  /// std::logic_error for a column without a unit rule (column_units.h).
   void Begin(long long num_samples);
   /// Begin with these columns in place of the constructor's (names known only at the start).
   void Begin(std::vector<std::string> columns, long long num_samples);
-  /// One row, a value per column in the constructor's order.
+  /// One row, a value per column in the order of the columns given (to the constructor or to
+  /// Begin).
   void Add(std::span<const double> row);
   /// Writes what is buffered, closes the file and renames it into place.
   void Commit();
