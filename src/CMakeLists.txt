@@ -33,8 +33,10 @@ suspsim_layer(suspsim_core
     base/validation_error.cc
     actuation/actuation.cc actuation/actuator_fault.cc vehicle/half_car.cc vehicle/plant_physics.cc
     vehicle/half_car_model.cc vehicle/quarter_car.cc vehicle/full_car.cc
-    road/road.cc road/road_segments.cc road/measured_road.cc road/two_track.cc sensing/vehicle_sensors.cc
-    estimation/kalman_design.cc estimation/kalman_filter.cc estimation/riccati.cc
+    road/road.cc road/road_segments.cc road/measured_road.cc road/two_track.cc
+    sensing/vehicle_sensors.cc sensing/corner_sensors.cc sensing/corner_sensor_truth.cc
+    estimation/kalman_design.cc estimation/riccati.cc
+    estimation/corner_kalman_design.cc
     control/controller_config.cc control/fuzzy_basis.cc control/prescribed_performance.cc
     control/lq_frontier.cc control/lqr_design.cc
     control/controllers/adaptive_fuzzy_ppf.cc control/controllers/afppf_ftc.cc

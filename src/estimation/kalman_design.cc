@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <Eigen/Dense>
@@ -156,29 +158,25 @@ ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& nominal,
   return m;
 }
 
-KalmanDesign DesignKalman(const HalfCarParams& nominal, const VehicleSensorConfig& sensors,
-                          const EstimatorConfig& estimator, double period_s) {
-  Validate(nominal);
-  Validate(sensors);
-  Validate(estimator);
+KalmanDesign DiscretiseKalman(const ContinuousEstimatorModel& m, std::vector<int> channels,
+                              const std::vector<double>& noise_std, double force_noise_std_N,
+                              double period_s) {
   if (!std::isfinite(period_s) || period_s <= 0.0) {
     throw std::invalid_argument(fmt::format(
         "the Kalman filter needs sampled-data control: control period {} s must be > 0", period_s));
   }
-  constexpr Eigen::Index n = kNumEstimatorStates;
-  const ContinuousEstimatorModel m = LinearEstimatorModel(nominal, sensors, estimator);
+  const Eigen::Index n = m.a.rows();
+  const Eigen::Index nu = m.b.cols();
   KalmanDesign k;
   k.period_s = period_s;
-  for (int ch = 0; ch < kNumVehicleChannels; ++ch) {
-    if (sensors.used(ch)) k.channels.push_back(ch);
-  }
+  k.channels = std::move(channels);
   // Zero-order hold: exp([[A, B], [0, 0]] T) = [[Ad, Bd], [0, I]].
-  Eigen::MatrixXd hold = Eigen::MatrixXd::Zero(n + 2, n + 2);
+  Eigen::MatrixXd hold = Eigen::MatrixXd::Zero(n + nu, n + nu);
   hold.topLeftCorner(n, n) = m.a * period_s;
-  hold.topRightCorner(n, 2) = m.b * period_s;
+  hold.topRightCorner(n, nu) = m.b * period_s;
   const Eigen::MatrixXd hold_exp = hold.exp();
   k.a = hold_exp.topLeftCorner(n, n);
-  k.b = hold_exp.topRightCorner(n, 2);
+  k.b = hold_exp.topRightCorner(n, nu);
   // Van Loan (1978): exp([[-A, G G'], [0, A']] T) = [[., Ad^-1 Qd], [0, Ad']], so Qd is
   // Ad times the upper right block: the integral of e^{A s} G G' e^{A' s} over the period.
   Eigen::MatrixXd van_loan = Eigen::MatrixXd::Zero(2 * n, 2 * n);
@@ -187,7 +185,7 @@ KalmanDesign DesignKalman(const HalfCarParams& nominal, const VehicleSensorConfi
   van_loan.bottomRightCorner(n, n) = m.a.transpose() * period_s;
   const Eigen::MatrixXd van_loan_exp = van_loan.exp();
   k.q = van_loan_exp.bottomRightCorner(n, n).transpose() * van_loan_exp.topRightCorner(n, n);
-  const double force_var = estimator.force_noise_std_N * estimator.force_noise_std_N;
+  const double force_var = force_noise_std_N * force_noise_std_N;
   k.q += force_var * k.b * k.b.transpose();
   k.q = 0.5 * (k.q + k.q.transpose());
   k.c = m.c;
@@ -195,7 +193,7 @@ KalmanDesign DesignKalman(const HalfCarParams& nominal, const VehicleSensorConfi
   const auto p = static_cast<Eigen::Index>(k.channels.size());
   k.r = Eigen::MatrixXd::Zero(p, p);
   for (Eigen::Index i = 0; i < p; ++i) {
-    const double s = sensors.noise_std[static_cast<std::size_t>(k.channels[i])];
+    const double s = noise_std[static_cast<std::size_t>(i)];
     k.r(i, i) = s * s;
   }
   // The force error acts on the accelerometers at once, through D: their noise as the filter
@@ -213,6 +211,22 @@ KalmanDesign DesignKalman(const HalfCarParams& nominal, const VehicleSensorConfi
   k.filtered_covariance =
       i_kc * k.predicted_covariance * i_kc.transpose() + k.gain * k.r * k.gain.transpose();
   return k;
+}
+
+KalmanDesign DesignKalman(const HalfCarParams& nominal, const VehicleSensorConfig& sensors,
+                          const EstimatorConfig& estimator, double period_s) {
+  Validate(nominal);
+  Validate(sensors);
+  Validate(estimator);
+  std::vector<int> channels;
+  std::vector<double> noise_std;
+  for (int ch = 0; ch < kNumVehicleChannels; ++ch) {
+    if (!sensors.used(ch)) continue;
+    channels.push_back(ch);
+    noise_std.push_back(sensors.noise_std[static_cast<std::size_t>(ch)]);
+  }
+  return DiscretiseKalman(LinearEstimatorModel(nominal, sensors, estimator), std::move(channels),
+                          noise_std, estimator.force_noise_std_N, period_s);
 }
 
 }  // namespace suspsim

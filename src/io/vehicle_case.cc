@@ -22,6 +22,7 @@
 #include "suspsim/simulation/closed_loop.h"
 #include "suspsim/simulation/csv_writer.h"
 #include "suspsim/simulation/vehicle_columns.h"
+#include "suspsim/simulation/vehicle_sensing_blocks.h"
 
 namespace suspsim::detail {
 namespace {
@@ -34,6 +35,15 @@ QuarterCar TrueModel(const Scenario& s, const QuarterCar*) {
 }
 FullCar TrueModel(const Scenario& s, const FullCar*) {
   return FullCar(s.full.truth, s.arms, s.physics);
+}
+
+/// The model the controllers and the estimator are designed with: the nominal parameters,
+/// bilateral tires, no end stops, constant arms.
+QuarterCar NominalLinearModel(const Scenario& s, const QuarterCar*) {
+  return QuarterCar(s.quarter.nominal);
+}
+FullCar NominalLinearModel(const Scenario& s, const FullCar*) {
+  return FullCar(s.full.nominal, MomentArms::kConstant);
 }
 
 VehicleColumns<QuarterCar> ColumnsOf(const Scenario& s, const QuarterCar*) {
@@ -208,11 +218,33 @@ CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
       s.physics);
   CaseConsumer<Model> consumer(s, options);
   CaseRun run;
+  // The sensing stage (Validate(Scenario) has checked it against the control period): the
+  // Kalman estimate from the production sensors, the exact state delayed, or the exact state.
+  std::optional<KalmanDesign> kalman;
+  if (s.sensors.feedback == Feedback::kEstimated) {
+    kalman = DesignCornerKalman(NominalLinearModel(s, tag), setup.sensors, s.estimator,
+                                s.simulation.control_period_s);
+  }
   const auto simulate = [&](const auto& law, bool actuated) {
     const VehicleActuation<Model> actuation(s.actuators, s.faults, s.corner_faults, setup.truth,
                                             actuated);
-    return SimulateClosedLoop(plant, law, IdentityAllocation<typename Model::Forces>{}, actuation,
-                              s.simulation, setup.initial_state, consumer);
+    const IdentityAllocation<typename Model::Forces> allocation;
+    if (kalman) {
+      CornerSensors<Model> sensors(TrueModel(s, tag), setup.sensors, s.sensors,
+                                   s.simulation.control_period_s);
+      CornerKalmanEstimator<Model> estimator(*kalman, s.actuators);
+      return SimulateClosedLoop(plant, law, allocation, actuation, sensors, estimator, s.simulation,
+                                setup.initial_state, consumer);
+    }
+    if (s.sensors.delay_s > 0.0) {
+      DelayedStateSensors<typename Model::State> sensors(s.sensors.delay_s,
+                                                         s.simulation.control_period_s);
+      StateFeedback<typename Model::State> estimator;
+      return SimulateClosedLoop(plant, law, allocation, actuation, sensors, estimator, s.simulation,
+                                setup.initial_state, consumer);
+    }
+    return SimulateClosedLoop(plant, law, allocation, actuation, s.simulation, setup.initial_state,
+                              consumer);
   };
   const ControllerConfig& c = s.controller;
   switch (c.kind) {

@@ -166,7 +166,14 @@ void ValidateOtherModelParts(const Scenario& s) {
   if (s.actuators.has_servo()) {
     refuse("actuators.natural_frequency_Hz", "the second-order servo");
   }
-  if (!(s.sensors == SensorConfig{})) refuse("sensors", "a sensor model");
+  // set by a program only: the files of these models have no state noise or the half car's
+  // production sensors (theirs are quarter.sensors and full.sensors)
+  if (s.sensors.has_noise() || s.sensors.has_quantisation()) {
+    refuse("sensors.noise_std", "noise and resolution on the measured state");
+  }
+  if (!(s.sensors.vehicle == VehicleSensorConfig{})) {
+    refuse("sensors.vehicle", "the half car's production sensors");
+  }
 }
 
 }  // namespace
@@ -232,17 +239,20 @@ void Validate(const Scenario& s) {
   });
   ValidateIn("controller", [&] { Validate(s.controller); });
   ValidateIn("actuators", [&] { Validate(s.actuators); });
-  if (half) {
-    ValidateIn("sensors", [&] { Validate(s.sensors); });
-    ValidateIn("estimator", [&] { Validate(s.estimator); });
-  }
+  ValidateIn("sensors", [&] {
+    Validate(s.sensors);
+    if (s.model == VehicleModelKind::kQuarter) Validate(s.quarter.sensors);
+    if (s.model == VehicleModelKind::kFull) Validate(s.full.sensors);
+  });
+  ValidateIn("estimator", [&] { Validate(s.estimator); });
   ValidateIn("simulation", [&] { Validate(s.simulation); });
+  // The sensors against the control period: the parts are valid by now, so only these
+  // cross-checks can throw, and their keys are already scenario paths. (The half car's
+  // parameters stand in for the other models': only the sensors' checks read them.)
+  Validate(
+      Plant{s.truth, s.arms, s.physics, FlatRoad{}, s.faults, s.actuators, s.sensors, s.estimator},
+      s.simulation);
   if (half) {
-    // The sensors against the control period: the parts are valid by now, so only these
-    // cross-checks can throw, and their keys are already scenario paths.
-    Validate(Plant{s.truth, s.arms, s.physics, FlatRoad{}, s.faults, s.actuators, s.sensors,
-                   s.estimator},
-             s.simulation);
     // set by a program only: not keys of the half car's files
     if (!s.corner_faults.empty()) {
       throw ValidationError("faults.front_left", "",

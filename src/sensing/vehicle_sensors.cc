@@ -3,43 +3,8 @@
 
 #include <cmath>
 #include <cstddef>
-#include <string>
-
-#include <fmt/format.h>
-
-#include "suspsim/base/validation_error.h"
 
 namespace suspsim {
-namespace {
-
-// Keys relative to the scenario file's [sensors] table, named by the channel.
-void Reject(const char* table, std::size_t channel, double value, const char* problem) {
-  throw ValidationError({.key = fmt::format("vehicle.{}.{}", table, kVehicleChannelKeys[channel]),
-                         .value = fmt::format("{}", value),
-                         .problem = problem,
-                         .owner = "sensors"});
-}
-
-}  // namespace
-
-void Validate(const VehicleSensorConfig& s) {
-  for (std::size_t i = 0; i < kNumVehicleChannels; ++i) {
-    const bool used = s.used(static_cast<int>(i));
-    if (!std::isfinite(s.noise_std[i]) || s.noise_std[i] < 0.0) {
-      Reject("noise_std", i, s.noise_std[i], "must be finite and >= 0");
-    }
-    if (used && s.noise_std[i] == 0.0) {
-      Reject("noise_std", i, s.noise_std[i],
-             "must be > 0 for a channel the estimator uses (its measurement noise covariance "
-             "must be positive definite)");
-    }
-    if (!std::isfinite(s.bias[i])) Reject("bias", i, s.bias[i], "must be finite");
-    if (!std::isfinite(s.resolution[i]) || s.resolution[i] < 0.0) {
-      Reject("resolution", i, s.resolution[i], "must be finite and >= 0 (0: not quantised)");
-    }
-  }
-}
-
 VehicleReading VehicleSensorTruth(const HalfCarParams& p, const HalfCarState& x,
                                   const HalfCarState& x_dot) noexcept {
   const double c = p.cg_to_front_axle_m;

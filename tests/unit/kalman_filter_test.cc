@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
+#include "support/estimation_error_stats.h"
 #include "suspsim/base/units.h"
 #include "suspsim/estimation/kalman_design.h"
 #include "suspsim/estimation/riccati.h"
@@ -281,9 +282,7 @@ void CheckAgainstOwnModel(double period_s, int steps) {
   Eigen::Matrix<double, n, 1> x = Eigen::Matrix<double, n, 1>::Zero();
   filter.Start(HalfCarState{});
   Eigen::Vector2d u_prev = Eigen::Vector2d::Zero();
-  Eigen::Matrix<double, n, 1> sum = Eigen::Matrix<double, n, 1>::Zero();
-  Eigen::Matrix<double, n, n> sum_sq = Eigen::Matrix<double, n, n>::Zero();
-  Eigen::MatrixXd batch_means = Eigen::MatrixXd::Zero(kNumEstimatorStates, kBatches);
+  testing::EstimationErrorStats<n> stats(steps, kBatches);
   for (int step = 0; step < settle + steps; ++step) {
     const double t = period_s * step;
     if (step > 0) x = a * x + b * u_prev + process();
@@ -298,19 +297,9 @@ void CheckAgainstOwnModel(double period_s, int steps) {
     filter.Command(WheelForces{u(0), u(1)});
     u_prev = u;
     if (step < settle) continue;
-    const Eigen::Matrix<double, n, 1> e = filter.estimate() - x;
-    sum += e;
-    sum_sq += e * e.transpose();
-    batch_means.col((step - settle) / (steps / kBatches)) += e / (steps / kBatches);
+    stats.Add(step - settle, filter.estimate() - x);
   }
-  const Eigen::VectorXd mean = sum / steps;
-  const Eigen::MatrixXd cov = sum_sq / steps - mean * mean.transpose();
-  for (int i = 0; i < n; ++i) {
-    EXPECT_NEAR(cov(i, i) / k.filtered_covariance(i, i), 1.0, 0.10) << "state " << i;
-    const Eigen::ArrayXd batch = batch_means.row(i).array();
-    const double se = std::sqrt((batch - batch.mean()).square().sum() / (kBatches - 1) / kBatches);
-    EXPECT_LT(std::abs(mean(i)), 3.0 * se) << "state " << i << " mean " << mean(i);
-  }
+  stats.Expect(k.filtered_covariance, 0.10);
 }
 
 // 1e5 steps of 10 ms are 1000 s, some 1400 correlation times of the road level: the 10 % bound

@@ -14,14 +14,18 @@
 #include <numbers>
 #include <span>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "suspsim/actuation/ideal_actuation.h"
+#include "suspsim/estimation/kalman_design.h"
 #include "suspsim/simulation/closed_loop.h"
+#include "suspsim/simulation/half_car_blocks.h"
 #include "suspsim/simulation/simulation_config.h"
+#include "suspsim/simulation/vehicle_sensing_blocks.h"
 #include "suspsim/vehicle/full_car.h"
 #include "suspsim/vehicle/half_car_model.h"
 #include "suspsim/vehicle/quarter_car.h"
@@ -407,26 +411,59 @@ TEST(VehicleModels, EnergyIsConservedWithoutDamping) {
 // over the rear with no coupling (dynamic index 1): at small angles the half car is two
 // independent quarter cars, one per axle, whatever the roads and the actuator forces. Here c = d,
 // two different roads, and a skyhook force on each axle from its own body point's velocity.
-TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
+HalfCarParams SplittableHalfCar() {
   HalfCarParams p;
   p.cg_to_front_axle_m = p.cg_to_rear_axle_m = 1.35;
   p.pitch_inertia_kg_m2 = p.sprung_mass_kg * 1.35 * 1.35;
   p.unsprung_mass_rear_kg = 80.0;  // the axles differ, so that a mix-up shows
   p.damper_rear_Ns_per_m = 1900.0;
+  return p;
+}
+
+// The quarter car over one axle of a splittable half car.
+QuarterCarParams QuarterCarOf(const HalfCarParams& p, bool front_axle) {
   const double c = p.cg_to_front_axle_m, d = p.cg_to_rear_axle_m;
-  constexpr double kSky = 2500.0;  // N s/m
+  QuarterCarParams q;
+  q.sprung_mass_kg = p.sprung_mass_kg * (front_axle ? d : c) / (c + d);
+  q.unsprung_mass_kg = front_axle ? p.unsprung_mass_front_kg : p.unsprung_mass_rear_kg;
+  q.spring_N_per_m = front_axle ? p.spring_front_N_per_m : p.spring_rear_N_per_m;
+  q.damper_Ns_per_m = front_axle ? p.damper_front_Ns_per_m : p.damper_rear_Ns_per_m;
+  q.tire_stiffness_N_per_m =
+      front_axle ? p.tire_stiffness_front_N_per_m : p.tire_stiffness_rear_N_per_m;
+  q.tire_damping_Ns_per_m =
+      front_axle ? p.tire_damping_front_Ns_per_m : p.tire_damping_rear_Ns_per_m;
+  return q;
+}
+
+constexpr double kSkyhookGain_Ns_per_m = 2500.0;
+
+struct QuarterSkyhook {
+  using State = std::array<double, 0>;
+  using Measurement = StateMeasurement<QuarterCar::State>;
+  State InitialState() const noexcept { return {}; }
+  double Compute(const Measurement& y, const State&, State&) const noexcept {
+    return -kSkyhookGain_Ns_per_m * y.x[QuarterCar::kBodyRate];
+  }
+  std::span<const std::string_view> SignalNames() const noexcept { return {}; }
+  std::span<const std::string_view> StateNames() const noexcept { return {}; }
+};
+
+// Runs the half car and its two quarter cars on two different roads; `run(plant, law, x0,
+// keep)` closes each loop (with the exact state or with an estimate); each signal of the
+// quarter cars against the half car's at its axle, within `tolerance` of its own largest
+// magnitude.
+template <class Run>
+void CheckSplit(double road_scale_m, const SimulationConfig& config, double tolerance, Run run) {
+  const HalfCarParams p = SplittableHalfCar();
+  const double c = p.cg_to_front_axle_m, d = p.cg_to_rear_axle_m;
   const double w_f = 2.0 * std::numbers::pi * 1.5, w_r = 2.0 * std::numbers::pi * 3.1;
+  const double a_f = 2.0 * road_scale_m, a_r = road_scale_m;
   const auto front_road = [=](double t) {
-    return QuarterCarRoad{0.02 * std::sin(w_f * t), 0.02 * w_f * std::cos(w_f * t)};
+    return QuarterCarRoad{a_f * std::sin(w_f * t), a_f * w_f * std::cos(w_f * t)};
   };
   const auto rear_road = [=](double t) {
-    return QuarterCarRoad{0.01 * std::sin(w_r * t + 0.4), 0.01 * w_r * std::cos(w_r * t + 0.4)};
+    return QuarterCarRoad{a_r * std::sin(w_r * t + 0.4), a_r * w_r * std::cos(w_r * t + 0.4)};
   };
-  SimulationConfig config;
-  config.duration_s = 5.0;
-  config.relative_tolerance = 1e-12;
-  config.absolute_tolerance = 1e-15;
-  Validate(config);
 
   // the half car
   const auto roads = [=](double t) {
@@ -434,52 +471,23 @@ TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
     return RoadInput{f.z_m, r.z_m, f.zdot_m_per_s, r.zdot_m_per_s};
   };
   const VehiclePlant half(HalfCar::SmallAngle(p), roads);
-  std::vector<decltype(half)::Sample> half_samples;
-  Keep<decltype(half)::Sample> keep_half{half_samples};
-  ASSERT_TRUE(SimulateClosedLoop(half, HalfSkyhook{c, d, kSky}, Direct<WheelForces>{},
-                                 IdealActuator<WheelForces>{}, config, HalfCarState{}, keep_half)
-                  .ok());
+  std::vector<typename decltype(half)::Sample> half_samples;
+  Keep<typename decltype(half)::Sample> keep_half{half_samples};
+  ASSERT_TRUE(run(half, HalfSkyhook{c, d, kSkyhookGain_Ns_per_m}, config, keep_half).ok());
 
   // the two quarter cars
-  struct QuarterSkyhook {
-    using State = std::array<double, 0>;
-    using Measurement = StateMeasurement<QuarterCar::State>;
-    State InitialState() const noexcept { return {}; }
-    double Compute(const Measurement& y, const State&, State&) const noexcept {
-      return -kSky * y.x[QuarterCar::kBodyRate];
-    }
-    std::span<const std::string_view> SignalNames() const noexcept { return {}; }
-    std::span<const std::string_view> StateNames() const noexcept { return {}; }
-  };
   const auto quarter_run = [&](const QuarterCarParams& q, auto road) {
     const VehiclePlant plant(QuarterCar(q), road);
     std::vector<typename decltype(plant)::Sample> samples;
     Keep<typename decltype(plant)::Sample> keep{samples};
-    EXPECT_TRUE(SimulateClosedLoop(plant, QuarterSkyhook{}, Direct<double>{},
-                                   IdealActuator<double>{}, config, QuarterCar::State{}, keep)
-                    .ok());
+    EXPECT_TRUE(run(plant, QuarterSkyhook{}, config, keep).ok());
     return samples;
   };
-  QuarterCarParams front;
-  front.sprung_mass_kg = p.sprung_mass_kg * d / (c + d);
-  front.unsprung_mass_kg = p.unsprung_mass_front_kg;
-  front.spring_N_per_m = p.spring_front_N_per_m;
-  front.damper_Ns_per_m = p.damper_front_Ns_per_m;
-  front.tire_stiffness_N_per_m = p.tire_stiffness_front_N_per_m;
-  front.tire_damping_Ns_per_m = p.tire_damping_front_Ns_per_m;
-  QuarterCarParams rear = front;
-  rear.sprung_mass_kg = p.sprung_mass_kg * c / (c + d);
-  rear.unsprung_mass_kg = p.unsprung_mass_rear_kg;
-  rear.spring_N_per_m = p.spring_rear_N_per_m;
-  rear.damper_Ns_per_m = p.damper_rear_Ns_per_m;
-  rear.tire_stiffness_N_per_m = p.tire_stiffness_rear_N_per_m;
-  rear.tire_damping_Ns_per_m = p.tire_damping_rear_Ns_per_m;
-  const auto qf = quarter_run(front, front_road);
-  const auto qr = quarter_run(rear, rear_road);
+  const auto qf = quarter_run(QuarterCarOf(p, true), front_road);
+  const auto qr = quarter_run(QuarterCarOf(p, false), rear_road);
 
   ASSERT_EQ(half_samples.size(), qf.size());
   ASSERT_EQ(half_samples.size(), qr.size());
-  // each signal against 1e-9 of its own largest magnitude
   const auto check = [&](auto of_half, auto of_quarter, const auto& quarter, const char* what) {
     double scale = 0.0, worst = 0.0;
     for (std::size_t k = 0; k < quarter.size(); ++k) {
@@ -487,9 +495,9 @@ TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
       worst = std::max(worst, std::abs(of_half(half_samples[k]) - of_quarter(quarter[k])));
     }
     EXPECT_GT(scale, 0.0) << what;
-    EXPECT_LE(worst, 1e-9 * scale) << what << ": " << worst << " of " << scale;
+    EXPECT_LE(worst, tolerance * scale) << what << ": " << worst << " of " << scale;
   };
-  using HS = decltype(half)::Sample;
+  using HS = typename decltype(half)::Sample;
   check([c](const HS& s) { return s.x[kZs] - c * s.x[kPitch]; },
         [](const auto& s) { return s.x[QuarterCar::kBody]; }, qf, "front body point");
   check([d](const HS& s) { return s.x[kZs] + d * s.x[kPitch]; },
@@ -505,6 +513,111 @@ TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
         [](const auto& s) { return s.x_dot[QuarterCar::kBodyRate]; }, qr, "rear body acceleration");
   check([](const HS& s) { return s.forces.front_N; }, [](const auto& s) { return s.forces; }, qf,
         "front actuator force");
+  check([](const HS& s) { return s.forces.rear_N; }, [](const auto& s) { return s.forces; }, qr,
+        "rear actuator force");
+}
+
+TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
+  SimulationConfig config;
+  config.duration_s = 5.0;
+  config.relative_tolerance = 1e-12;
+  config.absolute_tolerance = 1e-15;
+  Validate(config);
+  CheckSplit(0.01, config, 1e-9,
+             [](const auto& plant, const auto& law, const auto& cfg, auto& keep) {
+               using Forces = typename std::remove_cvref_t<decltype(plant)>::Forces;
+               using State = typename std::remove_cvref_t<decltype(plant)>::State;
+               return SimulateClosedLoop(plant, law, Direct<Forces>{}, IdealActuator<Forces>{}, cfg,
+                                         State{}, keep);
+             });
+}
+
+// The same split with output feedback at 1 kHz: the half car's own sensors and Kalman filter
+// (half_car_blocks.h, the hand-written design) against each quarter car's (the design written
+// against the VehicleModel concept). The filter's model decouples as the car does (the road
+// under each axle independent, the force errors per actuator), so the half car's filter is the
+// two quarter cars' filters (TheSplitCarsFilterIsTheQuarterCarsFilters). What differs: the
+// sensors' noise draws (one stream against two), so the noise is set to 1e-12 of each
+// channel's unit; with ride heights that nearly exact the two Riccati equations are
+// ill-conditioned and their gains agree to some 1e-6 (measured: the actuator forces to 6.5e-6
+// of their largest), hence 1e-4. A wrong channel, sign or mass gives O(1).
+TEST(VehicleModels, TheSplitHoldsWithTheKalmanEstimate) {
+  SimulationConfig config;
+  config.duration_s = 5.0;
+  config.relative_tolerance = 1e-12;
+  config.absolute_tolerance = 1e-15;
+  config.control_period_s = 1e-3;
+  Validate(config);
+  SensorConfig shared;
+  shared.feedback = Feedback::kEstimated;
+  const EstimatorConfig estimator;
+  const ActuatorConfig ideal;
+  CheckSplit(
+      1e-3, config, 1e-4, [&](const auto& plant, const auto& law, const auto& cfg, auto& keep) {
+        using Plant = std::remove_cvref_t<decltype(plant)>;
+        using Model = std::remove_cvref_t<decltype(plant.model())>;
+        using Forces = typename Plant::Forces;
+        if constexpr (std::is_same_v<Model, HalfCar>) {
+          SensorConfig s = shared;
+          s.vehicle.wheel_accelerometers = true;
+          s.vehicle.noise_std.fill(1e-12);
+          const KalmanDesign k =
+              DesignKalman(plant.model().params(), s.vehicle, estimator, cfg.control_period_s);
+          HalfCarVehicleSensors sensors(plant.model().params(), s, cfg.control_period_s);
+          HalfCarKalmanEstimator filter(k, ideal);
+          return SimulateClosedLoop(plant, law, Direct<Forces>{}, IdealActuator<Forces>{}, sensors,
+                                    filter, cfg, HalfCarState{}, keep);
+        } else {
+          SensorConfigOf<QuarterCar> s;
+          s.wheel_accelerometers = true;
+          s.noise_std.fill(1e-12);
+          const KalmanDesign k =
+              DesignCornerKalman(plant.model(), s, estimator, cfg.control_period_s);
+          CornerSensors<QuarterCar> sensors(plant.model(), s, shared, cfg.control_period_s);
+          CornerKalmanEstimator<QuarterCar> filter(k, ideal);
+          return SimulateClosedLoop(plant, law, Direct<Forces>{}, IdealActuator<Forces>{}, sensors,
+                                    filter, cfg, QuarterCar::State{}, keep);
+        }
+      });
+}
+
+// The filters themselves, with the sensors' default noise: the split half car's gain, read at
+// the front axle's body point (z_s - c psi and its rate), wheel and road, is the front quarter
+// car's gain on the front channels and zero on the rear's; the same for the rear axle.
+TEST(VehicleModels, TheSplitCarsFilterIsTheQuarterCarsFilters) {
+  const HalfCarParams p = SplittableHalfCar();
+  VehicleSensorConfig sensors;
+  sensors.wheel_accelerometers = true;
+  const EstimatorConfig estimator;
+  const KalmanDesign half = DesignKalman(p, sensors, estimator, 1e-3);
+  for (const bool front : {true, false}) {
+    SensorConfigOf<QuarterCar> quarter_sensors;
+    quarter_sensors.wheel_accelerometers = true;
+    for (int kind = 0; kind < 3; ++kind) {
+      quarter_sensors.noise_std[static_cast<std::size_t>(kind)] =
+          sensors.noise_std[static_cast<std::size_t>(2 * kind + (front ? 0 : 1))];
+    }
+    const KalmanDesign quarter =
+        DesignCornerKalman(QuarterCar(QuarterCarOf(p, front)), quarter_sensors, estimator, 1e-3);
+    const double arm = front ? -p.cg_to_front_axle_m : p.cg_to_rear_axle_m;
+    // the half car's gain rows of the quarter car's states
+    Eigen::MatrixXd rows(6, half.gain.cols());
+    rows.row(0) = half.gain.row(kZs) + arm * half.gain.row(kPitch);
+    rows.row(1) = half.gain.row(kZsDot) + arm * half.gain.row(kPitchDot);
+    rows.row(2) = half.gain.row(front ? kZuf : kZur);
+    rows.row(3) = half.gain.row(front ? kZufDot : kZurDot);
+    rows.row(4) = half.gain.row(front ? kRoadFrontState : kRoadRearState);
+    rows.row(5) = half.gain.row(front ? kRoadVelocityFrontState : kRoadVelocityRearState);
+    const double scale = quarter.gain.cwiseAbs().maxCoeff();
+    for (int kind = 0; kind < 3; ++kind) {
+      const int own = 2 * kind + (front ? 0 : 1), other = 2 * kind + (front ? 1 : 0);
+      for (int r = 0; r < 6; ++r) {
+        EXPECT_NEAR(rows(r, own), quarter.gain(r, kind), 1e-8 * scale)
+            << (front ? "front" : "rear") << " state " << r << " channel " << kind;
+        EXPECT_NEAR(rows(r, other), 0.0, 1e-8 * scale) << "state " << r << " channel " << other;
+      }
+    }
+  }
 }
 
 // Equal left and right tracks, symmetric parameters, no anti-roll bar: the full car is the half

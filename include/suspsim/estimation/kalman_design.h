@@ -80,8 +80,18 @@ struct KalmanDesign {
   Eigen::MatrixXd gain;                  ///< K, 12 x p
 };
 
-/// The filter for a control period T > 0. Validates its inputs; throws std::runtime_error when
-/// the Riccati equation has no stabilising solution.
+/// The discrete filter of a continuous model `m` over a control period T > 0: the exact
+/// discretisation and the Riccati equation above. `channels` names the sensor channel of each
+/// row of m.c, `noise_std` its noise (one per row), `force_noise_std_N` the force error per
+/// actuator and period. Throws std::invalid_argument for T <= 0 and std::runtime_error when the
+/// Riccati equation has no stabilising solution. Serves every vehicle model
+/// (corner_kalman_design.h).
+KalmanDesign DiscretiseKalman(const ContinuousEstimatorModel& m, std::vector<int> channels,
+                              const std::vector<double>& noise_std, double force_noise_std_N,
+                              double period_s);
+
+/// The half car's filter for a control period T > 0. Validates its inputs; throws
+/// std::runtime_error when the Riccati equation has no stabilising solution.
 KalmanDesign DesignKalman(const HalfCarParams& nominal, const VehicleSensorConfig& sensors,
                           const EstimatorConfig& estimator, double period_s);
 

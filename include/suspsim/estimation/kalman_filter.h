@@ -1,9 +1,9 @@
 #pragma once
 /// @file kalman_filter.h
-/// The steady-state Kalman filter of kalman_design.h at run time: one prediction and one
-/// correction per control period, with fixed-size matrices (no allocation after
-/// construction). At instant k it is given the readings y_k, taken at the end of the period
-/// over which the force command u_{k-1} acted:
+/// The steady-state Kalman filter of kalman_design.h (or corner_kalman_design.h) at run time:
+/// one prediction and one correction per control period, with fixed-size matrices (no
+/// allocation after construction). At instant k it is given the readings y_k, taken at the end
+/// of the period over which the force command u_{k-1} acted:
 ///
 ///   predict   xi_k|k-1 = Ad xi_k-1|k-1 + Bd u_{k-1}          (not at k = 0)
 ///   correct   xi_k|k   = xi_k|k-1 + K (y_k - C xi_k|k-1 - D u_{k-1})
@@ -11,6 +11,7 @@
 /// and then told the command that acts over the next period (Command).
 
 #include <array>
+#include <cstddef>
 
 #include <Eigen/Core>
 
@@ -20,41 +21,77 @@
 
 namespace suspsim {
 
-class KalmanFilter {
+/// The filter of a model of `Plant` plant states (the first of its N states), `Channels` sensor
+/// channels (the design's used ones, by index) and `Inputs` actuator forces.
+template <int N, int Plant, int Channels, int Inputs>
+class SteadyKalmanFilter {
  public:
-  static constexpr int kN = kNumEstimatorStates;
-  using Vector = Eigen::Matrix<double, kN, 1>;
+  static constexpr int kN = N;
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using PlantState = std::array<double, Plant>;
+  using Reading = std::array<double, Channels>;
   /// Every channel a car can have: the ones the design does not use are zero rows of C and D
   /// and zero columns of K, so that all products have fixed sizes (unrolled, no dynamic
   /// kernel) and add exact zeros for them.
-  using Readings = Eigen::Matrix<double, kNumVehicleChannels, 1>;
+  using Readings = Eigen::Matrix<double, Channels, 1>;
+  using CommandVector = Eigen::Matrix<double, Inputs, 1>;
 
-  explicit KalmanFilter(const KalmanDesign& design);
+  explicit SteadyKalmanFilter(const KalmanDesign& design)
+      : a_(design.a), b_(design.b), num_channels_(static_cast<int>(design.channels.size())) {
+    for (int i = 0; i < num_channels_; ++i) {
+      channels_[static_cast<std::size_t>(i)] = design.channels[static_cast<std::size_t>(i)];
+      c_.row(i) = design.c.row(i);
+      d_.row(i) = design.d.row(i);
+      k_.col(i) = design.gain.col(i);
+    }
+  }
 
   /// The estimate before the first reading: the plant state x0 and a level road.
-  void Start(const HalfCarState& x0) noexcept;
+  void Start(const PlantState& x0) noexcept {
+    xi_.setZero();
+    for (int i = 0; i < Plant; ++i) xi_(i) = x0[static_cast<std::size_t>(i)];
+    u_.setZero();
+    started_ = false;
+  }
   /// One period: the prediction (after the first instant) and the correction on the used
-  /// channels of `reading`. Returns the 8 plant states of the corrected estimate.
-  HalfCarState Update(const VehicleReading& reading) noexcept;
+  /// channels of `reading`. Returns the plant states of the corrected estimate.
+  PlantState Update(const Reading& reading) noexcept {
+    if (started_) xi_ = a_ * xi_ + b_ * u_;
+    started_ = true;
+    Readings y = Readings::Zero();  // rows past num_channels_ stay zero, as C's and D's
+    for (int i = 0; i < num_channels_; ++i) {
+      y(i) = reading[static_cast<std::size_t>(channels_[static_cast<std::size_t>(i)])];
+    }
+    xi_ += k_ * (y - c_ * xi_ - d_ * u_);
+    PlantState x{};
+    for (int i = 0; i < Plant; ++i) x[static_cast<std::size_t>(i)] = xi_(i);
+    return x;
+  }
   /// The force command acting from now to the next instant.
-  void Command(const WheelForces& u) noexcept { u_ << u.front_N, u.rear_N; }
+  void SetCommand(const CommandVector& u) noexcept { u_ = u; }
 
   const Vector& estimate() const noexcept { return xi_; }
 
  private:
-  Eigen::Matrix<double, kN, kN> a_;
-  Eigen::Matrix<double, kN, 2> b_;
-  Eigen::Matrix<double, kNumVehicleChannels, kN> c_ =
-      Eigen::Matrix<double, kNumVehicleChannels, kN>::Zero();
-  Eigen::Matrix<double, kNumVehicleChannels, 2> d_ =
-      Eigen::Matrix<double, kNumVehicleChannels, 2>::Zero();
-  Eigen::Matrix<double, kN, kNumVehicleChannels> k_ =
-      Eigen::Matrix<double, kN, kNumVehicleChannels>::Zero();
-  std::array<int, kNumVehicleChannels> channels_{};
+  Eigen::Matrix<double, N, N> a_;
+  Eigen::Matrix<double, N, Inputs> b_;
+  Eigen::Matrix<double, Channels, N> c_ = Eigen::Matrix<double, Channels, N>::Zero();
+  Eigen::Matrix<double, Channels, Inputs> d_ = Eigen::Matrix<double, Channels, Inputs>::Zero();
+  Eigen::Matrix<double, N, Channels> k_ = Eigen::Matrix<double, N, Channels>::Zero();
+  std::array<int, Channels> channels_{};
   int num_channels_{0};
   Vector xi_ = Vector::Zero();
-  Eigen::Matrix<double, 2, 1> u_ = Eigen::Matrix<double, 2, 1>::Zero();
+  CommandVector u_ = CommandVector::Zero();
   bool started_{false};
+};
+
+/// The half car's filter: its 8 states, 6 channels and the front and rear forces.
+class KalmanFilter
+    : public SteadyKalmanFilter<kNumEstimatorStates, kNumHalfCarStates, kNumVehicleChannels, 2> {
+ public:
+  using SteadyKalmanFilter::SteadyKalmanFilter;
+  /// The force command acting from now to the next instant.
+  void Command(const WheelForces& u) noexcept { SetCommand(CommandVector(u.front_N, u.rear_N)); }
 };
 
 }  // namespace suspsim

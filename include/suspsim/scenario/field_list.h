@@ -289,11 +289,12 @@ void VisitFields(SensorConfig& s, V& v) {
   v.Table("vehicle", s.vehicle);
 }
 
-template <class V>
-void VisitFields(VehicleSensorConfig& s, V& v) {
+/// The production sensors of every model, their channels named for its corners.
+template <int Corners, class V>
+void VisitFields(CornerSensorConfig<Corners>& s, V& v) {
   v.Choice("wheel_accelerometers", s.wheel_accelerometers,
            std::span<const NamedValue<bool>>(kOnOffNames));
-  const auto channels = std::span<const std::string_view>(kVehicleChannelKeys);
+  const std::span<const std::string_view> channels = CornerChannelKeys<Corners>();
   v.NamedArray("noise_std", s.noise_std, channels);
   v.NamedArray("bias", s.bias, channels);
   v.NamedArray("resolution", s.resolution, channels);
@@ -504,7 +505,19 @@ void VisitFields(Scenario& s, V& v) {
     }
   });
   v.Table("actuators", s.actuators);
-  v.Table("sensors", s.sensors);
+  if (s.model == VehicleModelKind::kHalf) {
+    v.Table("sensors", s.sensors);
+  } else {
+    // the quarter and the full car: the production sensors and the exact state (its delay)
+    v.Table("sensors", [&s](auto& sensors) {
+      sensors.Integer("seed", s.sensors.seed);
+      sensors.Number("delay_s", s.sensors.delay_s);
+      sensors.Choice("feedback", s.sensors.feedback,
+                     std::span<const NamedValue<Feedback>>(kFeedbackNames));
+      if (s.model == VehicleModelKind::kQuarter) sensors.Table("vehicle", s.quarter.sensors);
+      if (s.model == VehicleModelKind::kFull) sensors.Table("vehicle", s.full.sensors);
+    });
+  }
   v.Table("estimator", s.estimator);
   v.Table("controller", s.controller);
   v.Table("simulation", s.simulation);

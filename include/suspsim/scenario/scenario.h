@@ -20,6 +20,7 @@
 #include "suspsim/control/prescribed_performance.h"
 #include "suspsim/road/road.h"
 #include "suspsim/road/two_track.h"
+#include "suspsim/sensing/corner_sensor_truth.h"
 #include "suspsim/simulation/simulator.h"
 #include "suspsim/vehicle/full_car.h"
 #include "suspsim/vehicle/half_car.h"
@@ -50,6 +51,8 @@ struct VehicleSetup {
   typename Model::Params nominal;  ///< what controllers are designed with
   typename Model::Params truth;    ///< what the plant integrates
   typename Model::State initial_state{};
+  /// The production sensors of output feedback (sensors.feedback = "estimated"), per corner.
+  SensorConfigOf<Model> sensors;
   bool operator==(const VehicleSetup&) const = default;
 };
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "suspsim/sensing/corner_sensors.h"
 #include "suspsim/vehicle/half_car.h"
 
 namespace suspsim {
@@ -26,33 +27,16 @@ enum VehicleChannel : int {
 using VehicleReading = std::array<double, kNumVehicleChannels>;
 
 /// The channels' names with their units: the keys of the scenario file's sensor tables.
-inline constexpr std::array<std::string_view, kNumVehicleChannels> kVehicleChannelKeys{
-    "body_accel_front_m_per_s2", "body_accel_rear_m_per_s2",   "ride_height_front_m",
-    "ride_height_rear_m",        "wheel_accel_front_m_per_s2", "wheel_accel_rear_m_per_s2"};
+inline constexpr const std::array<std::string_view, kNumVehicleChannels>& kVehicleChannelKeys =
+    kHalfCarChannelKeys;
 
 /// What the controller is given: the exact (or noisy, delayed) state, or the estimate from the
 /// production sensors.
 enum class Feedback { kState, kEstimated };
 
-/// The production sensors. Each reading is the true value plus its bias plus white Gaussian
-/// noise, then quantised; the sensors' delay is SensorConfig::delay_s. The defaults are
-/// typical automotive parts (docs/estimation.md): MEMS accelerometers of 0.05 m/s^2 noise in the
-/// suspension band, ride-height sensors of 0.5 mm.
-struct VehicleSensorConfig {
-  bool wheel_accelerometers{false};  ///< the two wheel channels exist (read and used)
-  VehicleReading noise_std{0.05, 0.05, 5e-4, 5e-4, 0.5, 0.5};  ///< per channel, its unit
-  VehicleReading bias{};        ///< a constant offset per channel, unknown to the estimator
-  VehicleReading resolution{};  ///< the quantum per channel; 0: not quantised
-  bool operator==(const VehicleSensorConfig&) const = default;
-  /// Channel i is read (the body accelerometers and ride heights always, the wheels' if set).
-  bool used(int channel) const noexcept {
-    return channel < kWheelAccelFront || wheel_accelerometers;
-  }
-};
-
-/// Throws ValidationError (owner "sensors.vehicle"): noise and resolution finite and >= 0,
-/// bias finite, and every used channel's noise > 0 (a Kalman filter needs R > 0).
-void Validate(const VehicleSensorConfig& sensors);
+/// The production sensors of the half car (corner_sensors.h, two corners: front and rear).
+using VehicleSensorConfig = CornerSensorConfig<2>;
+static_assert(VehicleSensorConfig::kChannels == kNumVehicleChannels);
 
 /// The noise-free readings of every channel on the car with parameters p at state x whose
 /// derivative is x_dot (the body points' accelerations with the exact kinematics of the

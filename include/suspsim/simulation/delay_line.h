@@ -3,10 +3,16 @@
 /// One stage of sampled-data control: a delay of whole control periods, for any value (a
 /// sensor's reading, a controller's output). Nothing in it knows a vehicle.
 
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
 namespace suspsim {
+
+/// Whole control periods in a delay of delay_s (0 in continuous-time control).
+inline long DelayPeriods(double delay_s, double control_period_s) noexcept {
+  return control_period_s > 0.0 ? std::lround(delay_s / control_period_s) : 0;
+}
 
 /// A delay of whole control periods (a sensor's, or the controller's computation delay): Push gives
 /// the reading of `periods` instants ago, and before the first of them the reading at rest (Start).

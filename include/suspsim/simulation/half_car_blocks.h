@@ -247,11 +247,6 @@ struct NoActuation {
   }
 };
 
-/// Whole control periods in a delay of delay_s (0 in continuous-time control).
-inline long DelayPeriods(double delay_s, double control_period_s) noexcept {
-  return control_period_s > 0.0 ? std::lround(delay_s / control_period_s) : 0;
-}
-
 /// Sensors of sampled-data control on the half car: the state, delayed by whole control
 /// periods (x(t < 0) = x0), with seeded Gaussian noise and quantised (SensorConfig), in that
 /// order.
