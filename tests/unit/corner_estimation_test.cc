@@ -5,10 +5,12 @@
 // half car does with its own.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -286,6 +288,44 @@ TEST(CornerEstimation, TheFullCarWithTheEstimateRunsAsTheHalfCar) {
   const ModelWindowMetrics& fw = f.report.model_windows.at(0);
   EXPECT_NEAR(fw.At("rms_z_s_ddot_m_per_s2") / hw.rms_zs_ddot_m_per_s2, 1.0, 0.10);
   EXPECT_NEAR(fw.At("rms_theta_ddot_rad_per_s2") / hw.rms_pitch_ddot_rad_per_s2, 1.0, 0.10);
+}
+
+// The exact state delayed by the sensors (sensors.delay_s, the quarter and the full car's one
+// sensing option without the filter): for a memoryless law regulating to rest from rest,
+// reading the state two periods late is computing on time and acting two periods late, so the
+// run equals the one with computation_delay_periods = 2, sample by sample; and it is not the
+// run without delay.
+TEST(CornerEstimation, ASensorDelayOfTheStateIsAComputationDelayForAMemorylessLaw) {
+  for (const char* file : {"/scenarios/quarter/paper.toml", "/scenarios/full/paper.toml"}) {
+    Scenario s = LoadScenarioFile(std::string(SUSPSIM_SOURCE_DIR) + file);
+    s.controller.kind = ControllerKind::kBackstepping;
+    s.simulation.duration_s = 3.0;
+    s.simulation.control_period_s = 1e-3;
+    Scenario sensed = s;
+    sensed.sensors.delay_s = 2e-3;
+    Scenario computed = s;
+    computed.simulation.computation_delay_periods = 2;
+    CaseOptions keep;
+    keep.keep_trajectory = true;
+    const CaseRun a = RunCase(sensed, keep);
+    const CaseRun b = RunCase(computed, keep);
+    const CaseRun none = RunCase(s, keep);
+    ASSERT_TRUE(a.status.ok()) << file;
+    ASSERT_TRUE(b.status.ok()) << file;
+    ASSERT_EQ(a.model_trajectory.values.size(), b.model_trajectory.values.size());
+    ASSERT_GT(a.model_trajectory.num_rows(), 3000u);
+    const std::vector<double> za = a.model_trajectory.Column("z_s_ddot_m_per_s2");
+    const std::vector<double> zb = b.model_trajectory.Column("z_s_ddot_m_per_s2");
+    const std::vector<double> z0 = none.model_trajectory.Column("z_s_ddot_m_per_s2");
+    double scale = 0.0, worst = 0.0, off = 0.0;
+    for (std::size_t k = 0; k < za.size(); ++k) {
+      scale = std::max(scale, std::abs(zb[k]));
+      worst = std::max(worst, std::abs(za[k] - zb[k]));
+      off = std::max(off, std::abs(za[k] - z0[k]));
+    }
+    EXPECT_LE(worst, 1e-9 * scale) << file;
+    EXPECT_GT(off, 1e-3 * scale) << file;
+  }
 }
 
 // A scenario file of the full car carries its own sensors, saved and loaded unchanged.
