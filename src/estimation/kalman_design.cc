@@ -167,6 +167,13 @@ KalmanDesign DiscretiseKalman(const ContinuousEstimatorModel& m, std::vector<int
   }
   const Eigen::Index n = m.a.rows();
   const Eigen::Index nu = m.b.cols();
+  if (m.a.cols() != n || m.b.rows() != n || m.g.rows() != n || m.c.cols() != n ||
+      m.d.rows() != m.c.rows() || m.d.cols() != nu ||
+      static_cast<Eigen::Index>(channels.size()) != m.c.rows() ||
+      noise_std.size() != channels.size()) {
+    throw std::invalid_argument(
+        "DiscretiseKalman: the model's, the channels' and the noises' sizes do not agree");
+  }
   KalmanDesign k;
   k.period_s = period_s;
   k.channels = std::move(channels);

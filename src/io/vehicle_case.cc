@@ -220,8 +220,9 @@ CaseRun RunModel(const Scenario& s, const CaseOptions& options) {
   CaseRun run;
   // The sensing stage (Validate(Scenario) has checked it against the control period): the
   // Kalman estimate from the production sensors, the exact state delayed, or the exact state.
+  // (The passive suspension drives no actuator: it needs no estimate, as on the half car.)
   std::optional<KalmanDesign> kalman;
-  if (s.sensors.feedback == Feedback::kEstimated) {
+  if (s.sensors.feedback == Feedback::kEstimated && s.controller.kind != ControllerKind::kPassive) {
     kalman = DesignCornerKalman(NominalLinearModel(s, tag), setup.sensors, s.estimator,
                                 s.simulation.control_period_s);
   }

@@ -4,6 +4,7 @@
 // standard error from batch means (the errors are correlated in time, so the naive standard
 // error would be too small).
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 #include <Eigen/Core>
@@ -19,7 +20,11 @@ class EstimationErrorStats {
   EstimationErrorStats(int steps, int batches)
       : batch_means_(Eigen::MatrixXd::Zero(N, batches)),
         steps_(steps),
-        per_batch_(steps / batches) {}
+        per_batch_(steps / batches) {
+    if (batches < 2 || steps % batches != 0) {
+      throw std::invalid_argument("EstimationErrorStats: steps must be a multiple of batches >= 2");
+    }
+  }
 
   /// The error of sample `k` (0 .. steps - 1).
   void Add(int k, const Vector& e) {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -74,6 +75,16 @@ TEST(CornerKalmanDesign, TheQuarterCarHasTheTextbookMatrices) {
       0, 0, 0, 1, 0, 0,                            //
       ks / mu, cs / mu, -(ks + kt) / mu, -(cs + ct) / mu, (kt - w_c * ct) / mu, ct / mu;
   EXPECT_LT(RelativeDifference(m.a.topRows(4), a), 1e-9);
+  // the road: z_r' = r_v - w_c z_r, r_v' = w_h (q w - r_v)
+  const double w_h = 2.0 * kPi * e.road_velocity_cutoff_cycle_per_m * e.road_speed_m_per_s;
+  const double q = kPi * 0.1 * std::sqrt(2.0 * e.road_roughness_m3 * e.road_speed_m_per_s);
+  Eigen::MatrixXd road = Eigen::MatrixXd::Zero(2, 6);
+  road << 0, 0, 0, 0, -w_c, 1,  //
+      0, 0, 0, 0, 0, -w_h;
+  EXPECT_LT(RelativeDifference(m.a.bottomRows(2), road), 1e-15);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(6);
+  g(5) = w_h * q;
+  EXPECT_LT(RelativeDifference(m.g, g), 1e-15);
   Eigen::VectorXd b(6);
   b << 0, 1 / ms, 0, -1 / mu, 0, 0;
   EXPECT_LT(RelativeDifference(m.b, b), 1e-9);
@@ -254,40 +265,47 @@ TEST(CornerSensors, BiasResolutionAndOnlyTheUsedChannelsNoisy) {
 // axles shared by their corners), sensors of the axle's noise at each corner, the deployment
 // chain with each corner's actuator limits half an axle's. Not equal (the full car's filter has
 // a road under each of four wheels, two sensors per axle, and noise draws of its own), so within
-// 10 % on what the estimate governs, the body's accelerations (measured: 2.2 % and 0.4 %).
-// With the axle's limits at each of the four corners the full car has twice the force and its
-// heave acceleration differs by 43 %: the check sees the chain, not only the filter.
+// 10 % on what the estimate governs, the body's accelerations, for three noise seeds
+// (measured with seed 1: 2.2 % and 0.4 %). Backstepping saturates in this chain (its RMS z_s''
+// some 6 m/s^2), so the check sees the chain too:
+// with the axle's limits at each of the four corners the full car has twice the force and its
+// heave acceleration differs by 43 %.
 TEST(CornerEstimation, TheFullCarWithTheEstimateRunsAsTheHalfCar) {
-  Scenario half = DeployedVariant(BuiltinScenario("paper"));
-  half.controller.kind = ControllerKind::kBackstepping;
-  half.simulation.duration_s = 10.0;
-  half.metric_windows = {TimeWindow{"5.5-10s", 5.5, 10.0}};
-  Scenario full = half;
-  full.model = VehicleModelKind::kFull;
-  full.full.nominal = SymmetricFullCar(half.nominal, 400.0, 1.5, 1.5);
-  full.full.truth = SymmetricFullCar(half.truth, 400.0, 1.5, 1.5);
-  full.sensors.vehicle = VehicleSensorConfig{};
-  const VehicleSensorConfig& axle = half.sensors.vehicle;
-  full.full.sensors.wheel_accelerometers = axle.wheel_accelerometers;
-  for (int kind = 0; kind < 3; ++kind) {
-    for (int corner = 0; corner < 4; ++corner) {
-      const auto from = static_cast<std::size_t>(2 * kind + corner / 2);
-      const auto to = static_cast<std::size_t>(4 * kind + corner);
-      full.full.sensors.noise_std[to] = axle.noise_std[from];
-      full.full.sensors.resolution[to] = axle.resolution[from];
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    Scenario half = DeployedVariant(BuiltinScenario("paper"));
+    half.sensors.seed = seed;
+    half.controller.kind = ControllerKind::kBackstepping;
+    half.simulation.duration_s = 10.0;
+    half.metric_windows = {TimeWindow{"5.5-10s", 5.5, 10.0}};
+    Scenario full = half;
+    full.model = VehicleModelKind::kFull;
+    full.full.nominal = SymmetricFullCar(half.nominal, 400.0, 1.5, 1.5);
+    full.full.truth = SymmetricFullCar(half.truth, 400.0, 1.5, 1.5);
+    full.sensors.vehicle = VehicleSensorConfig{};
+    const VehicleSensorConfig& axle = half.sensors.vehicle;
+    full.full.sensors.wheel_accelerometers = axle.wheel_accelerometers;
+    for (int kind = 0; kind < 3; ++kind) {
+      for (int corner = 0; corner < 4; ++corner) {
+        const auto from = static_cast<std::size_t>(2 * kind + corner / 2);
+        const auto to = static_cast<std::size_t>(4 * kind + corner);
+        full.full.sensors.noise_std[to] = axle.noise_std[from];
+        full.full.sensors.resolution[to] = axle.resolution[from];
+      }
     }
+    // four actuators where the half car has two: each corner's limits are half an axle's
+    full.actuators.max_force_N = 0.5 * half.actuators.max_force_N;
+    full.actuators.max_rate_N_per_s = 0.5 * half.actuators.max_rate_N_per_s;
+    const CaseRun h = RunCase(half);
+    const CaseRun f = RunCase(full);
+    ASSERT_TRUE(h.status.ok());
+    ASSERT_TRUE(f.status.ok());
+    const WindowMetrics& hw = h.report.windows.at(0);
+    const ModelWindowMetrics& fw = f.report.model_windows.at(0);
+    EXPECT_NEAR(fw.At("rms_z_s_ddot_m_per_s2") / hw.rms_zs_ddot_m_per_s2, 1.0, 0.10)
+        << "seed " << seed;
+    EXPECT_NEAR(fw.At("rms_theta_ddot_rad_per_s2") / hw.rms_pitch_ddot_rad_per_s2, 1.0, 0.10)
+        << "seed " << seed;
   }
-  // four actuators where the half car has two: each corner's limits are half an axle's
-  full.actuators.max_force_N = 0.5 * half.actuators.max_force_N;
-  full.actuators.max_rate_N_per_s = 0.5 * half.actuators.max_rate_N_per_s;
-  const CaseRun h = RunCase(half);
-  const CaseRun f = RunCase(full);
-  ASSERT_TRUE(h.status.ok());
-  ASSERT_TRUE(f.status.ok());
-  const WindowMetrics& hw = h.report.windows.at(0);
-  const ModelWindowMetrics& fw = f.report.model_windows.at(0);
-  EXPECT_NEAR(fw.At("rms_z_s_ddot_m_per_s2") / hw.rms_zs_ddot_m_per_s2, 1.0, 0.10);
-  EXPECT_NEAR(fw.At("rms_theta_ddot_rad_per_s2") / hw.rms_pitch_ddot_rad_per_s2, 1.0, 0.10);
 }
 
 // The exact state delayed by the sensors (sensors.delay_s, the quarter and the full car's one

@@ -540,7 +540,8 @@ TEST(VehicleModels, HalfCarWithUnitDynamicIndexSplitsIntoTwoQuarterCars) {
 // sensors' noise draws (one stream against two), so the noise is set to 1e-12 of each
 // channel's unit; with ride heights that nearly exact the two Riccati equations are
 // ill-conditioned and their gains agree to some 1e-6 (measured: the actuator forces to 6.5e-6
-// of their largest), hence 1e-4. A wrong channel, sign or mass gives O(1).
+// of their largest), hence 1e-4. (The gains themselves, with the default noise, are compared
+// to 1e-8 by TheSplitCarsFilterIsTheQuarterCarsFilters.)
 TEST(VehicleModels, TheSplitHoldsWithTheKalmanEstimate) {
   SimulationConfig config;
   config.duration_s = 5.0;
@@ -583,7 +584,8 @@ TEST(VehicleModels, TheSplitHoldsWithTheKalmanEstimate) {
 
 // The filters themselves, with the sensors' default noise: the split half car's gain, read at
 // the front axle's body point (z_s - c psi and its rate), wheel and road, is the front quarter
-// car's gain on the front channels and zero on the rear's; the same for the rear axle.
+// car's gain on the front channels and zero on the rear's, to 1e-8 of each channel's largest
+// gain; the same for the rear axle.
 TEST(VehicleModels, TheSplitCarsFilterIsTheQuarterCarsFilters) {
   const HalfCarParams p = SplittableHalfCar();
   VehicleSensorConfig sensors;
@@ -608,9 +610,10 @@ TEST(VehicleModels, TheSplitCarsFilterIsTheQuarterCarsFilters) {
     rows.row(3) = half.gain.row(front ? kZufDot : kZurDot);
     rows.row(4) = half.gain.row(front ? kRoadFrontState : kRoadRearState);
     rows.row(5) = half.gain.row(front ? kRoadVelocityFrontState : kRoadVelocityRearState);
-    const double scale = quarter.gain.cwiseAbs().maxCoeff();
     for (int kind = 0; kind < 3; ++kind) {
       const int own = 2 * kind + (front ? 0 : 1), other = 2 * kind + (front ? 1 : 0);
+      // each channel's column in its own unit, against its largest entry
+      const double scale = quarter.gain.col(kind).cwiseAbs().maxCoeff();
       for (int r = 0; r < 6; ++r) {
         EXPECT_NEAR(rows(r, own), quarter.gain(r, kind), 1e-8 * scale)
             << (front ? "front" : "rear") << " state " << r << " channel " << kind;

@@ -20,8 +20,8 @@
 
 namespace suspsim {
 
-/// Index of the road level of wheel w in the filter's state (the road velocity is kCornersOf
-/// after it), and the filter's state count.
+/// Index of wheel 0's road level in the filter's state (wheel w's is w after it, its road
+/// velocity kCornersOf after that), and the filter's state count.
 template <class Model>
 inline constexpr int kRoadLevelState = 2 * Model::kDegreesOfFreedom;
 template <class Model>

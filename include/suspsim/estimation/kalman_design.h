@@ -54,13 +54,15 @@ inline constexpr int kRoadVelocityFrontState = kNumHalfCarStates + 2;  ///< r_vf
 inline constexpr int kRoadVelocityRearState = kNumHalfCarStates + 3;   ///< r_vr, m/s
 inline constexpr int kNumEstimatorStates = kNumHalfCarStates + 4;
 
-/// The continuous model xi' = A xi + B u + G w (w: the two road noises, unit intensity).
+/// The continuous model xi' = A xi + B u + G w (w: the road noises, one per wheel, unit
+/// intensity). Sizes for the half car (n = 12 states, 2 actuators, p used channels); the
+/// quarter and the full car's (corner_kalman_design.h) have n = 6 and 22, 1 and 4 actuators.
 struct ContinuousEstimatorModel {
-  Eigen::MatrixXd a;  ///< 12 x 12
-  Eigen::MatrixXd b;  ///< 12 x 2
-  Eigen::MatrixXd g;  ///< 12 x 2
-  Eigen::MatrixXd c;  ///< p x 12, the used channels
-  Eigen::MatrixXd d;  ///< p x 2
+  Eigen::MatrixXd a;  ///< n x n
+  Eigen::MatrixXd b;  ///< n x actuators
+  Eigen::MatrixXd g;  ///< n x wheels
+  Eigen::MatrixXd c;  ///< p x n, the used channels
+  Eigen::MatrixXd d;  ///< p x actuators
 };
 ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& nominal,
                                               const VehicleSensorConfig& sensors,
@@ -68,24 +70,24 @@ ContinuousEstimatorModel LinearEstimatorModel(const HalfCarParams& nominal,
 
 struct KalmanDesign {
   double period_s{};
-  std::vector<int> channels;             ///< the VehicleChannel of each output row
-  Eigen::MatrixXd a;                     ///< discrete transition, 12 x 12
-  Eigen::MatrixXd b;                     ///< discrete input (zero-order hold), 12 x 2
-  Eigen::MatrixXd c;                     ///< p x 12
-  Eigen::MatrixXd d;                     ///< p x 2
-  Eigen::MatrixXd q;                     ///< process noise covariance per period, 12 x 12
+  std::vector<int> channels;             ///< the sensor channel of each output row
+  Eigen::MatrixXd a;                     ///< discrete transition, n x n
+  Eigen::MatrixXd b;                     ///< discrete input (zero-order hold), n x actuators
+  Eigen::MatrixXd c;                     ///< p x n
+  Eigen::MatrixXd d;                     ///< p x actuators
+  Eigen::MatrixXd q;                     ///< process noise covariance per period, n x n
   Eigen::MatrixXd r;                     ///< measurement noise covariance, p x p
   Eigen::MatrixXd predicted_covariance;  ///< P: the DARE's solution, before a measurement
   Eigen::MatrixXd filtered_covariance;   ///< (I - K C) P: after it
-  Eigen::MatrixXd gain;                  ///< K, 12 x p
+  Eigen::MatrixXd gain;                  ///< K, n x p
 };
 
 /// The discrete filter of a continuous model `m` over a control period T > 0: the exact
 /// discretisation and the Riccati equation above. `channels` names the sensor channel of each
 /// row of m.c, `noise_std` its noise (one per row), `force_noise_std_N` the force error per
-/// actuator and period. Throws std::invalid_argument for T <= 0 and std::runtime_error when the
-/// Riccati equation has no stabilising solution. Serves every vehicle model
-/// (corner_kalman_design.h).
+/// actuator and period. Throws std::invalid_argument for T <= 0 or sizes that disagree, and
+/// std::runtime_error when the Riccati equation has no stabilising solution. Serves every
+/// vehicle model (corner_kalman_design.h).
 KalmanDesign DiscretiseKalman(const ContinuousEstimatorModel& m, std::vector<int> channels,
                               const std::vector<double>& noise_std, double force_noise_std_N,
                               double period_s);

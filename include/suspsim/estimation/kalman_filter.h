@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 
 #include <Eigen/Core>
 
@@ -36,8 +37,19 @@ class SteadyKalmanFilter {
   using Readings = Eigen::Matrix<double, Channels, 1>;
   using CommandVector = Eigen::Matrix<double, Inputs, 1>;
 
+  /// Throws std::invalid_argument when the design's sizes are not this filter's.
   explicit SteadyKalmanFilter(const KalmanDesign& design)
-      : a_(design.a), b_(design.b), num_channels_(static_cast<int>(design.channels.size())) {
+      : num_channels_(static_cast<int>(design.channels.size())) {
+    if (design.a.rows() != N || design.a.cols() != N || design.b.rows() != N ||
+        design.b.cols() != Inputs || num_channels_ > Channels || design.c.rows() != num_channels_ ||
+        design.c.cols() != N || design.d.rows() != num_channels_ || design.d.cols() != Inputs ||
+        design.gain.rows() != N || design.gain.cols() != num_channels_) {
+      throw std::invalid_argument(
+          "SteadyKalmanFilter: the design's sizes are not the filter's (states, channels, "
+          "inputs)");
+    }
+    a_ = design.a;
+    b_ = design.b;
     for (int i = 0; i < num_channels_; ++i) {
       channels_[static_cast<std::size_t>(i)] = design.channels[static_cast<std::size_t>(i)];
       c_.row(i) = design.c.row(i);

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <span>
+#include <type_traits>
 #include <utility>
 
 #include "suspsim/actuation/actuation.h"
@@ -63,11 +64,14 @@ class CornerSensors {
   DelayLine<Reading> delay_;
 };
 
-/// The Kalman filter as the loop's estimator: the readings in, the plant state out, and the
-/// command that acts over the next period, saturated as the actuators will (the one limit of
-/// the actuators the filter knows; their lag it does not).
+/// The Kalman filter of the quarter or the full car as the loop's estimator: the readings in, the
+/// plant state out, and the command that acts over the next period, saturated as the actuators will
+/// (the one limit of the actuators the filter knows; their lag it does not).
 template <class Model>
 class CornerKalmanEstimator {
+  static_assert(!std::is_same_v<Model, HalfCar>,
+                "the half car's estimator block is HalfCarKalmanEstimator (half_car_blocks.h)");
+
  public:
   using State = typename Model::State;
   using Forces = typename Model::Forces;
